@@ -1,0 +1,35 @@
+# exo_gait: `make demo` runs the main job, `make test` the test suite; both set up .venv first.
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: venv demo test bench bench-tests colcon clean
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt setup.py
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -r requirements.txt
+	$(BIN)/pip install -q --no-deps --no-build-isolation -e .
+	touch $(STAMP)
+
+demo: venv
+	$(BIN)/exo-gait demo
+
+test: venv
+	$(BIN)/python -m pytest -q -m "not benchmark" tests
+
+bench-tests: venv
+	$(BIN)/python -m pytest -q -m benchmark tests
+
+bench: venv
+	$(BIN)/exo-gait bench sim
+
+colcon: venv
+	rm -rf /tmp/exo_gait_ws && mkdir -p /tmp/exo_gait_ws/src && ln -s $(CURDIR) /tmp/exo_gait_ws/src/exo_gait
+	cd /tmp/exo_gait_ws && $(CURDIR)/$(BIN)/colcon build --symlink-install
+
+clean:
+	rm -rf $(VENV) build install log *.egg-info

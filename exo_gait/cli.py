@@ -1,0 +1,96 @@
+"""`exo-gait`: the command line of exo_gait. Every subcommand has `--help`."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def _print(result: dict, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(result, indent=2))
+        return
+    for key, value in result.items():
+        if isinstance(value, list) and value and isinstance(value[0], dict):
+            print(f"{key}:")
+            cols = list(value[0])
+            print("  " + "  ".join(f"{c:>20}" for c in cols))
+            for row in value:
+                print("  " + "  ".join(f"{row[c]!s:>20}" for c in cols))
+        else:
+            print(f"{key}: {value}")
+
+
+def cmd_info(args: argparse.Namespace) -> int:
+    from exo_gait.model import DOF_NAMES, EXO_JOINTS, MUSCLE_NAMES, ModelInfo, load_model
+
+    model = load_model()
+    info = ModelInfo(model)
+    result = {
+        "dof": list(DOF_NAMES),
+        "muscles": list(MUSCLE_NAMES),
+        "exo_actuators": [f"exo_{j}" for j in EXO_JOINTS],
+        "total_mass": round(info.total_mass, 4),
+        "timestep": model.opt.timestep,
+    }
+    _print(result, args.json)
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    if args.what == "sim":
+        from exo_gait.bench.sim import run
+
+        result = run(nsims=tuple(args.nsim), sim_seconds=args.seconds)
+    elif args.what == "dtw":
+        from exo_gait.bench.dtw import run
+
+        result = run()
+    elif args.what == "reflex":
+        from exo_gait.bench.reflex import run
+
+        result = run()
+    else:  # pragma: no cover - argparse restricts choices
+        raise AssertionError(args.what)
+    _print(result, args.json)
+    return 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from exo_gait.demo import run
+
+    return run(duration=args.duration)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="exo-gait",
+        description="Exoskeleton assistance for pathological gait, learned by inverse RL on the "
+        "H0914 musculoskeletal model in MuJoCo.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("info", help="model summary: DoF, muscles, exo actuators, mass, timestep")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_info)
+
+    p = sub.add_parser("bench", help="benchmarks that print figures")
+    p.add_argument("what", choices=["sim", "dtw", "reflex"], help="what to measure")
+    p.add_argument("--nsim", type=int, nargs="+", default=[1, 64, 256], help="batch sizes (sim)")
+    p.add_argument("--seconds", type=float, default=0.3, help="simulated seconds per timing run (sim)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_bench)
+
+    p = sub.add_parser("demo", help="the main job on embedded defaults (what `make demo` runs)")
+    p.add_argument("--duration", type=float, default=5.0, help="simulated seconds")
+    p.set_defaults(func=cmd_demo)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return int(args.func(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,259 @@
+"""BatchSim: `nsim` H0914 simulations on `mujoco.batch.Batch`, with muscles, soft joint limits
+and the exoskeleton, stepped together.
+
+One `step(excitation, exo_action)` advances every simulation by `dt` (1 ms):
+1. a compiled kernel integrates the 14 MTUs of every simulation from the current tendon lengths
+   and velocities (muscles.py), writes their forces and the exoskeleton torques
+   (50·tanh(a) N·m) into `ctrl`, and the soft joint-limit torques into `qfrc_applied`;
+2. MuJoCo steps the batch and brings positions and velocities of the new state up to date.
+
+Sensing (`q`, `qd`, `leg_load`, `foot_x`, `observation`, the muscle sensors) reads the new state.
+Leg load comes from touch sensors, which MuJoCo computes in the acceleration stage, so it lags the
+state by one physics step (1 ms).
+
+A simulation whose state turns non-finite (or that MuJoCo resets on its own after an instability)
+is reported by index from `step()`; the others go on, and `reset(ids)` restarts it alone.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import mujoco.batch
+import numba as nb
+import numpy as np
+
+from exo_gait.model import (
+    DOF_NAMES,
+    EXO_TORQUE_LIMIT,
+    MUSCLE_NAMES,
+    ModelInfo,
+    load_model,
+)
+from exo_gait.muscles import MIN_ACTIVATION, MuscleParams, Muscles, muscle_step
+
+MAX_QVEL = 1e3  # rad/s or m/s: beyond this a simulation counts as diverged
+NDOF = len(DOF_NAMES)
+NMUSCLE = len(MUSCLE_NAMES)
+NEXO = 4
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Numerical settings of the batched simulator."""
+
+    dt: float = 0.001  # s, physics (and muscle, and reflex) step
+    muscle_substeps: int = 4  # CE sub-steps per physics step (0.25 ms at dt = 1 ms)
+    nthread: int = 1  # MuJoCo batch threads (0: all CPUs)
+    persistent: bool = True  # keep one MjData per simulation between calls
+
+
+@nb.njit(cache=True)
+def _joint_limit_torques(qpos, qvel, limits, qfrc):
+    """Soft limits: τ = k·(violation) − d·q̇ while beyond the range, else 0. limits (6, 6) as
+    ModelInfo.joint_limits; qfrc (nsim, nv) is overwritten at the limited DoFs."""
+    nsim = qpos.shape[0]
+    for i in range(nsim):
+        for j in range(limits.shape[0]):
+            lo, hi, k, d = limits[j, 0], limits[j, 1], limits[j, 2], limits[j, 3]
+            q = qpos[i, int(limits[j, 4])]
+            dof = int(limits[j, 5])
+            tau = 0.0
+            if q > hi:
+                tau = -k * (q - hi) - d * qvel[i, dof]
+            elif q < lo:
+                tau = k * (lo - q) - d * qvel[i, dof]
+            qfrc[i, dof] = tau
+
+
+@nb.njit(cache=True)
+def _prepare_step(
+    ten_length, ten_velocity, excitation, exo_action,
+    lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub,
+    force, force_norm, lce_norm, vce_norm,
+    ctrl, qpos, qvel, limits, qfrc,
+):
+    """Fused per-step work before MuJoCo's step: muscles, exoskeleton torques, joint limits."""
+    muscle_step(
+        ten_length, ten_velocity, excitation, lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub,
+        force, force_norm, lce_norm, vce_norm,
+    )
+    nsim, nm = force.shape
+    for i in range(nsim):
+        for j in range(nm):
+            ctrl[i, j] = force[i, j]
+        for j in range(exo_action.shape[1]):
+            ctrl[i, nm + j] = EXO_TORQUE_LIMIT * math.tanh(exo_action[i, j])
+    _joint_limit_torques(qpos, qvel, limits, qfrc)
+
+
+def observation(q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    """The 18-d policy observation (DESIGN §4): DoF positions with pelvis_tx set to 0, then the
+    9 velocities, in DOF_NAMES order. q, qd (nsim, 9) -> (nsim, 18)."""
+    obs = np.concatenate([q, qd], axis=-1)
+    obs[..., DOF_NAMES.index("pelvis_tx")] = 0.0
+    return obs
+
+
+class BatchSim:
+    """`nsim` H0914 simulations with per-simulation muscle parameters (each one a patient)."""
+
+    def __init__(
+        self,
+        nsim: int,
+        muscle_params: MuscleParams | None = None,
+        config: SimConfig = SimConfig(),
+        model: mujoco.MjModel | None = None,
+    ):
+        if nsim < 1:
+            raise ValueError(f"nsim must be >= 1, got {nsim}")
+        self.nsim = int(nsim)
+        self.config = config
+        self.model = model if model is not None else load_model()
+        self.model.opt.timestep = config.dt
+        self.info = ModelInfo(self.model)
+        self._check_layout()
+        params = muscle_params if muscle_params is not None else MuscleParams.h0914(nsim)
+        if params.nsim != nsim:
+            raise ValueError(f"muscle_params hold {params.nsim} simulations, expected nsim = {nsim}")
+        self.muscles = Muscles(params, dt=config.dt, nsub=config.muscle_substeps)
+        self.batch = mujoco.batch.Batch(self.model, self.nsim, nthread=config.nthread, persistent=config.persistent)
+        # bind every field read later, now (a field bound after a call reads zeros until the next)
+        b = self.batch
+        self._qpos = b.bind("qpos")
+        self._qvel = b.bind("qvel")
+        self._ctrl = b.bind("ctrl")
+        self._qfrc = b.bind("qfrc_applied")
+        self._time = b.bind("time")
+        self._ten_length = b.bind("ten_length")
+        self._ten_velocity = b.bind("ten_velocity")
+        self._xipos = b.bind("xipos")
+        self._sensordata = b.bind("sensordata")
+        self._limits = np.ascontiguousarray(self.info.joint_limits)
+        self._dof_qpos = self.info.dof_qpos
+        self._dof_qvel = self.info.dof_qvel
+        self._zero_action = np.zeros((self.nsim, NEXO))
+        self.excitation = np.full((self.nsim, NMUSCLE), MIN_ACTIVATION)
+        self.exo_torque = np.zeros((self.nsim, NEXO))
+        self.reset()
+
+    def _check_layout(self) -> None:
+        """The kernel writes muscles to ctrl[:, :14] and the exo to ctrl[:, 14:18]."""
+        info = self.info
+        if not (
+            np.array_equal(info.muscle_tendons, np.arange(NMUSCLE))
+            and np.array_equal(info.muscle_actuators, np.arange(NMUSCLE))
+            and np.array_equal(info.exo_actuators, NMUSCLE + np.arange(NEXO))
+        ):
+            raise ValueError("model layout: tendons/actuators must be the 14 muscles in MUSCLE_NAMES order, then the 4 exo motors")
+
+    # ------------------------------------------------------------------------------ state --
+    @property
+    def time(self) -> np.ndarray:
+        """(nsim,) s."""
+        return self._time.copy()
+
+    @property
+    def q(self) -> np.ndarray:
+        """DoF positions (nsim, 9) in DOF_NAMES order, rad or m."""
+        return self._qpos[:, self._dof_qpos]
+
+    @property
+    def qd(self) -> np.ndarray:
+        """DoF velocities (nsim, 9) in DOF_NAMES order, rad/s or m/s."""
+        return self._qvel[:, self._dof_qvel]
+
+    @property
+    def observation(self) -> np.ndarray:
+        """(nsim, 18), see `observation()`."""
+        return observation(self.q, self.qd)
+
+    @property
+    def leg_load(self) -> np.ndarray:
+        """Vertical ground force under each foot (r, l) in body weights, (nsim, 2)."""
+        adr = self.info.contact_sensor_adr
+        return self._sensordata[:, adr].sum(axis=-1) / self.info.body_weight
+
+    @property
+    def foot_x(self) -> np.ndarray:
+        """Calcaneus COM x minus pelvis COM x (r, l), m, (nsim, 2)."""
+        return self._xipos[:, self.info.foot_bodies, 0] - self._xipos[:, self.info.pelvis_body, 0][:, None]
+
+    @property
+    def pelvis_com(self) -> np.ndarray:
+        """Pelvis centre of mass (x, z) in the world, m, (nsim, 2)."""
+        return self._xipos[:, self.info.pelvis_body][:, [0, 2]]
+
+    @property
+    def muscle_length(self) -> np.ndarray:
+        """MTU lengths (nsim, 14), m."""
+        return self._ten_length.copy()
+
+    def reset(self, ids=None, qpos: np.ndarray | None = None, qvel: np.ndarray | None = None) -> None:
+        """Restart simulations `ids` (all when None) at DoF positions/velocities (n, 9) in DOF_NAMES
+        order (model defaults when None), muscles at static equilibrium with minimal activation."""
+        idx = np.arange(self.nsim) if ids is None else np.atleast_1d(np.asarray(ids, dtype=np.int64))
+        if idx.size == 0:
+            return
+        self.batch.reset(idx, stage=mujoco.mjtStage.mjSTAGE_NONE)
+        if qpos is not None:
+            qpos = np.broadcast_to(np.asarray(qpos, dtype=np.float64), (idx.size, NDOF))
+            self._check_finite("qpos", qpos)
+            self._qpos[np.ix_(idx, self._dof_qpos)] = qpos
+        if qvel is not None:
+            qvel = np.broadcast_to(np.asarray(qvel, dtype=np.float64), (idx.size, NDOF))
+            self._check_finite("qvel", qvel)
+            self._qvel[np.ix_(idx, self._dof_qvel)] = qvel
+        self._ctrl[idx] = 0.0
+        self._qfrc[idx] = 0.0
+        self.batch.forward(idx)
+        self.muscles.equilibrate(self._ten_length, idx)
+        self.excitation[idx] = MIN_ACTIVATION
+        self.exo_torque[idx] = 0.0
+
+    @staticmethod
+    def _check_finite(name: str, value: np.ndarray) -> None:
+        if not np.isfinite(value).all():
+            raise ValueError(f"{name} holds non-finite values; give finite DoF values in DOF_NAMES order")
+
+    # ------------------------------------------------------------------------------- step --
+    def step(self, excitation: np.ndarray, exo_action: np.ndarray | None = None) -> np.ndarray:
+        """Advance every simulation by dt.
+
+        excitation: (nsim, 14) muscle excitations in MUSCLE_NAMES order (clipped to [0.01, 1]).
+        exo_action: (nsim, 4) in EXO_JOINTS order; torque = 50·tanh(a) N·m. None: no exo torque.
+        Returns the indices of simulations that diverged during this step (non-finite or runaway
+        state, non-finite input, or reset by MuJoCo); their state is meaningless until reset().
+        """
+        excitation = self._input("excitation", excitation, NMUSCLE)
+        exo_action = self._zero_action if exo_action is None else self._input("exo_action", exo_action, NEXO)
+        bad_input = ~(np.isfinite(excitation).all(axis=1) & np.isfinite(exo_action).all(axis=1))
+        if bad_input.any():
+            excitation = np.where(bad_input[:, None], MIN_ACTIVATION, excitation)
+            exo_action = np.where(bad_input[:, None], 0.0, exo_action)
+        self.excitation[:] = excitation
+        m, p = self.muscles, self.muscles.params
+        _prepare_step(
+            self._ten_length, self._ten_velocity, excitation, exo_action,
+            m.state.lce, m.state.act, p.fmax, p.lopt, p.lslack, m.cos_pennation, p.vmax, m.dt, m.nsub,
+            m.force, m.force_norm, m.lce_norm, m.vce_norm,
+            self._ctrl, self._qpos, self._qvel, self._limits, self._qfrc,
+        )
+        self.exo_torque[:] = self._ctrl[:, NMUSCLE:]
+        expected_time = self._time + self.config.dt
+        failed = np.zeros(self.nsim, dtype=bool)
+        try:
+            self.batch.step(stage=mujoco.mjtStage.mjSTAGE_VEL)
+        except mujoco.batch.SimulationError as err:
+            failed[np.asarray(err.ids, dtype=np.int64)] = True
+        finite = np.isfinite(self._qpos).all(axis=1) & np.isfinite(self._qvel).all(axis=1)
+        runaway = np.abs(self._qvel).max(axis=1) > MAX_QVEL
+        restarted = np.abs(self._time - expected_time) > 0.5 * self.config.dt
+        return np.flatnonzero(failed | ~finite | runaway | restarted | bad_input)
+
+    def _input(self, name: str, value: np.ndarray, width: int) -> np.ndarray:
+        value = np.asarray(value, dtype=np.float64)
+        if value.shape != (self.nsim, width):
+            raise ValueError(f"{name} must have shape (nsim, {width}) = ({self.nsim}, {width}), got {value.shape}")
+        return np.ascontiguousarray(value)

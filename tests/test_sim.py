@@ -1,0 +1,158 @@
+"""BatchSim: physics + muscles + joint limits + exoskeleton over a batch of patients."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from exo_gait.impairments import impaired_params
+from exo_gait.model import DOF_NAMES, GRAVITY, MUSCLE_NAMES
+from exo_gait.sim import BatchSim, observation
+
+STAND = np.zeros(9)
+STAND[DOF_NAMES.index("pelvis_ty")] = 0.94
+STAND[DOF_NAMES.index("knee_angle_r")] = STAND[DOF_NAMES.index("knee_angle_l")] = -0.1
+
+
+def _run(sim: BatchSim, steps: int, excitation=0.05, action=None):
+    exc = np.full((sim.nsim, 14), excitation)
+    bad = []
+    for _ in range(steps):
+        bad += sim.step(exc, action).tolist()
+    return bad
+
+
+def test_identical_simulations_in_one_batch_stay_identical():
+    sim = BatchSim(3)
+    sim.reset(qpos=STAND)
+    assert _run(sim, 200) == []
+    np.testing.assert_array_equal(sim.q[0], sim.q[1])
+    np.testing.assert_array_equal(sim.q[0], sim.q[2])
+
+
+def test_each_simulation_is_its_own_patient():
+    sim = BatchSim(2, impaired_params(["healthy", "weak_hamstring"]))
+    sim.reset(qpos=STAND)
+    _run(sim, 100, excitation=0.5)
+    ham = MUSCLE_NAMES.index("hamstrings_r")
+    assert sim.muscles.force[1, ham] < 0.5 * sim.muscles.force[0, ham]
+    assert not np.allclose(sim.q[0], sim.q[1])
+
+
+def test_exoskeleton_torque_is_50_tanh_action_and_moves_the_hip():
+    sim = BatchSim(2)
+    sim.reset(qpos=STAND)
+    action = np.zeros((2, 4))
+    action[1, 0] = 1.0  # hip_flexion_r of simulation 1
+    _run(sim, 50, action=action)
+    np.testing.assert_allclose(sim.exo_torque[1], [50 * np.tanh(1.0), 0, 0, 0])
+    hip = DOF_NAMES.index("hip_flexion_r")
+    assert sim.q[1, hip] > sim.q[0, hip] + 0.01
+
+
+def test_leg_load_obeys_vertical_momentum_balance():
+    """∫(GRF − m·g) dt equals the change of vertical momentum of the whole body."""
+    sim = BatchSim(1)
+    sim.reset(qpos=STAND)
+    masses = sim.model.body_mass
+
+    def com_z():
+        return float((sim._xipos[0, :, 2] * masses).sum() / masses.sum())
+
+    dt = sim.config.dt
+    _run(sim, 20)
+    z_prev = com_z()
+    _run(sim, 1)
+    v0 = (com_z() - z_prev) / dt
+    impulse = 0.0
+    for _ in range(300):
+        _run(sim, 1)
+        impulse += (sim.leg_load[0].sum() - 1.0) * GRAVITY * dt  # per kg (leg load is in BW)
+    z_prev = com_z()
+    _run(sim, 1)
+    v1 = (com_z() - z_prev) / dt
+    impulse += (sim.leg_load[0].sum() - 1.0) * GRAVITY * dt
+    assert impulse == pytest.approx(v1 - v0, abs=0.05 * GRAVITY * 0.3)
+
+
+def test_feet_carry_load_when_standing_and_none_when_lifted():
+    sim = BatchSim(2)
+    lifted = STAND.copy()
+    lifted[DOF_NAMES.index("pelvis_ty")] = 1.5
+    sim.reset(qpos=np.stack([STAND, lifted]))
+    _run(sim, 30)
+    assert sim.leg_load[0].sum() > 0.3
+    np.testing.assert_array_equal(sim.leg_load[1], 0.0)
+
+
+def test_foot_position_is_relative_to_the_pelvis():
+    sim = BatchSim(1)
+    q = STAND.copy()
+    q[DOF_NAMES.index("pelvis_tx")] = 3.0
+    q[DOF_NAMES.index("hip_flexion_r")] = 0.5
+    sim.reset(qpos=q)
+    assert sim.foot_x[0, 0] > 0.2  # flexed hip: right foot ahead of the pelvis
+    assert abs(sim.foot_x[0, 1]) < 0.1  # left foot under it, wherever the body is
+
+
+def test_observation_is_18d_with_pelvis_tx_zeroed():
+    sim = BatchSim(2)
+    q = STAND.copy()
+    q[DOF_NAMES.index("pelvis_tx")] = 2.5
+    sim.reset(qpos=q, qvel=np.arange(9.0))
+    obs = sim.observation
+    assert obs.shape == (2, 18)
+    assert obs[0, DOF_NAMES.index("pelvis_tx")] == 0.0
+    np.testing.assert_allclose(obs[0, :9][DOF_NAMES.index("pelvis_ty")], 0.94)
+    np.testing.assert_allclose(obs[0, 9:], np.arange(9.0))
+    np.testing.assert_array_equal(observation(sim.q, sim.qd), obs)
+
+
+def test_muscles_start_at_equilibrium_with_reset_state():
+    sim = BatchSim(1)
+    sim.reset(qpos=STAND)
+    force0 = sim.muscles.force.copy()
+    _run(sim, 1, excitation=0.01)
+    assert np.abs(sim.muscles.force - force0).max() < 0.02 * sim.muscles.params.fmax.max()
+
+
+def test_a_diverging_simulation_is_reported_by_index_and_reset_alone():
+    sim = BatchSim(3)
+    ref = BatchSim(3)
+    for s in (sim, ref):
+        s.reset(qpos=STAND)
+    exc = np.full((3, 14), 0.05)
+    bad_exc = exc.copy()
+    bad_exc[1, 4] = np.nan
+    assert sim.step(bad_exc).tolist() == [1]
+    ref.step(exc)
+    # the others went on exactly as without the bad one
+    np.testing.assert_array_equal(sim.q[[0, 2]], ref.q[[0, 2]])
+    # runaway state in simulation 2 only
+    sim._qvel[2, 0] = 1e6
+    assert 2 in sim.step(exc).tolist()
+    sim.reset([1, 2], qpos=STAND)
+    assert sim.step(exc).tolist() == []
+    assert np.isfinite(sim.q).all()
+
+
+def test_mujoco_self_reset_after_nan_state_is_caught():
+    sim = BatchSim(2)
+    sim.reset(qpos=STAND)
+    _run(sim, 5)
+    sim._qvel[0, 3] = np.nan  # MuJoCo would silently restart this simulation
+    assert sim.step(np.full((2, 14), 0.05)).tolist() == [0]
+
+
+@pytest.mark.parametrize("bad", [np.zeros((2, 13)), np.zeros(14), np.zeros((3, 14))])
+def test_wrong_shaped_excitation_is_a_clear_error(bad):
+    sim = BatchSim(2)
+    with pytest.raises(ValueError, match=r"excitation must have shape \(nsim, 14\)"):
+        sim.step(bad)
+
+
+def test_non_finite_initial_state_is_rejected():
+    sim = BatchSim(1)
+    q = STAND.copy()
+    q[0] = np.inf
+    with pytest.raises(ValueError, match="qpos holds non-finite"):
+        sim.reset(qpos=q)
