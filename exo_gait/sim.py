@@ -212,19 +212,45 @@ class BatchSim:
         self.excitation[idx] = MIN_ACTIVATION
         self.exo_torque[idx] = 0.0
 
+    def height_for_load(self, qpos: np.ndarray, load: np.ndarray | float, ids=None, iterations: int = 40) -> np.ndarray:
+        """Pelvis heights (n,) m at which the pose `qpos` (n, 9) at rest carries `load` body
+        weights on its feet (SCONE's `initial_load`), by bisection over MuJoCo's contact forces.
+        Uses simulations `ids` (all when None) as scratch space: reset them afterwards."""
+        idx = np.arange(self.nsim) if ids is None else np.atleast_1d(np.asarray(ids, dtype=np.int64))
+        qpos = np.array(np.broadcast_to(qpos, (idx.size, NDOF)), dtype=np.float64)
+        load = np.broadcast_to(np.asarray(load, dtype=np.float64), (idx.size,))
+        ty = DOF_NAMES.index("pelvis_ty")
+        lo = np.full(idx.size, -0.5)  # surely deep in the ground: huge load
+        hi = np.full(idx.size, 2.0)  # surely in the air: no load
+        adr = self.info.contact_sensor_adr.ravel()
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            qpos[:, ty] = mid
+            self.batch.reset(idx, stage=mujoco.mjtStage.mjSTAGE_NONE)
+            self._qpos[np.ix_(idx, self._dof_qpos)] = qpos
+            self.batch.forward(idx)
+            carried = self._sensordata[np.ix_(idx, adr)].sum(axis=1) / self.info.body_weight
+            too_low = carried > load
+            lo = np.where(too_low, mid, lo)
+            hi = np.where(too_low, hi, mid)
+        return 0.5 * (lo + hi)
+
     @staticmethod
     def _check_finite(name: str, value: np.ndarray) -> None:
         if not np.isfinite(value).all():
             raise ValueError(f"{name} holds non-finite values; give finite DoF values in DOF_NAMES order")
 
     # ------------------------------------------------------------------------------- step --
-    def step(self, excitation: np.ndarray, exo_action: np.ndarray | None = None) -> np.ndarray:
-        """Advance every simulation by dt.
+    def step(
+        self, excitation: np.ndarray, exo_action: np.ndarray | None = None, active: np.ndarray | None = None
+    ) -> np.ndarray:
+        """Advance every simulation (or the `active` ones, an index array) by dt.
 
         excitation: (nsim, 14) muscle excitations in MUSCLE_NAMES order (clipped to [0.01, 1]).
         exo_action: (nsim, 4) in EXO_JOINTS order; torque = 50·tanh(a) N·m. None: no exo torque.
         Returns the indices of simulations that diverged during this step (non-finite or runaway
         state, non-finite input, or reset by MuJoCo); their state is meaningless until reset().
+        Inactive simulations keep their physical state (their muscle state still advances).
         """
         excitation = self._input("excitation", excitation, NMUSCLE)
         exo_action = self._zero_action if exo_action is None else self._input("exo_action", exo_action, NEXO)
@@ -244,12 +270,16 @@ class BatchSim:
         expected_time = self._time + self.config.dt
         failed = np.zeros(self.nsim, dtype=bool)
         try:
-            self.batch.step(stage=mujoco.mjtStage.mjSTAGE_VEL)
+            self.batch.step(active, stage=mujoco.mjtStage.mjSTAGE_VEL)
         except mujoco.batch.SimulationError as err:
             failed[np.asarray(err.ids, dtype=np.int64)] = True
         finite = np.isfinite(self._qpos).all(axis=1) & np.isfinite(self._qvel).all(axis=1)
         runaway = np.abs(self._qvel).max(axis=1) > MAX_QVEL
         restarted = np.abs(self._time - expected_time) > 0.5 * self.config.dt
+        if active is not None:
+            stepped = np.zeros(self.nsim, dtype=bool)
+            stepped[active] = True
+            restarted &= stepped
         return np.flatnonzero(failed | ~finite | runaway | restarted | bad_input)
 
     def _input(self, name: str, value: np.ndarray, width: int) -> np.ndarray:
