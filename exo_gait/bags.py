@@ -1,0 +1,905 @@
+"""rosbag2 bags (MCAP storage) written and read without ROS running and without rclpy.
+
+A bag is a directory holding `metadata.yaml` (rosbag2 format version 9, as ROS 2 Jazzy writes it)
+and one `<name>_0.mcap` file (profile `ros2`, schema encoding `ros2msg` with the full concatenated
+definition of each type, message encoding `cdr`). `ros2 bag info/play`, `rosbags` and Foxglove read
+these bags as they read bags recorded by `ros2 bag record`.
+
+Times: bag timestamps are integer nanoseconds; times in seconds are floats and are stored rounded
+to the nearest nanosecond (so `t` round-trips to 1 ns, every other float value exactly).
+
+Conventions of the gait topics (shared with `msg_adapters`, which converts the same layouts to and
+from rclpy message objects):
+- `/joint_states`: sensor_msgs/JointState, `name` = DOF_NAMES, `position` (rad or m) and
+  `velocity` (rad/s or m/s), `effort` empty, `header.stamp` = simulation time.
+- labelled vectors (`/muscle_excitation`, `/leg_states`, muscle sensing): a std_msgs
+  `*MultiArray` whose layout has exactly one dimension, `size` = `stride` = number of elements and
+  `label` = the element names joined by commas (`encode_labels`), `data_offset` = 0. So
+  `ros2 topic echo` shows which number is which, and no custom message type is needed.
+- `/muscle_excitation`: std_msgs/Float64MultiArray, labels MUSCLE_NAMES, values in [0, 1].
+- `/leg_states`: std_msgs/Int32MultiArray, labels "r,l", values the gait-state index
+  0..4 = LEG_STATE_NAMES (EarlyStance, LateStance, Liftoff, Swing, Landing).
+- `/clock`: rosgraph_msgs/Clock at every recorded sample.
+"""
+from __future__ import annotations
+
+import copy
+import importlib.util
+import math
+import os
+import re
+import shutil
+import sys
+import tempfile
+import warnings
+from dataclasses import dataclass
+from heapq import merge
+from pathlib import Path
+from typing import Any, Iterable, Iterator, Mapping, NamedTuple, Sequence
+
+import numpy as np
+import yaml
+
+from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
+
+# ---------------------------------------------------------------------------------------------
+# Topics, types and layout conventions
+# ---------------------------------------------------------------------------------------------
+
+CLOCK_TOPIC = "/clock"
+JOINT_STATES_TOPIC = "/joint_states"
+COMMAND_TOPIC = "/exo_effort_controller/commands"
+EXCITATION_TOPIC = "/muscle_excitation"
+LEG_STATES_TOPIC = "/leg_states"
+MUSCLE_SENSING_TOPIC = "/muscle_sensing"
+EVALUATION_TOPIC = "/gait_evaluation"
+DTW_TOPIC = "/gait_evaluation/dtw"
+
+CLOCK_TYPE = "rosgraph_msgs/msg/Clock"
+JOINT_STATES_TYPE = "sensor_msgs/msg/JointState"
+COMMAND_TYPE = "std_msgs/msg/Float64MultiArray"
+EXCITATION_TYPE = "std_msgs/msg/Float64MultiArray"
+LEG_STATES_TYPE = "std_msgs/msg/Int32MultiArray"
+MUSCLE_SENSING_TYPE = "std_msgs/msg/Float64MultiArray"
+EVALUATION_TYPE = "diagnostic_msgs/msg/DiagnosticArray"
+DTW_TYPE = "std_msgs/msg/Float64"
+
+TOPIC_TYPES: Mapping[str, str] = {
+    CLOCK_TOPIC: CLOCK_TYPE,
+    JOINT_STATES_TOPIC: JOINT_STATES_TYPE,
+    COMMAND_TOPIC: COMMAND_TYPE,
+    EXCITATION_TOPIC: EXCITATION_TYPE,
+    LEG_STATES_TOPIC: LEG_STATES_TYPE,
+    MUSCLE_SENSING_TOPIC: MUSCLE_SENSING_TYPE,
+    EVALUATION_TOPIC: EVALUATION_TYPE,
+    DTW_TOPIC: DTW_TYPE,
+}
+
+# Gait-state index of each leg on /leg_states (the reflex controller's state machine order).
+LEG_STATE_NAMES = ("EarlyStance", "LateStance", "Liftoff", "Swing", "Landing")
+LEG_SIDES = ("r", "l")
+
+LABEL_SEPARATOR = ","
+
+
+class BagError(ValueError):
+    """A bag could not be written or read; the message names the path, the fault and the fix."""
+
+
+def encode_labels(labels: Sequence[str]) -> str:
+    """Join element names into one MultiArrayDimension label, e.g. ("r", "l") -> "r,l".
+
+    Raises ValueError when a name is empty, not a string, has surrounding whitespace, contains
+    the separator "," or repeats.
+    """
+    labels = tuple(labels)
+    for label in labels:
+        if not isinstance(label, str) or not label or label != label.strip() or LABEL_SEPARATOR in label:
+            raise ValueError(
+                f"label {label!r} is not usable: labels must be non-empty strings without "
+                f"surrounding spaces or {LABEL_SEPARATOR!r}; rename the element"
+            )
+    if len(set(labels)) != len(labels):
+        dup = sorted({x for x in labels if labels.count(x) > 1})
+        raise ValueError(f"labels repeat {dup}; every element of a labelled vector needs its own name")
+    return LABEL_SEPARATOR.join(labels)
+
+
+def decode_labels(text: str) -> tuple[str, ...]:
+    """Split a MultiArrayDimension label written by `encode_labels` back into element names."""
+    return tuple(text.split(LABEL_SEPARATOR)) if text else ()
+
+
+def labelled_layout(labels: Sequence[str]) -> dict:
+    """The std_msgs/MultiArrayLayout (as a dict) of a labelled vector with these element names."""
+    n = len(tuple(labels))
+    return {"dim": [{"label": encode_labels(labels), "size": n, "stride": n}], "data_offset": 0}
+
+
+def seconds_to_ns(t_s: float) -> int:
+    """Time in s (finite, >= 0) -> integer ns, rounded to the nearest ns without float overflow."""
+    t = float(t_s)
+    if not math.isfinite(t) or t < 0:
+        raise ValueError(f"time {t_s!r} s is not a finite, non-negative number; ROS times start at 0")
+    sec = math.floor(t)
+    return sec * 1_000_000_000 + round((t - sec) * 1e9)
+
+
+def ns_to_seconds(ns: int) -> float:
+    """Integer ns -> time in s (correctly rounded)."""
+    return int(ns) / 1e9
+
+
+def stamp_from_ns(ns: int) -> dict:
+    """builtin_interfaces/Time (as a dict {sec, nanosec}) of a time in integer ns."""
+    sec, nanosec = divmod(int(ns), 1_000_000_000)
+    return {"sec": sec, "nanosec": nanosec}
+
+
+def stamp_to_ns(stamp: Any) -> int:
+    """Integer ns of a builtin_interfaces/Time (object with .sec/.nanosec, or dict)."""
+    if isinstance(stamp, Mapping):
+        return int(stamp["sec"]) * 1_000_000_000 + int(stamp["nanosec"])
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+
+
+# ---------------------------------------------------------------------------------------------
+# Message definitions (ros2msg concatenated format)
+# ---------------------------------------------------------------------------------------------
+
+_DEFINITION_SEPARATOR = "=" * 80
+_PRIMITIVES = frozenset(
+    "bool byte char float32 float64 int8 uint8 int16 uint16 int32 uint32 int64 uint64 string wstring".split()
+)
+
+# Used only when no installed .msg file is found (comments stripped; same fields as Jazzy).
+_FALLBACK_MSG_TEXT = {
+    "builtin_interfaces/msg/Time": "int32 sec\nuint32 nanosec\n",
+    "std_msgs/msg/Header": "builtin_interfaces/Time stamp\nstring frame_id\n",
+    "std_msgs/msg/Float64": "float64 data\n",
+    "std_msgs/msg/MultiArrayDimension": "string label\nuint32 size\nuint32 stride\n",
+    "std_msgs/msg/MultiArrayLayout": "MultiArrayDimension[] dim\nuint32 data_offset\n",
+    "std_msgs/msg/Float64MultiArray": "MultiArrayLayout  layout\nfloat64[]         data\n",
+    "std_msgs/msg/Int32MultiArray": "MultiArrayLayout  layout\nint32[]           data\n",
+    "sensor_msgs/msg/JointState": (
+        "std_msgs/Header header\n\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
+    ),
+    "rosgraph_msgs/msg/Clock": "builtin_interfaces/Time clock\n",
+    "diagnostic_msgs/msg/KeyValue": "string key\nstring value\n",
+    "diagnostic_msgs/msg/DiagnosticStatus": (
+        "byte OK=0\nbyte WARN=1\nbyte ERROR=2\nbyte STALE=3\n\nbyte level\nstring name\n"
+        "string message\nstring hardware_id\nKeyValue[] values\n"
+    ),
+    "diagnostic_msgs/msg/DiagnosticArray": "std_msgs/Header header\nDiagnosticStatus[] status\n",
+}
+
+
+def normalize_msgtype(msgtype: str) -> str:
+    """"pkg/Type" or "pkg/msg/Type" -> "pkg/msg/Type"; anything else raises BagError."""
+    parts = str(msgtype).split("/")
+    if len(parts) == 2:
+        parts = [parts[0], "msg", parts[1]]
+    if len(parts) != 3 or parts[1] != "msg" or not all(re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", p) for p in parts):
+        raise BagError(
+            f"message type {msgtype!r} is not of the form 'pkg/msg/Type' (e.g. 'sensor_msgs/msg/JointState')"
+        )
+    return "/".join(parts)
+
+
+def _share_dirs(package: str) -> list[Path]:
+    """Candidate `share/<package>` directories: ament index, this interpreter's prefix, the
+    prefix the package's Python module is installed under. Found without importing the package."""
+    dirs: list[Path] = []
+    for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
+        if prefix:
+            dirs.append(Path(prefix) / "share" / package)
+    dirs.append(Path(sys.prefix) / "share" / package)
+    try:
+        spec = importlib.util.find_spec(package)
+    except (ImportError, ValueError):
+        spec = None
+    if spec is not None and spec.origin:
+        # <prefix>/lib/pythonX.Y/site-packages/<package>/__init__.py -> <prefix>/share/<package>
+        dirs.append(Path(spec.origin).resolve().parents[4] / "share" / package)
+    return dirs
+
+
+def _msg_text(msgtype: str) -> str:
+    pkg, _, name = msgtype.split("/")
+    for share in _share_dirs(pkg):
+        candidate = share / "msg" / f"{name}.msg"
+        if candidate.is_file():
+            return candidate.read_text(encoding="utf-8")
+    if msgtype in _FALLBACK_MSG_TEXT:
+        return _FALLBACK_MSG_TEXT[msgtype]
+    searched = ", ".join(str(d / "msg") for d in _share_dirs(pkg))
+    raise BagError(
+        f"no definition of {msgtype}: {name}.msg not found in {searched}; install the ROS package "
+        f"'{pkg}' (or source its setup so AMENT_PREFIX_PATH names it)"
+    )
+
+
+def _dependencies(pkg: str, text: str) -> list[str]:
+    """Complex field types of one .msg text, as "pkg/msg/Type" (constants and primitives skipped)."""
+    deps: list[str] = []
+    for line in text.splitlines():
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        ftype = line.split()[0]
+        ftype = re.sub(r"\[.*?\]$", "", ftype)  # arrays: T[], T[3], T[<=3]
+        ftype = re.sub(r"<=\d+$", "", ftype)  # bounded strings
+        if ftype in _PRIMITIVES:
+            continue
+        dep = normalize_msgtype(ftype if "/" in ftype else f"{pkg}/{ftype}")
+        if dep not in deps:
+            deps.append(dep)
+    return deps
+
+
+def message_definition(msgtype: str) -> str:
+    """Full ros2msg definition of a type: its .msg text, then each dependent type's text after a
+    line of 80 '=' and a line 'MSG: pkg/Type' (the format rosbag2 writes into MCAP schemas)."""
+    msgtype = normalize_msgtype(msgtype)
+    parts = [_msg_text(msgtype).rstrip("\n")]
+    seen = {msgtype}
+    pending = _dependencies(msgtype.split("/")[0], parts[0])
+    while pending:
+        dep = pending.pop(0)
+        if dep in seen:
+            continue
+        seen.add(dep)
+        text = _msg_text(dep).rstrip("\n")
+        pkg, _, name = dep.split("/")
+        parts.append(f"{_DEFINITION_SEPARATOR}\nMSG: {pkg}/{name}\n{text}")
+        pending.extend(d for d in _dependencies(pkg, text) if d not in seen)
+    return "\n".join(parts) + "\n"
+
+
+def type_description_hash(msgtype: str) -> str:
+    """The RIHS01 type hash of a type from its installed `.json` description, or "" if unknown."""
+    import json
+
+    msgtype = normalize_msgtype(msgtype)
+    pkg, _, name = msgtype.split("/")
+    for share in _share_dirs(pkg):
+        candidate = share / "msg" / f"{name}.json"
+        if candidate.is_file():
+            try:
+                hashes = json.loads(candidate.read_text(encoding="utf-8")).get("type_hashes", [])
+            except (OSError, ValueError):
+                return ""
+            for entry in hashes:
+                if entry.get("type_name") == msgtype:
+                    return str(entry.get("hash_string", ""))
+    return ""
+
+
+# ---------------------------------------------------------------------------------------------
+# Writing
+# ---------------------------------------------------------------------------------------------
+
+_INFINITE = {"sec": 9223372036, "nsec": 854775807}  # rosbag2's "infinite" duration
+DEFAULT_QOS = {
+    "history": "keep_last",
+    "depth": 10,
+    "reliability": "reliable",
+    "durability": "volatile",
+    "deadline": dict(_INFINITE),
+    "lifespan": dict(_INFINITE),
+    "liveliness": "automatic",
+    "liveliness_lease_duration": dict(_INFINITE),
+    "avoid_ros_namespace_conventions": False,
+}
+
+
+@dataclass
+class _WriterTopic:
+    msgtype: str
+    channel_id: int
+    schema_id: int
+    qos: dict
+    type_hash: str
+    count: int = 0
+
+
+class BagWriter:
+    """Writes a rosbag2 bag (MCAP storage, CDR messages) at `path`, a directory.
+
+    Use as a context manager; the bag appears at `path` only when `close()` succeeds (it is built
+    under a hidden `.<name>.*.partial` directory beside it and renamed), so an interrupted write
+    never leaves a bag that looks complete. Leaving the `with` block by an exception discards it.
+
+    path: the bag directory to create. overwrite: replace an existing bag there.
+    chunk_size: MCAP chunk size in bytes. compression: "zstd", "lz4" or "none".
+    """
+
+    def __init__(self, path: str | os.PathLike, overwrite: bool = False, *,
+                 chunk_size: int = 1 << 20, compression: str = "zstd"):
+        from mcap.writer import CompressionType, Writer
+
+        self.path = Path(path)
+        self._overwrite = overwrite
+        if self.path.exists() and not overwrite:
+            raise BagError(f"{self.path}: already exists; pass overwrite=True to replace it or choose another path")
+        try:
+            ctype = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}[compression]
+        except KeyError:
+            raise BagError(f"compression {compression!r} is not one of 'zstd', 'lz4', 'none'") from None
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._tmp = Path(tempfile.mkdtemp(prefix=f".{self.path.name}.", suffix=".partial", dir=self.path.parent))
+        except OSError as exc:
+            raise BagError(f"{self.path}: cannot create the bag directory ({exc}); check the path and permissions") from None
+        self._file_name = f"{self.path.name}_0.mcap"
+        self._stream = open(self._tmp / self._file_name, "wb")
+        self._mcap = Writer(self._stream, chunk_size=chunk_size, compression=ctype)
+        self._mcap.start(profile="ros2", library="exo_gait.bags")
+        self._topics: dict[str, _WriterTopic] = {}
+        self._schemas: dict[str, int] = {}
+        self._encoders: dict[str, Any] = {}
+        self._min_ns: int | None = None
+        self._max_ns: int | None = None
+        self._state = "open"
+
+    # -- context manager ------------------------------------------------------------------------
+    def __enter__(self) -> "BagWriter":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        if exc_type is None:
+            self.close()
+        else:
+            self.abort()
+
+    # -- topics ---------------------------------------------------------------------------------
+    @property
+    def topics(self) -> dict[str, str]:
+        """Topic name -> message type of every added topic."""
+        return {name: t.msgtype for name, t in self._topics.items()}
+
+    def add_topic(self, name: str, msgtype: str, qos: Mapping | None = None) -> None:
+        """Declare a topic before writing to it.
+
+        name: absolute topic name ("/joint_states"). msgtype: "pkg/msg/Type".
+        qos: offered QoS profile recorded in the metadata (keys of DEFAULT_QOS; missing keys default).
+        Adding a topic again with the same type is a no-op; with another type it raises BagError.
+        """
+        self._check_open()
+        if not isinstance(name, str) or not re.fullmatch(r"(/[A-Za-z_~{][A-Za-z0-9_{}]*)+", name):
+            raise BagError(f"{self.path}: topic name {name!r} is not an absolute ROS name like '/joint_states'")
+        msgtype = normalize_msgtype(msgtype)
+        if name in self._topics:
+            if self._topics[name].msgtype != msgtype:
+                raise BagError(
+                    f"{self.path}: topic {name} was added as {self._topics[name].msgtype}, not {msgtype}; "
+                    "one topic carries one type"
+                )
+            return
+        if msgtype not in self._schemas:
+            definition = message_definition(msgtype)
+            try:
+                from mcap_ros2._dynamic import serialize_dynamic
+
+                self._encoders[msgtype] = serialize_dynamic(msgtype, definition)[msgtype]
+            except Exception as exc:  # the vendored parser raises assorted errors
+                raise BagError(f"{self.path}: the definition of {msgtype} does not parse ({exc})") from None
+            self._schemas[msgtype] = self._mcap.register_schema(msgtype, "ros2msg", definition.encode())
+        profile = copy.deepcopy({**DEFAULT_QOS, **(dict(qos) if qos else {})})
+        unknown = set(profile) - set(DEFAULT_QOS)
+        if unknown:
+            raise BagError(f"{self.path}: unknown QoS keys {sorted(unknown)}; expected keys of {sorted(DEFAULT_QOS)}")
+        type_hash = type_description_hash(msgtype)
+        channel_id = self._mcap.register_channel(
+            topic=name,
+            message_encoding="cdr",
+            schema_id=self._schemas[msgtype],
+            metadata={
+                "offered_qos_profiles": yaml.safe_dump([profile], sort_keys=False).strip(),
+                "topic_type_hash": type_hash,
+            },
+        )
+        self._topics[name] = _WriterTopic(msgtype, channel_id, self._schemas[msgtype], profile, type_hash)
+
+    # -- messages -------------------------------------------------------------------------------
+    def write(self, topic: str, timestamp_ns: int, message: Any) -> None:
+        """Encode `message` (a dict or object with the type's fields; missing fields default) to CDR
+        and write it at `timestamp_ns` (integer ns, >= 0) on an added topic."""
+        entry = self._topic(topic)
+        try:
+            data = self._encoders[entry.msgtype](message)
+        except Exception as exc:
+            raise BagError(
+                f"{self.path}: message for {topic} does not match {entry.msgtype} ({type(exc).__name__}: {exc}); "
+                "pass a dict or object with that type's fields"
+            ) from None
+        self._add(topic, entry, timestamp_ns, data)
+
+    def write_serialized(self, topic: str, timestamp_ns: int, data: bytes) -> None:
+        """Write an already CDR-serialized message (with its 4-byte encapsulation header, as
+        `rclpy.serialization.serialize_message` or a raw subscription gives it) unchanged."""
+        entry = self._topic(topic)
+        if not isinstance(data, (bytes, bytearray, memoryview)):
+            raise BagError(f"{self.path}: serialized message for {topic} is {type(data).__name__}, expected bytes")
+        data = bytes(data)
+        if len(data) < 4 or data[0] != 0 or data[1] not in (0, 1, 2, 3):
+            raise BagError(
+                f"{self.path}: serialized message for {topic} does not start with a CDR encapsulation "
+                "header (00 00/00 01 ...); pass the bytes of rclpy.serialization.serialize_message"
+            )
+        self._add(topic, entry, timestamp_ns, data)
+
+    def _topic(self, topic: str) -> _WriterTopic:
+        self._check_open()
+        try:
+            return self._topics[topic]
+        except KeyError:
+            raise BagError(
+                f"{self.path}: topic {topic!r} was not added; call add_topic({topic!r}, msgtype) first "
+                f"(added: {sorted(self._topics) or 'none'})"
+            ) from None
+
+    def _add(self, topic: str, entry: _WriterTopic, timestamp_ns: int, data: bytes) -> None:
+        if isinstance(timestamp_ns, (bool, float)) or not isinstance(timestamp_ns, (int, np.integer)) or timestamp_ns < 0:
+            raise BagError(
+                f"{self.path}: timestamp {timestamp_ns!r} on {topic} is not a non-negative integer of ns; "
+                "convert seconds with seconds_to_ns"
+            )
+        ns = int(timestamp_ns)
+        self._mcap.add_message(channel_id=entry.channel_id, log_time=ns, publish_time=ns,
+                               sequence=entry.count, data=data)
+        entry.count += 1
+        self._min_ns = ns if self._min_ns is None else min(self._min_ns, ns)
+        self._max_ns = ns if self._max_ns is None else max(self._max_ns, ns)
+
+    def _check_open(self) -> None:
+        if self._state != "open":
+            raise BagError(f"{self.path}: the writer is {self._state}; open a new BagWriter to write more")
+
+    # -- finishing ------------------------------------------------------------------------------
+    def metadata(self) -> dict:
+        """The `metadata.yaml` content (rosbag2 version 9) describing what was written so far."""
+        start = self._min_ns or 0
+        duration = 0 if self._min_ns is None else self._max_ns - self._min_ns
+        count = sum(t.count for t in self._topics.values())
+        return {
+            "rosbag2_bagfile_information": {
+                "version": 9,
+                "storage_identifier": "mcap",
+                "duration": {"nanoseconds": duration},
+                "starting_time": {"nanoseconds_since_epoch": start},
+                "message_count": count,
+                "topics_with_message_count": [
+                    {
+                        "topic_metadata": {
+                            "name": name,
+                            "type": t.msgtype,
+                            "serialization_format": "cdr",
+                            "offered_qos_profiles": [t.qos],
+                            "type_description_hash": t.type_hash,
+                        },
+                        "message_count": t.count,
+                    }
+                    for name, t in self._topics.items()
+                ],
+                "compression_format": "",
+                "compression_mode": "",
+                "relative_file_paths": [self._file_name],
+                "files": [
+                    {
+                        "path": self._file_name,
+                        "starting_time": {"nanoseconds_since_epoch": start},
+                        "duration": {"nanoseconds": duration},
+                        "message_count": count,
+                    }
+                ],
+                "custom_data": None,
+                "ros_distro": "jazzy",
+            }
+        }
+
+    def close(self) -> Path:
+        """Finish the MCAP file, write metadata.yaml and move the bag into place. Returns the path."""
+        if self._state == "closed":
+            return self.path
+        self._check_open()
+        metadata = self.metadata()
+        text = yaml.safe_dump(metadata, sort_keys=False, default_flow_style=False)
+        self._mcap.add_metadata("rosbag2", {"serialized_metadata": yaml.safe_dump(
+            metadata["rosbag2_bagfile_information"], sort_keys=False)})
+        self._mcap.finish()
+        self._stream.close()
+        (self._tmp / "metadata.yaml").write_text(text, encoding="utf-8")
+        old = None
+        try:
+            if self.path.exists() or self.path.is_symlink():
+                if not self._overwrite:
+                    raise BagError(f"{self.path}: appeared while writing; the new bag is kept at {self._tmp}")
+                old = self.path.with_name(self._tmp.name + ".old")
+                os.replace(self.path, old)
+            os.replace(self._tmp, self.path)
+        except OSError as exc:
+            raise BagError(f"{self.path}: cannot move the finished bag from {self._tmp} into place ({exc})") from None
+        finally:
+            self._state = "closed"
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True) if old.is_dir() else old.unlink(missing_ok=True)
+        return self.path
+
+    def abort(self) -> None:
+        """Discard everything written; no bag appears at `path`."""
+        if self._state != "open":
+            return
+        self._state = "aborted"
+        try:
+            self._stream.close()
+        finally:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading
+# ---------------------------------------------------------------------------------------------
+
+_MCAP_MAGIC = b"\x89MCAP0\r\n"
+
+
+class TopicInfo(NamedTuple):
+    """A topic of a bag: its message type ("pkg/msg/Type") and number of messages."""
+
+    msgtype: str
+    count: int
+
+
+class BagTruncatedWarning(UserWarning):
+    """A bag's MCAP file was cut short; only the complete messages before the cut were read."""
+
+
+class BagReader:
+    """Reads a rosbag2 bag directory with MCAP storage (as written by BagWriter or `ros2 bag record`).
+
+    path: the bag directory. allow_truncated: when an MCAP file was cut short (recorder killed,
+    copy interrupted), read the complete messages before the cut with a BagTruncatedWarning
+    instead of raising BagError.
+    """
+
+    def __init__(self, path: str | os.PathLike, *, allow_truncated: bool = False):
+        self.path = Path(path)
+        self.allow_truncated = allow_truncated
+        if not self.path.exists():
+            raise BagError(f"{self.path}: no such bag directory; check the path (a bag is a directory with metadata.yaml)")
+        if not self.path.is_dir():
+            raise BagError(f"{self.path}: is a file, not a bag directory; pass the directory that holds metadata.yaml")
+        meta_path = self.path / "metadata.yaml"
+        if not meta_path.is_file():
+            raise BagError(
+                f"{self.path}: has no metadata.yaml, so it is not a finished rosbag2 bag; if it holds an "
+                ".mcap file from an interrupted recording, rebuild the metadata with `ros2 bag reindex` or re-record"
+            )
+        try:
+            info = yaml.safe_load(meta_path.read_text(encoding="utf-8"))["rosbag2_bagfile_information"]
+            storage = info["storage_identifier"]
+            files = [str(f) for f in info["relative_file_paths"]]
+            topics = {
+                str(t["topic_metadata"]["name"]): TopicInfo(
+                    normalize_msgtype(t["topic_metadata"]["type"]), int(t["message_count"]))
+                for t in info.get("topics_with_message_count") or []
+            }
+        except (yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
+            raise BagError(
+                f"{meta_path}: is not valid rosbag2 metadata ({type(exc).__name__}: {exc}); "
+                "expected a 'rosbag2_bagfile_information' mapping as `ros2 bag record` writes"
+            ) from None
+        if storage != "mcap":
+            raise BagError(
+                f"{self.path}: storage is {storage!r}, only 'mcap' is read here; convert it with `ros2 bag convert`"
+            )
+        if info.get("compression_mode"):
+            raise BagError(
+                f"{self.path}: is compressed by rosbag2 ({info.get('compression_mode')}); decompress it with "
+                "`ros2 bag decompress` first"
+            )
+        self.metadata: dict = info
+        self._topics = topics
+        self.files = [self.path / f for f in files]
+        for f in self.files:
+            if not f.is_file():
+                raise BagError(
+                    f"{self.path}: metadata.yaml lists {f.name} but the file is missing; copy the whole bag directory"
+                )
+
+    @property
+    def topics(self) -> dict[str, TopicInfo]:
+        """Topic name -> TopicInfo(msgtype, count), from metadata.yaml."""
+        return dict(self._topics)
+
+    @property
+    def duration_ns(self) -> int:
+        """Time from the first to the last message, in ns."""
+        return int(self.metadata.get("duration", {}).get("nanoseconds", 0))
+
+    def _check_topics(self, topics: Iterable[str] | None) -> list[str] | None:
+        if topics is None:
+            return None
+        topics = [topics] if isinstance(topics, str) else list(topics)
+        unknown = [t for t in topics if t not in self._topics]
+        if unknown:
+            raise BagError(f"{self.path}: has no topic {unknown}; its topics are {sorted(self._topics)}")
+        return topics
+
+    def raw_messages(self, topics: Iterable[str] | None = None) -> Iterator[tuple[str, int, bytes]]:
+        """(topic, timestamp_ns, CDR bytes) of every message on `topics` (default all), in time order."""
+        for topic, ns, _schema, message in self._iter(self._check_topics(topics)):
+            yield topic, ns, message.data
+
+    def messages(self, topics: Iterable[str] | None = None) -> Iterator[tuple[str, int, Any]]:
+        """(topic, timestamp_ns, decoded message) on `topics` (default all), in time order.
+
+        Decoded messages are objects with the type's fields as attributes (`msg.header.stamp.sec`,
+        `msg.position` as a list of floats)."""
+        from mcap_ros2.decoder import DecoderFactory
+
+        factory = DecoderFactory()
+        for topic, ns, schema, message in self._iter(self._check_topics(topics)):
+            try:
+                decoder = factory.decoder_for("cdr", schema)
+                if decoder is None:
+                    raise ValueError(f"schema encoding {schema.encoding if schema else None!r} is not ros2msg")
+                yield topic, ns, decoder(message.data)
+            except Exception as exc:
+                raise BagError(
+                    f"{self.path}: message on {topic} at {ns} ns does not decode as "
+                    f"{schema.name if schema else '?'} ({type(exc).__name__}: {exc}); the bag is damaged "
+                    "or its schema does not match the data"
+                ) from None
+
+    def _iter(self, topics: list[str] | None):
+        streams = [self._iter_file(f, topics) for f in self.files]
+        yield from streams[0] if len(streams) == 1 else merge(*streams, key=lambda item: item[1])
+
+    def _iter_file(self, file: Path, topics: list[str] | None):
+        from mcap.reader import make_reader
+
+        with open(file, "rb") as stream:
+            size = stream.seek(0, os.SEEK_END)
+            stream.seek(max(0, size - len(_MCAP_MAGIC)))
+            complete = stream.read() == _MCAP_MAGIC and size > 2 * len(_MCAP_MAGIC)
+            stream.seek(0)
+            if complete:
+                try:
+                    reader = make_reader(stream)
+                    for schema, channel, message in reader.iter_messages(topics=topics, log_time_order=True):
+                        yield channel.topic, message.log_time, schema, message
+                except Exception as exc:
+                    raise BagError(
+                        f"{file}: the MCAP file is damaged ({type(exc).__name__}: {exc}); re-record or re-copy the bag"
+                    ) from None
+                return
+            recovered = self._recover(stream, topics)
+        if not self.allow_truncated:
+            raise BagError(
+                f"{file}: the MCAP file is truncated (it does not end with the MCAP footer); {len(recovered)} "
+                "complete messages precede the cut. Re-record or re-copy the bag, or open it with "
+                "BagReader(path, allow_truncated=True) to read those messages"
+            )
+        warnings.warn(f"{file}: truncated MCAP file; reading the {len(recovered)} complete messages before the cut",
+                      BagTruncatedWarning, stacklevel=3)
+        yield from recovered
+
+    @staticmethod
+    def _recover(stream, topics: list[str] | None) -> list:
+        """Every complete message before the cut of a truncated MCAP stream, sorted by log time."""
+        from mcap.reader import NonSeekingReader
+
+        found = []
+        try:
+            for schema, channel, message in NonSeekingReader(stream, validate_crcs=True).iter_messages(
+                    topics=topics, log_time_order=False):
+                found.append((channel.topic, message.log_time, schema, message))
+        except Exception:  # noqa: BLE001 - the cut ends the readable data wherever it falls
+            pass
+        found.sort(key=lambda item: item[1])
+        return found
+
+
+# ---------------------------------------------------------------------------------------------
+# Arrays
+# ---------------------------------------------------------------------------------------------
+
+
+def _as_reader(bag: str | os.PathLike | BagReader) -> BagReader:
+    return bag if isinstance(bag, BagReader) else BagReader(bag)
+
+
+def read_joint_states(bag: str | os.PathLike | BagReader, topic: str = JOINT_STATES_TOPIC,
+                      names: Sequence[str] | None = DOF_NAMES):
+    """JointState messages of a bag as arrays.
+
+    Returns (t_s (T,) header stamps in s, position (T, N), velocity (T, N), names (N,), log_ns (T,)
+    int64 bag timestamps) with columns in the order of `names` (default DOF_NAMES; None: the order
+    of the first message). Raises BagError when a message lacks a name or has arrays of wrong length.
+    """
+    reader = _as_reader(bag)
+    t, log, pos, vel = [], [], [], []
+    order: list[int] | None = None
+    msg_names: list[str] | None = None
+    for _, ns, msg in reader.messages([topic]):
+        if msg.name != msg_names:
+            msg_names = list(msg.name)
+            want = list(msg_names) if names is None else list(names)
+            names = tuple(want)
+            missing = [n for n in want if n not in msg_names]
+            if missing:
+                raise BagError(f"{reader.path}: {topic} message at {ns} ns lacks joints {missing}; it has {msg_names}")
+            order = [msg_names.index(n) for n in want]
+        if len(msg.position) != len(msg_names) or len(msg.velocity) != len(msg_names):
+            raise BagError(
+                f"{reader.path}: {topic} message at {ns} ns has {len(msg_names)} names but "
+                f"{len(msg.position)} positions and {len(msg.velocity)} velocities; expected equal lengths"
+            )
+        pos.append([msg.position[i] for i in order])
+        vel.append([msg.velocity[i] for i in order])
+        t.append(ns_to_seconds(stamp_to_ns(msg.header.stamp)))
+        log.append(ns)
+    n = 0 if names is None else len(names)
+    return (np.asarray(t, dtype=np.float64), np.asarray(pos, dtype=np.float64).reshape(-1, n),
+            np.asarray(vel, dtype=np.float64).reshape(-1, n), tuple(names or ()), np.asarray(log, dtype=np.int64))
+
+
+def read_labelled_arrays(bag: str | os.PathLike | BagReader, topic: str, labels: Sequence[str] | None = None):
+    """Labelled *MultiArray messages (see module doc) of a topic as arrays.
+
+    Returns (log_ns (T,) int64 bag timestamps, values (T, N) float64 or int64 by message type,
+    labels (N,)) with columns in the order of `labels` (default: the order of the first message).
+    Raises BagError when a message is unlabelled or lacks a label.
+    """
+    reader = _as_reader(bag)
+    info = reader.topics.get(topic)
+    dtype = np.float64 if info is None or "Float" in info.msgtype else np.int64
+    log, rows = [], []
+    msg_labels: tuple[str, ...] | None = None
+    order: list[int] = []
+    for _, ns, msg in reader.messages([topic]):
+        dims = msg.layout.dim
+        if len(dims) != 1 or msg.layout.data_offset != 0:
+            raise BagError(
+                f"{reader.path}: {topic} message at {ns} ns has {len(dims)} layout dimensions and data_offset "
+                f"{msg.layout.data_offset}; expected one labelled dimension and offset 0"
+            )
+        got = decode_labels(dims[0].label)
+        if got != msg_labels:
+            msg_labels = got
+            want = tuple(got) if labels is None else tuple(labels)
+            missing = [x for x in want if x not in got]
+            if missing:
+                raise BagError(f"{reader.path}: {topic} message at {ns} ns lacks labels {missing}; it has {list(got)}")
+            labels, order = want, [got.index(x) for x in want]
+        if len(msg.data) != len(msg_labels):
+            raise BagError(
+                f"{reader.path}: {topic} message at {ns} ns has {len(msg.data)} values for {len(msg_labels)} labels"
+            )
+        rows.append([msg.data[i] for i in order])
+        log.append(ns)
+    n = 0 if labels is None else len(labels)
+    return np.asarray(log, dtype=np.int64), np.asarray(rows, dtype=dtype).reshape(-1, n), tuple(labels or ())
+
+
+@dataclass(frozen=True)
+class GaitRecording:
+    """A recorded gait of one simulation (or subject).
+
+    t: (T,) s, joint-state stamps. q: (T, 9) DOF_NAMES positions (rad, m). qd: (T, 9) velocities
+    (rad/s, m/s). excitation: (T, 14) MUSCLE_NAMES excitations in [0, 1], or None.
+    leg_state: (T, 2) int64 gait-state index (LEG_STATE_NAMES) of the right and left leg, or None.
+    """
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    excitation: np.ndarray | None = None
+    leg_state: np.ndarray | None = None
+
+
+def _check_array(name: str, value, shape: tuple, path: Path) -> np.ndarray:
+    arr = np.asarray(value)
+    if arr.shape != shape:
+        raise BagError(f"{path}: {name} has shape {arr.shape}, expected {shape}")
+    if arr.dtype.kind not in "biuf":
+        raise BagError(f"{path}: {name} has dtype {arr.dtype}, expected numbers")
+    if not np.all(np.isfinite(arr)):
+        raise BagError(f"{path}: {name} holds non-finite values; only finite gaits can be recorded")
+    return arr
+
+
+def write_gait_bag(path: str | os.PathLike, t, q, qd, excitation=None, leg_state=None, *,
+                   extra_topics: Mapping[str, tuple[str, Iterable[tuple[int, Any]]]] | None = None,
+                   overwrite: bool = False) -> Path:
+    """Write one gait as a bag: /clock, /joint_states and, when given, /muscle_excitation and
+    /leg_states, one message of each per sample, all at bag time = t.
+
+    t: (T,) s, non-negative. q, qd: (T, 9) in DOF_NAMES order. excitation: (T, 14) in MUSCLE_NAMES
+    order or None. leg_state: (T, 2) ints 0..4 (right, left) or None.
+    extra_topics: topic -> (msgtype, iterable of (timestamp_ns, message dict)), written as well.
+    Returns the bag path.
+    """
+    path = Path(path)
+    if np.ndim(t) != 1:
+        raise BagError(f"{path}: t has shape {np.shape(t)}, expected (T,) sample times in s")
+    n = len(t)
+    t = _check_array("t", t, (n,), path).astype(np.float64)
+    q = _check_array("q", q, (n, len(DOF_NAMES)), path).astype(np.float64)
+    qd = _check_array("qd", qd, (n, len(DOF_NAMES)), path).astype(np.float64)
+    if excitation is not None:
+        excitation = _check_array("excitation", excitation, (n, len(MUSCLE_NAMES)), path).astype(np.float64)
+    if leg_state is not None:
+        leg_state = _check_array("leg_state", leg_state, (n, len(LEG_SIDES)), path)
+        if leg_state.dtype.kind == "f" and not np.all(leg_state == np.round(leg_state)):
+            raise BagError(f"{path}: leg_state holds non-integer values; expected gait-state indices 0..4")
+        leg_state = leg_state.astype(np.int64)
+        if leg_state.size and (leg_state.min() < 0 or leg_state.max() >= len(LEG_STATE_NAMES)):
+            raise BagError(f"{path}: leg_state holds values outside 0..{len(LEG_STATE_NAMES) - 1} ({LEG_STATE_NAMES})")
+    ns = [seconds_to_ns(x) for x in t] if n else []
+    if any(b < a for a, b in zip(ns, ns[1:])):
+        raise BagError(f"{path}: t is not non-decreasing; sort the samples by time")
+
+    with BagWriter(path, overwrite=overwrite) as bag:
+        bag.add_topic(CLOCK_TOPIC, CLOCK_TYPE)
+        bag.add_topic(JOINT_STATES_TOPIC, JOINT_STATES_TYPE)
+        if excitation is not None:
+            bag.add_topic(EXCITATION_TOPIC, EXCITATION_TYPE)
+            muscle_layout = labelled_layout(MUSCLE_NAMES)
+        if leg_state is not None:
+            bag.add_topic(LEG_STATES_TOPIC, LEG_STATES_TYPE)
+            leg_layout = labelled_layout(LEG_SIDES)
+        for k, stamp_ns in enumerate(ns):
+            stamp = stamp_from_ns(stamp_ns)
+            bag.write(CLOCK_TOPIC, stamp_ns, {"clock": stamp})
+            bag.write(JOINT_STATES_TOPIC, stamp_ns, {
+                "header": {"stamp": stamp, "frame_id": ""},
+                "name": list(DOF_NAMES),
+                "position": q[k].tolist(),
+                "velocity": qd[k].tolist(),
+                "effort": [],
+            })
+            if excitation is not None:
+                bag.write(EXCITATION_TOPIC, stamp_ns, {"layout": muscle_layout, "data": excitation[k].tolist()})
+            if leg_state is not None:
+                bag.write(LEG_STATES_TOPIC, stamp_ns, {"layout": leg_layout, "data": leg_state[k].tolist()})
+        for topic, (msgtype, messages) in (extra_topics or {}).items():
+            bag.add_topic(topic, msgtype)
+            for stamp_ns, message in messages:
+                bag.write(topic, stamp_ns, message)
+    return path
+
+
+def _hold(log_ns: np.ndarray, src_ns: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """Zero-order hold: for each time in log_ns the latest row of values at or before it."""
+    return values[np.searchsorted(src_ns, log_ns, side="right") - 1]
+
+
+def read_gait_bag(path: str | os.PathLike) -> GaitRecording:
+    """Read a gait bag (as written by write_gait_bag or recorded from the simulator).
+
+    One sample per /joint_states message; /muscle_excitation and /leg_states (when the bag has
+    them) are aligned to it by bag time with a zero-order hold (the latest message at or before
+    each joint state), and samples before the first message of any present topic are dropped.
+    """
+    reader = BagReader(path)
+    if JOINT_STATES_TOPIC not in reader.topics:
+        raise BagError(
+            f"{reader.path}: has no {JOINT_STATES_TOPIC} topic (topics: {sorted(reader.topics)}); "
+            "a gait bag needs the joint states"
+        )
+    t, q, qd, _, log_ns = read_joint_states(reader)
+    series = {}
+    for topic, labels in ((EXCITATION_TOPIC, MUSCLE_NAMES), (LEG_STATES_TOPIC, LEG_SIDES)):
+        if topic in reader.topics:
+            src_ns, values, _ = read_labelled_arrays(reader, topic, labels)
+            if len(src_ns) == 0:
+                raise BagError(f"{reader.path}: topic {topic} is declared but holds no messages")
+            series[topic] = (src_ns, values)
+    start = max([log_ns[0] if len(log_ns) else 0] + [s[0] for s, _ in series.values()])
+    keep = log_ns >= start
+    t, q, qd, log_ns = t[keep], q[keep], qd[keep], log_ns[keep]
+    held = {topic: _hold(log_ns, s, v) for topic, (s, v) in series.items()}
+    return GaitRecording(t=t, q=q, qd=qd, excitation=held.get(EXCITATION_TOPIC), leg_state=held.get(LEG_STATES_TOPIC))

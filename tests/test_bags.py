@@ -1,0 +1,468 @@
+"""Claims about exo_gait.bags, checked against the independent `rosbags` reader as the oracle."""
+from __future__ import annotations
+
+import subprocess
+import sys
+import warnings
+
+import numpy as np
+import pytest
+import yaml
+from mcap.reader import make_reader
+from rclpy.serialization import deserialize_message, serialize_message
+from rosbags.rosbag2 import Reader as RosbagsReader
+from rosbags.typesys import Stores, get_typestore
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension
+
+from exo_gait import bags
+from exo_gait.bags import (
+    CLOCK_TOPIC,
+    EXCITATION_TOPIC,
+    JOINT_STATES_TOPIC,
+    LEG_STATES_TOPIC,
+    BagError,
+    BagReader,
+    BagTruncatedWarning,
+    BagWriter,
+    read_gait_bag,
+    read_joint_states,
+    write_gait_bag,
+)
+from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
+
+TYPESTORE = get_typestore(Stores.ROS2_JAZZY)
+
+
+def _gait(T=200, seed=0, dt=0.005):
+    rng = np.random.default_rng(seed)
+    t = np.arange(T) * dt
+    return (t, rng.normal(size=(T, 9)), rng.normal(size=(T, 9)) * 3,
+            rng.uniform(size=(T, 14)), rng.integers(0, 5, size=(T, 2)))
+
+
+def _rosbags_read(path):
+    """{topic: [(timestamp_ns, deserialized message)]} as rosbags reads the bag."""
+    out = {}
+    with RosbagsReader(path) as reader:
+        for conn, ts, raw in reader.messages():
+            out.setdefault(conn.topic, []).append((ts, TYPESTORE.deserialize_cdr(raw, conn.msgtype)))
+    return out
+
+
+@pytest.fixture
+def gait_bag(tmp_path):
+    t, q, qd, e, ls = _gait()
+    path = write_gait_bag(tmp_path / "gait", t, q, qd, e, ls)
+    return path, (t, q, qd, e, ls)
+
+
+# ---------------------------------------------------------------------------------------------
+# Written bags as an independent reader sees them
+# ---------------------------------------------------------------------------------------------
+def test_gait_bag_read_by_rosbags_gives_exactly_the_written_values(gait_bag):
+    path, (t, q, qd, e, ls) = gait_bag
+    got = _rosbags_read(path)
+    ns = [bags.seconds_to_ns(x) for x in t]
+    js = got[JOINT_STATES_TOPIC]
+    assert [ts for ts, _ in js] == ns
+    assert all(list(m.name) == list(DOF_NAMES) for _, m in js)
+    assert np.array_equal(np.array([m.position for _, m in js]), q)
+    assert np.array_equal(np.array([m.velocity for _, m in js]), qd)
+    assert [m.header.stamp.sec * 10**9 + m.header.stamp.nanosec for _, m in js] == ns
+    assert [m.clock.sec * 10**9 + m.clock.nanosec for _, m in got[CLOCK_TOPIC]] == ns
+    exc = got[EXCITATION_TOPIC]
+    assert np.array_equal(np.array([m.data for _, m in exc]), e)
+    assert all(m.layout.dim[0].label.split(",") == list(MUSCLE_NAMES) and m.layout.dim[0].size == 14
+               for _, m in exc)
+    legs = got[LEG_STATES_TOPIC]
+    assert np.array_equal(np.array([m.data for _, m in legs]), ls)
+    assert all(m.layout.dim[0].label == "r,l" for _, m in legs)
+
+
+def test_metadata_yaml_counts_match_the_messages_and_rosbags_accepts_it(gait_bag):
+    path, (t, *_rest) = gait_bag
+    meta = yaml.safe_load((path / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert meta["version"] == 9 and meta["storage_identifier"] == "mcap"
+    counts = {x["topic_metadata"]["name"]: x["message_count"] for x in meta["topics_with_message_count"]}
+    assert counts == {CLOCK_TOPIC: len(t), JOINT_STATES_TOPIC: len(t), EXCITATION_TOPIC: len(t),
+                      LEG_STATES_TOPIC: len(t)}
+    assert meta["message_count"] == 4 * len(t) == meta["files"][0]["message_count"]
+    assert meta["duration"]["nanoseconds"] == bags.seconds_to_ns(t[-1])
+    assert meta["relative_file_paths"] == [meta["files"][0]["path"]]
+    assert all(isinstance(x["topic_metadata"]["offered_qos_profiles"], list)
+               for x in meta["topics_with_message_count"])
+    with RosbagsReader(path) as reader:
+        assert reader.message_count == 4 * len(t)
+        assert {c.topic: c.msgcount for c in reader.connections} == counts
+        assert reader.duration == bags.seconds_to_ns(t[-1]) + 1  # rosbags counts the end inclusively
+        assert all(c.ext.offered_qos_profiles for c in reader.connections)
+
+
+def test_mcap_file_has_ros2_profile_cdr_messages_and_full_ros2msg_definitions(gait_bag):
+    path, _ = gait_bag
+    (mcap_file,) = path.glob("*.mcap")
+    with open(mcap_file, "rb") as stream:
+        reader = make_reader(stream)
+        assert reader.get_header().profile == "ros2"
+        summary = reader.get_summary()
+    assert {c.message_encoding for c in summary.channels.values()} == {"cdr"}
+    schemas = {s.name: s for s in summary.schemas.values()}
+    assert {s.encoding for s in schemas.values()} == {"ros2msg"}
+    joint_state = schemas["sensor_msgs/msg/JointState"].data.decode()
+    assert "float64[] position" in joint_state
+    assert f"{'=' * 80}\nMSG: std_msgs/Header\n" in joint_state
+    assert f"{'=' * 80}\nMSG: builtin_interfaces/Time\n" in joint_state
+    layout = schemas["std_msgs/msg/Float64MultiArray"].data.decode()
+    assert "MSG: std_msgs/MultiArrayLayout" in layout and "MSG: std_msgs/MultiArrayDimension" in layout
+
+
+def test_read_gait_bag_returns_the_written_arrays_exactly_and_times_to_the_nanosecond(gait_bag):
+    path, (t, q, qd, e, ls) = gait_bag
+    rec = read_gait_bag(path)
+    assert np.array_equal(rec.q, q) and np.array_equal(rec.qd, qd)
+    assert np.array_equal(rec.excitation, e)
+    assert rec.leg_state.dtype.kind == "i" and np.array_equal(rec.leg_state, ls)
+    assert [bags.seconds_to_ns(x) for x in rec.t] == [bags.seconds_to_ns(x) for x in t]
+    assert np.max(np.abs(rec.t - t)) <= 1e-9
+
+
+def test_gait_bag_without_excitation_and_leg_states_reads_back_as_none(tmp_path):
+    t, q, qd, _, _ = _gait(T=10)
+    rec = read_gait_bag(write_gait_bag(tmp_path / "bare", t, q, qd))
+    assert rec.excitation is None and rec.leg_state is None
+    assert set(BagReader(tmp_path / "bare").topics) == {CLOCK_TOPIC, JOINT_STATES_TOPIC}
+    assert np.array_equal(rec.q, q)
+
+
+def test_read_gait_bag_holds_slower_topics_and_drops_samples_before_their_first_message(tmp_path):
+    rng = np.random.default_rng(3)
+    q = rng.normal(size=(10, 9))
+    exc = rng.uniform(size=(5, 14))
+    with BagWriter(tmp_path / "rates") as bag:
+        bag.add_topic(JOINT_STATES_TOPIC, bags.JOINT_STATES_TYPE)
+        bag.add_topic(EXCITATION_TOPIC, bags.EXCITATION_TYPE)
+        for k in range(10):  # joint states every 1 ms from 0 ms, excitations every 2 ms from 1 ms
+            bag.write(JOINT_STATES_TOPIC, k * 10**6, {"header": {"stamp": bags.stamp_from_ns(k * 10**6)},
+                                                      "name": list(DOF_NAMES), "position": q[k].tolist(),
+                                                      "velocity": q[k].tolist()})
+        for k in range(5):
+            bag.write(EXCITATION_TOPIC, (2 * k + 1) * 10**6,
+                      {"layout": bags.labelled_layout(MUSCLE_NAMES), "data": exc[k].tolist()})
+    rec = read_gait_bag(tmp_path / "rates")
+    assert np.array_equal(rec.q, q[1:])
+    assert np.array_equal(rec.excitation, exc[[0, 0, 1, 1, 2, 2, 3, 3, 4]])
+
+
+def test_read_joint_states_reorders_columns_by_joint_name(tmp_path):
+    order = [4, 0, 8, 1, 7, 2, 6, 3, 5]
+    with BagWriter(tmp_path / "shuffled") as bag:
+        bag.add_topic(JOINT_STATES_TOPIC, bags.JOINT_STATES_TYPE)
+        bag.write(JOINT_STATES_TOPIC, 5, {"name": [DOF_NAMES[i] for i in order],
+                                          "position": [float(i) for i in order],
+                                          "velocity": [-float(i) for i in order]})
+    t, pos, vel, names, log_ns = read_joint_states(tmp_path / "shuffled")
+    assert names == DOF_NAMES
+    assert np.array_equal(pos, np.arange(9.0)[None]) and np.array_equal(vel, -np.arange(9.0)[None])
+    assert log_ns.tolist() == [5]
+
+
+def test_messages_come_back_in_time_order_whatever_the_write_order(tmp_path):
+    with BagWriter(tmp_path / "order") as bag:
+        bag.add_topic("/a", "std_msgs/msg/Float64")
+        bag.add_topic("/b", "std_msgs/Float64")
+        for ts, topic in [(30, "/a"), (10, "/b"), (20, "/a"), (0, "/b")]:
+            bag.write(topic, ts, {"data": float(ts)})
+    got = [(topic, ts, msg.data) for topic, ts, msg in BagReader(tmp_path / "order").messages()]
+    assert got == [("/b", 0, 0.0), ("/b", 10, 10.0), ("/a", 20, 20.0), ("/a", 30, 30.0)]
+    assert [ts for _, ts, _ in BagReader(tmp_path / "order").messages(["/a"])] == [20, 30]
+
+
+def test_extra_topics_are_written_alongside_the_gait(tmp_path):
+    t, q, qd, _, _ = _gait(T=3)
+    msgs = [(bags.seconds_to_ns(x), {"data": [1.0, 2.0, 3.0, float(k)]}) for k, x in enumerate(t)]
+    report = {"header": {"stamp": {"sec": 1, "nanosec": 2}},
+              "status": [{"level": 1, "name": "dtw", "values": [{"key": "distance", "value": "0.5"}]}]}
+    path = write_gait_bag(tmp_path / "extra", t, q, qd, extra_topics={
+        bags.COMMAND_TOPIC: (bags.COMMAND_TYPE, msgs),
+        bags.EVALUATION_TOPIC: (bags.EVALUATION_TYPE, [(7, report)]),
+    })
+    got = _rosbags_read(path)
+    assert [list(m.data) for _, m in got[bags.COMMAND_TOPIC]] == [[1.0, 2.0, 3.0, float(k)] for k in range(3)]
+    ((ts, diag),) = got[bags.EVALUATION_TOPIC]
+    assert ts == 7 and (diag.header.stamp.sec, diag.header.stamp.nanosec) == (1, 2)
+    assert (diag.status[0].level, diag.status[0].values[0].key, diag.status[0].values[0].value) == (1, "distance", "0.5")
+
+
+# ---------------------------------------------------------------------------------------------
+# Serialized messages from rclpy (the recorder's path)
+# ---------------------------------------------------------------------------------------------
+def _joint_state_msg(k):
+    msg = JointState()
+    msg.header.stamp.sec, msg.header.stamp.nanosec = k, 1000 * k
+    msg.name = list(DOF_NAMES)
+    msg.position = [0.1 * k + i for i in range(9)]
+    msg.velocity = [-0.3 * k - i for i in range(9)]
+    return msg
+
+
+def test_rclpy_serialized_messages_are_stored_unchanged_and_decode_equal(tmp_path):
+    sent = [_joint_state_msg(k) for k in range(5)]
+    raw = [serialize_message(m) for m in sent]
+    with BagWriter(tmp_path / "rec") as bag:
+        bag.add_topic(JOINT_STATES_TOPIC, bags.JOINT_STATES_TYPE)
+        for k, data in enumerate(raw):
+            bag.write_serialized(JOINT_STATES_TOPIC, 10**9 * k, data)
+    stored = [data for _, _, data in BagReader(tmp_path / "rec").raw_messages()]
+    assert stored == raw
+    assert [deserialize_message(d, JointState) for d in stored] == sent
+    ours = [m for _, _, m in BagReader(tmp_path / "rec").messages()]
+    assert [list(m.velocity) for m in ours] == [list(m.velocity) for m in sent]
+    assert [(m.header.stamp.sec, m.header.stamp.nanosec) for m in ours] == [(k, 1000 * k) for k in range(5)]
+
+
+def test_rclpy_serialized_messages_written_serialized_are_read_equal_by_rosbags(tmp_path):
+    # serialize_message pads some types (JointState) with 4 trailing bytes that rosbags refuses
+    # ("CDR message size mismatch"); raw subscriptions deliver exact lengths. These types are exact.
+    from rosgraph_msgs.msg import Clock
+
+    arrays = [Float64MultiArray(data=[0.25 * k, -1.0 / 3.0, 1e300]) for k in range(4)]
+    clocks = [Clock() for _ in range(4)]
+    for k, c in enumerate(clocks):
+        c.clock.sec, c.clock.nanosec = k, 999_999_999 - k
+    with BagWriter(tmp_path / "rec") as bag:
+        bag.add_topic("/arr", "std_msgs/msg/Float64MultiArray")
+        bag.add_topic(CLOCK_TOPIC, bags.CLOCK_TYPE)
+        for k in range(4):
+            bag.write_serialized("/arr", k, serialize_message(arrays[k]))
+            bag.write_serialized(CLOCK_TOPIC, k, serialize_message(clocks[k]))
+    got = _rosbags_read(tmp_path / "rec")
+    assert [list(m.data) for _, m in got["/arr"]] == [list(m.data) for m in arrays]
+    assert [(m.clock.sec, m.clock.nanosec) for _, m in got[CLOCK_TOPIC]] == [(k, 999_999_999 - k) for k in range(4)]
+
+
+def test_msg_adapters_messages_recorded_serialized_read_back_as_a_gait(tmp_path):
+    import msg_adapters as ma
+
+    t, q, qd, e, _ = _gait(T=20)
+    with BagWriter(tmp_path / "live") as bag:
+        bag.add_topic(JOINT_STATES_TOPIC, bags.JOINT_STATES_TYPE)
+        bag.add_topic(EXCITATION_TOPIC, bags.EXCITATION_TYPE)
+        for k in range(len(t)):
+            ns = bags.seconds_to_ns(t[k])
+            bag.write_serialized(JOINT_STATES_TOPIC, ns, ma.to_cdr(ma.joint_state_to_msg(q[k], qd[k], t[k])))
+            bag.write_serialized(EXCITATION_TOPIC, ns, ma.to_cdr(ma.labelled_array_to_msg(e[k], MUSCLE_NAMES)))
+    rec = read_gait_bag(tmp_path / "live")
+    assert np.array_equal(rec.q, q) and np.array_equal(rec.qd, qd) and np.array_equal(rec.excitation, e)
+
+
+# ---------------------------------------------------------------------------------------------
+# Writing safely
+# ---------------------------------------------------------------------------------------------
+def test_bag_appears_at_its_path_only_when_closed(tmp_path):
+    bag = BagWriter(tmp_path / "late")
+    bag.add_topic("/x", "std_msgs/msg/Float64")
+    bag.write("/x", 0, {"data": 1.0})
+    assert not (tmp_path / "late").exists()
+    bag.close()
+    assert (tmp_path / "late" / "metadata.yaml").is_file()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["late"]
+
+
+def test_exception_inside_the_with_block_leaves_no_bag_and_no_temp_files(tmp_path):
+    with pytest.raises(RuntimeError):
+        with BagWriter(tmp_path / "broken") as bag:
+            bag.add_topic("/x", "std_msgs/msg/Float64")
+            bag.write("/x", 0, {"data": 1.0})
+            raise RuntimeError("simulated crash")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_existing_bag_is_kept_unless_overwrite_is_asked(tmp_path):
+    t, q, qd, _, _ = _gait(T=4)
+    write_gait_bag(tmp_path / "g", t, q, qd)
+    with pytest.raises(BagError, match="already exists.*overwrite=True"):
+        write_gait_bag(tmp_path / "g", t, q + 1, qd)
+    write_gait_bag(tmp_path / "g", t, q + 1, qd, overwrite=True)
+    assert np.array_equal(read_gait_bag(tmp_path / "g").q, q + 1)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["g"]
+
+
+def test_writing_to_an_unknown_topic_raises_bag_error_naming_add_topic(tmp_path):
+    with BagWriter(tmp_path / "u") as bag:
+        bag.add_topic("/x", "std_msgs/msg/Float64")
+        with pytest.raises(BagError, match=r"'/y' was not added; call add_topic"):
+            bag.write("/y", 0, {"data": 1.0})
+        with pytest.raises(BagError, match=r"'/y' was not added"):
+            bag.write_serialized("/y", 0, b"\x00\x01\x00\x00" + bytes(8))
+
+
+@pytest.mark.parametrize("timestamp", [-1, 1.5, "0", True])
+def test_timestamps_must_be_non_negative_integer_nanoseconds(tmp_path, timestamp):
+    with BagWriter(tmp_path / "ts") as bag:
+        bag.add_topic("/x", "std_msgs/msg/Float64")
+        with pytest.raises(BagError, match="non-negative integer of ns"):
+            bag.write("/x", timestamp, {"data": 1.0})
+
+
+def test_bad_messages_types_and_serialized_bytes_are_rejected_with_bag_error(tmp_path):
+    with BagWriter(tmp_path / "bad") as bag:
+        bag.add_topic("/x", "std_msgs/msg/Float64")
+        with pytest.raises(BagError, match="does not match std_msgs/msg/Float64"):
+            bag.write("/x", 0, {"data": "not a number"})
+        with pytest.raises(BagError, match="CDR encapsulation header"):
+            bag.write_serialized("/x", 0, b"\x07")
+        with pytest.raises(BagError, match="expected bytes"):
+            bag.write_serialized("/x", 0, [0, 1, 0, 0])
+        with pytest.raises(BagError, match="was added as std_msgs/msg/Float64"):
+            bag.add_topic("/x", "std_msgs/msg/Int32MultiArray")
+        with pytest.raises(BagError, match="pkg/msg/Type"):
+            bag.add_topic("/z", "Float64")
+        with pytest.raises(BagError, match="no definition of nosuch_msgs/msg/Thing.*install"):
+            bag.add_topic("/z", "nosuch_msgs/msg/Thing")
+        with pytest.raises(BagError, match="absolute ROS name"):
+            bag.add_topic("relative", "std_msgs/msg/Float64")
+
+
+def test_write_gait_bag_rejects_wrong_shapes_non_finite_values_and_bad_leg_states(tmp_path):
+    t, q, qd, e, ls = _gait(T=5)
+    with pytest.raises(BagError, match=r"q has shape \(5, 8\), expected \(5, 9\)"):
+        write_gait_bag(tmp_path / "a", t, q[:, :8], qd)
+    with pytest.raises(BagError, match="qd holds non-finite"):
+        write_gait_bag(tmp_path / "a", t, q, np.where(qd > 0, np.nan, qd))
+    with pytest.raises(BagError, match="leg_state holds values outside 0..4"):
+        write_gait_bag(tmp_path / "a", t, q, qd, leg_state=ls + 5)
+    with pytest.raises(BagError, match="not non-decreasing"):
+        write_gait_bag(tmp_path / "a", t[::-1], q, qd)
+    with pytest.raises(BagError, match="excitation has shape"):
+        write_gait_bag(tmp_path / "a", t, q, qd, excitation=e[:, :3])
+    assert list(tmp_path.iterdir()) == []
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading damaged or missing bags
+# ---------------------------------------------------------------------------------------------
+def test_missing_directory_raises_bag_error_naming_the_path(tmp_path):
+    with pytest.raises(BagError, match=rf"{tmp_path / 'nope'}: no such bag directory"):
+        BagReader(tmp_path / "nope")
+
+
+def test_directory_without_metadata_raises_bag_error_suggesting_reindex(gait_bag):
+    path, _ = gait_bag
+    (path / "metadata.yaml").unlink()
+    with pytest.raises(BagError, match=r"has no metadata.yaml.*ros2 bag reindex"):
+        BagReader(path)
+
+
+def test_missing_mcap_file_raises_bag_error_naming_it(gait_bag):
+    path, _ = gait_bag
+    (mcap_file,) = path.glob("*.mcap")
+    mcap_file.unlink()
+    with pytest.raises(BagError, match=rf"lists {mcap_file.name} but the file is missing"):
+        BagReader(path)
+
+
+def test_garbled_metadata_raises_bag_error(gait_bag):
+    path, _ = gait_bag
+    (path / "metadata.yaml").write_text("just: [a, list")
+    with pytest.raises(BagError, match="metadata.yaml: is not valid rosbag2 metadata"):
+        BagReader(path)
+
+
+def test_reading_an_unknown_topic_raises_bag_error_listing_the_topics(gait_bag):
+    path, _ = gait_bag
+    with pytest.raises(BagError, match=r"has no topic \['/nope'\]; its topics are"):
+        list(BagReader(path).messages(["/nope"]))
+
+
+def _truncated_bag(tmp_path, n=400, keep=0.5):
+    """A bag of n Float64 messages in small chunks, its MCAP file cut to `keep` of its length."""
+    with BagWriter(tmp_path / "cut", chunk_size=2048, compression="none") as bag:
+        bag.add_topic("/x", "std_msgs/msg/Float64")
+        for k in range(n):
+            bag.write("/x", k, {"data": float(k)})
+    (mcap_file,) = (tmp_path / "cut").glob("*.mcap")
+    data = mcap_file.read_bytes()
+    mcap_file.write_bytes(data[: int(len(data) * keep)])
+    return tmp_path / "cut"
+
+
+def test_truncated_mcap_raises_bag_error_saying_how_to_read_what_is_left(tmp_path):
+    path = _truncated_bag(tmp_path)
+    with pytest.raises(BagError, match=r"truncated.*complete messages precede the cut.*allow_truncated=True"):
+        list(BagReader(path).messages())
+
+
+def test_truncated_mcap_with_allow_truncated_yields_the_complete_messages_before_the_cut(tmp_path):
+    path = _truncated_bag(tmp_path)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        got = [(ts, m.data) for _, ts, m in BagReader(path, allow_truncated=True).messages()]
+    assert any(issubclass(w.category, BagTruncatedWarning) for w in caught)
+    assert 0 < len(got) < 400
+    assert got == [(k, float(k)) for k in range(len(got))]
+
+
+def test_mcap_cut_inside_its_header_still_gives_bag_error_not_a_library_trace(tmp_path):
+    path = _truncated_bag(tmp_path, keep=0.001)
+    with pytest.raises(BagError, match="0 complete messages"):
+        list(BagReader(path).messages())
+
+
+# ---------------------------------------------------------------------------------------------
+# Message definitions and the ROS-free core
+# ---------------------------------------------------------------------------------------------
+def _strip(text):
+    lines = (line.split("#", 1)[0].strip() for line in text.splitlines())
+    return [" ".join(line.split()) for line in lines if line]
+
+
+@pytest.mark.parametrize("msgtype", sorted(bags._FALLBACK_MSG_TEXT))
+def test_embedded_fallback_definitions_match_the_installed_msg_files(msgtype):
+    installed = bags._msg_text(msgtype)
+    assert _strip(installed) == _strip(bags._FALLBACK_MSG_TEXT[msgtype])
+
+
+def test_bags_written_with_only_the_embedded_definitions_are_read_by_rosbags(tmp_path, monkeypatch):
+    monkeypatch.setattr(bags, "_share_dirs", lambda package: [])
+    t, q, qd, e, ls = _gait(T=5)
+    path = write_gait_bag(tmp_path / "fallback", t, q, qd, e, ls, extra_topics={
+        bags.EVALUATION_TOPIC: (bags.EVALUATION_TYPE, [(0, {"status": [{"level": 2, "name": "dtw",
+                                                                         "values": [{"key": "d", "value": "1.5"}]}]})]),
+    })
+    got = _rosbags_read(path)
+    assert np.array_equal(np.array([m.position for _, m in got[JOINT_STATES_TOPIC]]), q)
+    status = got[bags.EVALUATION_TOPIC][0][1].status[0]
+    assert (status.level, status.name, status.values[0].value) == (2, "dtw", "1.5")
+
+
+def test_importing_exo_gait_bags_does_not_import_rclpy():
+    code = "import sys, exo_gait.bags; print(any(m.split('.')[0] in ('rclpy', 'sensor_msgs') for m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_labels_with_separator_or_duplicates_are_rejected():
+    assert bags.decode_labels(bags.encode_labels(MUSCLE_NAMES)) == MUSCLE_NAMES
+    with pytest.raises(ValueError, match="without surrounding spaces"):
+        bags.encode_labels(["a,b"])
+    with pytest.raises(ValueError, match="labels repeat"):
+        bags.encode_labels(["a", "a"])
+
+
+def test_seconds_to_ns_rounds_to_the_nearest_nanosecond_even_for_large_times():
+    assert bags.seconds_to_ns(1.5) == 1_500_000_000
+    assert bags.seconds_to_ns(0.005 * 3) == 15_000_000
+    assert bags.seconds_to_ns(1_700_000_000.25) == 1_700_000_000_250_000_000
+    with pytest.raises(ValueError, match="non-negative"):
+        bags.seconds_to_ns(-1.0)
+
+
+def test_read_labelled_arrays_rejects_unlabelled_messages(tmp_path):
+    with BagWriter(tmp_path / "nolabel") as bag:
+        bag.add_topic(EXCITATION_TOPIC, bags.EXCITATION_TYPE)
+        msg = Float64MultiArray(data=[0.0] * 14)
+        msg.layout.dim = [MultiArrayDimension(label="", size=14, stride=14), MultiArrayDimension()]
+        bag.write_serialized(EXCITATION_TOPIC, 0, serialize_message(msg))
+    with pytest.raises(BagError, match="2 layout dimensions"):
+        bags.read_labelled_arrays(tmp_path / "nolabel", EXCITATION_TOPIC, MUSCLE_NAMES)
