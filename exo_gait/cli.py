@@ -62,6 +62,30 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return run(duration=args.duration)
 
 
+def cmd_optimize_reflex(args: argparse.Namespace) -> int:
+    from exo_gait.gait.optimize import OptimizeConfig, command_line, run_optimization
+
+    cfg = OptimizeConfig(
+        condition=args.condition, init=args.init, out=args.out, generations=args.generations,
+        popsize=args.popsize, seed=args.seed, duration=args.duration, variants=args.variants,
+        nthread=args.nthread,
+    )
+    result = run_optimization(cfg, command=command_line())
+    _print(result, args.json)
+    return 0
+
+
+def cmd_walk(args: argparse.Namespace) -> int:
+    from exo_gait.gait.run import walk_command
+
+    result = walk_command(
+        condition=args.condition, reflex=args.reflex, duration=args.duration, seed=args.seed,
+        record=args.record, noise=args.noise,
+    )
+    _print(result, args.json)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="exo-gait",
@@ -80,6 +104,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seconds", type=float, default=0.3, help="simulated seconds per timing run (sim)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_bench)
+
+    p = sub.add_parser("optimize-reflex", help="CMA-ES optimization of the reflex gains for one condition")
+    p.add_argument("--condition", default="healthy", help="named condition or spec string (default: healthy)")
+    p.add_argument("--init", default="params/reflex/gh2010_scone_hyfydy.yaml", help="start parameters (.yaml or .par)")
+    p.add_argument("--generations", type=int, default=100, help="CMA-ES generations (default 100)")
+    p.add_argument("--popsize", type=int, default=32, help="population size (default 32)")
+    p.add_argument("--seed", type=int, default=1, help="CMA-ES seed")
+    p.add_argument("--duration", type=float, default=10.0, help="simulated seconds per evaluation (default 10)")
+    p.add_argument("--variants", type=int, default=2, help="numerical variants per candidate (default 2)")
+    p.add_argument("--nthread", type=int, default=2, help="MuJoCo threads (default 2)")
+    p.add_argument("--out", required=True, help="YAML file for the best parameters; a .ckpt.pkl beside it resumes")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_optimize_reflex)
+
+    p = sub.add_parser("walk", help="walk one condition under the reflex controller alone")
+    p.add_argument("--condition", default="healthy", help="named condition or spec string (default: healthy)")
+    p.add_argument("--reflex", default=None, help="reflex parameter file (default: the set committed for the condition)")
+    p.add_argument("--duration", type=float, default=30.0, help="simulated seconds (default 30)")
+    p.add_argument("--seed", type=int, default=None, help="seed of small initial-state noise (default: none)")
+    p.add_argument("--noise", type=float, default=0.01, help="initial-state noise std with --seed, rad (default 0.01)")
+    p.add_argument("--record", default=None, metavar="DIR", help="write the walk as a rosbag2 MCAP bag")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_walk)
 
     p = sub.add_parser("demo", help="the main job on embedded defaults (what `make demo` runs)")
     p.add_argument("--duration", type=float, default=5.0, help="simulated seconds")

@@ -1,0 +1,169 @@
+"""CMA-ES optimization of the reflex controller (and initial-state offsets) for one condition.
+
+    exo-gait optimize-reflex --condition healthy --init params/reflex/gh2010_scone_hyfydy.yaml \
+        --generations 300 --popsize 32 --seed 1 --out params/reflex/healthy.yaml
+
+The whole population — each candidate under `variants` numerical variants (variant 0 the nominal
+initial state, the others seeded initial-state noise) — is simulated as one batch; a candidate's
+score is the mean over its variants of `measure.objective`. Search runs in normalized coordinates
+p = p0 + std·x with std = max(rel_std·|p0|, min_std), candidates clipped to SCONE's bounds.
+A checkpoint is written atomically after every generation; rerunning the same command resumes it.
+"""
+from __future__ import annotations
+
+import json
+import os
+import pickle
+import shlex
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import cma
+import numpy as np
+from tqdm import tqdm
+
+from exo_gait.gait.measure import ObjectiveWeights, gait_stats, objective
+from exo_gait.gait.walk import Walker, WalkConfig, walk
+from exo_gait.reflex.params import GH2010, load_params, write_gains_yaml
+from exo_gait.sim import SimConfig
+
+
+@dataclass
+class OptimizeConfig:
+    """Settings of one reflex optimization."""
+
+    condition: str = "healthy"  # named condition or spec string
+    init: str = "params/reflex/gh2010_scone_hyfydy.yaml"  # start point (.yaml or .par)
+    out: str = "params/reflex/healthy.yaml"  # best parameters, written every generation
+    generations: int = 100
+    popsize: int = 32
+    seed: int = 1
+    duration: float = 10.0  # s simulated per evaluation
+    t_start: float = 2.0  # s, start of the analysis window
+    variants: int = 2  # numerical variants per candidate (1 = nominal only)
+    init_noise: float = 0.01  # rad, rad/s: initial-state noise of variants > 0
+    rel_std: float = 0.05  # initial search std relative to |p0|
+    min_std: float = 0.01  # floor of the initial search std
+    nthread: int = 2  # MuJoCo threads
+    weights: ObjectiveWeights = field(default_factory=ObjectiveWeights)
+
+
+def optimized_names() -> list[str]:
+    """Every optimized GH2010 parameter except the initial load, which SCONE keeps fixed."""
+    return [n for n in GH2010.optimized_names if n != "initial_load"]
+
+
+class Evaluator:
+    """Scores a population (P, nparam) as one batch of P × variants simulations."""
+
+    def __init__(self, cfg: OptimizeConfig):
+        self.cfg = cfg
+        self.nsim = cfg.popsize * cfg.variants
+        walk_cfg = WalkConfig(init_noise=cfg.init_noise, sim=SimConfig(nthread=cfg.nthread))
+        self.walker = Walker([cfg.condition] * self.nsim, GH2010.defaults(), walk_cfg)
+
+    def __call__(self, population: np.ndarray) -> tuple[np.ndarray, list[dict]]:
+        cfg = self.cfg
+        pop = population.shape[0]
+        rows = np.repeat(population, cfg.variants, axis=0)  # candidate-major: c0v0, c0v1, ...
+        nsim = rows.shape[0]
+        w = self.walker
+        w.set_params(rows[:nsim], np.arange(nsim))
+        variant = np.tile(np.arange(cfg.variants), pop)
+        w.reset(np.flatnonzero(variant == 0))
+        for v in range(1, cfg.variants):
+            w.reset(np.flatnonzero(variant == v), rng=np.random.default_rng(1000 + v))
+        trace = walk(w, cfg.duration, period=0.002)
+        parts = [objective(s, cfg.weights) for s in gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]))]
+        totals = np.array([p["total"] for p in parts]).reshape(pop, cfg.variants).mean(axis=1)
+        per_candidate = []
+        for c in range(pop):
+            group = parts[c * cfg.variants : (c + 1) * cfg.variants]
+            per_candidate.append({k: float(np.mean([g[k] for g in group])) for k in group[0]})
+        return totals, per_candidate
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_bytes(data)
+    os.replace(tmp, path)
+
+
+def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: bool = False) -> dict:
+    """Run (or resume) the optimization; returns the best score, components and wall-clock."""
+    out = Path(cfg.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    ckpt_path = out.with_suffix(".ckpt.pkl")
+    history_path = out.with_suffix(".history.jsonl")
+    names = optimized_names()
+    p0_full = load_params(cfg.init)
+    idx = np.array([GH2010.index(n) for n in names])
+    p0 = p0_full[idx]
+    std = np.maximum(cfg.rel_std * np.abs(p0), cfg.min_std)
+    specs = {s.name: s for s in GH2010.params}
+    lo = np.array([specs[n].bounds[0] if specs[n].bounds else -np.inf for n in names])
+    hi = np.array([specs[n].bounds[1] if specs[n].bounds else np.inf for n in names])
+
+    def to_params(x: np.ndarray) -> np.ndarray:
+        full = np.tile(p0_full, (x.shape[0], 1))
+        full[:, idx] = np.clip(p0 + std * x, lo, hi)
+        return full
+
+    state = None
+    if ckpt_path.exists():
+        state = pickle.loads(ckpt_path.read_bytes())
+        if state["config"] != asdict(cfg):
+            raise SystemExit(
+                f"{ckpt_path} belongs to another configuration; delete it or rerun with the same options"
+            )
+    if state is None:
+        es = cma.CMAEvolutionStrategy(
+            np.zeros(len(names)), 1.0, {"popsize": cfg.popsize, "seed": cfg.seed, "verbose": -9}
+        )
+        state = {"config": asdict(cfg), "es": es, "generation": 0, "best": (np.inf, None, None), "wall": 0.0}
+    es = state["es"]
+    evaluator = Evaluator(cfg)
+    start_gen = state["generation"]
+    bar = tqdm(total=cfg.generations, initial=start_gen, desc=f"CMA-ES {cfg.condition}", unit="gen", disable=quiet)
+    for gen in range(start_gen, cfg.generations):
+        t0 = time.perf_counter()
+        xs = np.asarray(es.ask())
+        scores, parts = evaluator(to_params(xs))
+        es.tell(list(xs), scores.tolist())
+        best = int(np.argmin(scores))
+        if scores[best] < state["best"][0]:
+            state["best"] = (float(scores[best]), to_params(xs[best : best + 1])[0], parts[best])
+            values = dict(zip(GH2010.names, state["best"][1].tolist()))
+            comment = (
+                f"exo_gait reflex parameters for condition {cfg.condition!r}, CMA-ES generation {gen + 1}, "
+                f"score {scores[best]:.4f}\n{json.dumps({k: round(v, 4) for k, v in parts[best].items()})}\n"
+                f"made by: {command or 'run_optimization()'}"
+            )
+            write_gains_yaml(out, values, source=f"CMA-ES from {cfg.init}", comment=comment)
+        wall = time.perf_counter() - t0
+        state["generation"] = gen + 1
+        state["wall"] += wall
+        _atomic_write(ckpt_path, pickle.dumps(state))
+        with history_path.open("a") as f:
+            f.write(json.dumps({"generation": gen + 1, "best": float(scores[best]), "median": float(np.median(scores)),
+                                "best_so_far": state["best"][0], "wall_s": round(wall, 2),
+                                "parts": {k: round(v, 3) for k, v in parts[best].items()}}) + "\n")
+        bar.set_postfix(best=f"{state['best'][0]:.2f}", gen_s=f"{wall:.1f}")
+        bar.update(1)
+    bar.close()
+    score, _, components = state["best"]
+    return {
+        "condition": cfg.condition,
+        "generations": state["generation"],
+        "best_score": score,
+        "components": components,
+        "wall_s": round(state["wall"], 1),
+        "s_per_generation": round(state["wall"] / max(state["generation"], 1), 2),
+        "out": str(out),
+    }
+
+
+def command_line() -> str:
+    return " ".join(shlex.quote(a) for a in ["exo-gait", *sys.argv[1:]])

@@ -1,0 +1,233 @@
+"""Reflex-controlled walking: BatchSim + ReflexController over a batch of patients and gain sets.
+
+Per physics step (1 ms): the controller reads the sensors of the current state and returns the
+excitations; the simulator advances with them (and with the exoskeleton action, held over each
+10 ms control period by whoever calls). This is the step code the simulator node, the RL
+environment and the optimizer all run.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from exo_gait.impairments import impaired_params
+from exo_gait.model import DOF_NAMES
+from exo_gait.reflex.controller import ReflexController, ReflexSensors, ReflexState
+from exo_gait.reflex.params import GH2010, InitialState, load_init_state
+from exo_gait.sim import BatchSim, SimConfig
+
+PELVIS_TY = DOF_NAMES.index("pelvis_ty")
+PELVIS_TX = DOF_NAMES.index("pelvis_tx")
+INITIAL_LOAD = GH2010.index("initial_load")
+OFFSETS = [(DOF_NAMES.index(d), GH2010.index(f"{d}.offset")) for d in DOF_NAMES if f"{d}.offset" in GH2010.names]
+
+
+def reflex_sensors(sim: BatchSim) -> ReflexSensors:
+    """What the reflex controller senses, read from the simulator's current state."""
+    m = sim.muscles
+    return ReflexSensors(
+        force=m.force_norm, length=m.lce_norm, velocity=m.vce_norm,
+        dof_pos=sim.q, dof_vel=sim.qd, leg_load=sim.leg_load, foot_x=sim.foot_x,
+    )
+
+
+def leg_length(sim: BatchSim, sim_id: int = 0) -> float:
+    """SCONE's leg length (m): calcn→tibia→femur centre-of-mass distances of the right leg in the
+    current pose of simulation `sim_id`."""
+    x = sim._xipos[sim_id]
+    ids = [sim.model.body(n).id for n in ("calcn_r", "tibia_r", "femur_r")]
+    return float(np.linalg.norm(x[ids[0]] - x[ids[1]]) + np.linalg.norm(x[ids[1]] - x[ids[2]]))
+
+
+@dataclass(frozen=True)
+class WalkConfig:
+    """Episode settings of a reflex-controlled walk."""
+
+    fall_fraction: float = 0.85  # a fall is the pelvis below this fraction of its initial height
+    init_noise: float = 0.0  # rad (or rad/s): std of Gaussian noise on the initial DoF state
+    sim: SimConfig = field(default_factory=SimConfig)
+
+
+class Walker:
+    """`nsim` reflex-controlled H0914 simulations, one condition and one gain row each.
+
+    conditions: one condition or spec string per simulation (see impairments.py).
+    reflex_params: (nsim, nparam) or (nparam,) in GH2010.names order, including `initial_load`
+        and the `<dof>.offset` initial-state offsets.
+    """
+
+    def __init__(
+        self,
+        conditions: list[str],
+        reflex_params: np.ndarray,
+        config: WalkConfig = WalkConfig(),
+        initial_state: InitialState | None = None,
+    ):
+        self.conditions = list(conditions)
+        self.nsim = len(self.conditions)
+        self.config = config
+        self.sim = BatchSim(self.nsim, impaired_params(self.conditions), config.sim)
+        params = np.atleast_2d(np.asarray(reflex_params, dtype=np.float64))
+        self.params = np.ascontiguousarray(np.broadcast_to(params, (self.nsim, params.shape[1])))
+        self.initial_state = initial_state if initial_state is not None else load_init_state()
+        self.sim.reset(qpos=self.initial_state.positions)
+        self.controller = ReflexController(self.params, leg_length=leg_length(self.sim), dt=config.sim.dt)
+        self.initial_height = np.zeros(self.nsim)
+        self.state: ReflexState | None = None
+        self.fallen = np.zeros(self.nsim, dtype=bool)
+        self.fall_time = np.full(self.nsim, np.nan)
+
+    def set_params(self, reflex_params: np.ndarray, ids=None) -> None:
+        """New gain rows for simulations `ids` (all when None); takes effect at their next reset."""
+        ids = slice(None) if ids is None else ids
+        self.params[ids] = reflex_params
+        self.controller.set_params(self.params)
+
+    def initial_qpos(self, ids: np.ndarray, rng: np.random.Generator | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Initial DoF positions and velocities (n, 9) of simulations `ids`: the initial state plus
+        each row's offsets, optional noise, at the height where the feet carry `initial_load`."""
+        qpos = np.tile(self.initial_state.positions, (ids.size, 1))
+        qvel = np.tile(self.initial_state.velocities, (ids.size, 1))
+        for dof, col in OFFSETS:
+            qpos[:, dof] += self.params[ids, col]
+        if self.config.init_noise > 0.0 and rng is not None:
+            noise = rng.normal(0.0, self.config.init_noise, size=(ids.size, 2, len(DOF_NAMES)))
+            noise[:, :, [PELVIS_TX, PELVIS_TY]] = 0.0
+            qpos += noise[:, 0]
+            qvel += noise[:, 1]
+        qpos[:, PELVIS_TY] = self.sim.height_for_load(qpos, self.params[ids, INITIAL_LOAD], ids)
+        return qpos, qvel
+
+    def reset(self, ids=None, rng: np.random.Generator | None = None) -> None:
+        """Restart simulations `ids` (all when None) from their initial state."""
+        ids = np.arange(self.nsim) if ids is None else np.atleast_1d(np.asarray(ids, dtype=np.int64))
+        qpos, qvel = self.initial_qpos(ids, rng)
+        self.sim.reset(ids, qpos=qpos, qvel=qvel)
+        self.initial_height[ids] = qpos[:, PELVIS_TY]
+        self.fallen[ids] = False
+        self.fall_time[ids] = np.nan
+        sensors = reflex_sensors(self.sim)
+        if self.state is None:
+            self.state = self.controller.init_state(self.nsim, sensors)
+        else:
+            self.controller.reset(self.state, ids, sensors)
+
+    @property
+    def leg_state(self) -> np.ndarray:
+        """Gait state per leg (r, l), (nsim, 2) int, STATE_NAMES index."""
+        return self.state.leg_state
+
+    def step(self, exo_action: np.ndarray | None = None, active: np.ndarray | None = None) -> np.ndarray:
+        """One physics step of every (or every `active`) simulation: excitations from the
+        controller, then physics. Marks falls (pelvis below fall_fraction of its start height,
+        or a diverged state); returns the indices of simulations that fell in this step."""
+        excitation = self.controller.step(self.state, reflex_sensors(self.sim))
+        diverged = self.sim.step(excitation, exo_action, active)
+        height = self.sim._qpos[:, self.sim.info.dof_qpos[PELVIS_TY]]
+        fell = ~self.fallen & (height < self.config.fall_fraction * self.initial_height)
+        fell[diverged] = True
+        if active is not None:
+            mask = np.zeros(self.nsim, dtype=bool)
+            mask[active] = True
+            fell &= mask
+        new = np.flatnonzero(fell & ~self.fallen)
+        self.fallen[new] = True
+        self.fall_time[new] = self.sim._time[new]
+        return new
+
+
+@dataclass
+class WalkTrace:
+    """What a walk recorded, every `period` s. Arrays are (nsim, T, ...) unless noted.
+
+    t (T,) s; q, qd (nsim, T, 9) DOF_NAMES order; leg_load (nsim, T, 2) body weights;
+    leg_state (nsim, T, 2) int8 STATE_NAMES index; excitation (nsim, T, 14);
+    knee_limit_torque (nsim, T, 2) N·m, the soft-limit torques at the knees (r, l);
+    fall_time (nsim,) s, NaN where the simulation did not fall; initial_height (nsim,) m.
+    Samples after a fall repeat the state at the fall.
+    """
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    leg_load: np.ndarray
+    leg_state: np.ndarray
+    excitation: np.ndarray
+    knee_limit_torque: np.ndarray
+    fall_time: np.ndarray
+    initial_height: np.ndarray
+    conditions: list[str]
+    period: float
+
+    @property
+    def fell(self) -> np.ndarray:
+        return np.isfinite(self.fall_time)
+
+    def select(self, i: int) -> "WalkTrace":
+        """The trace of simulation i alone (nsim = 1)."""
+        s = slice(i, i + 1)
+        return WalkTrace(
+            self.t, self.q[s], self.qd[s], self.leg_load[s], self.leg_state[s], self.excitation[s],
+            self.knee_limit_torque[s], self.fall_time[s], self.initial_height[s], [self.conditions[i]], self.period,
+        )
+
+
+def walk(
+    walker: Walker,
+    duration: float,
+    period: float = 0.01,
+    exo_policy=None,
+    stop_fallen: bool = True,
+    progress=None,
+) -> WalkTrace:
+    """Run every simulation of `walker` (already reset) for `duration` s, recording every `period`.
+
+    exo_policy: None (no exoskeleton) or a callable observation (nsim, 18) -> action (nsim, 4),
+        called every 10 ms control period with the action held in between.
+    stop_fallen: fallen simulations stop stepping (their state stays at the fall).
+    progress: optional callable(seconds_simulated) for progress bars.
+    """
+    sim = walker.sim
+    dt = sim.config.dt
+    nstep = int(round(duration / dt))
+    every = max(1, int(round(period / dt)))
+    control_every = int(round(0.01 / dt))
+    nrec = nstep // every + 1
+    knee = [int(sim.info.dof_qvel[DOF_NAMES.index(f"knee_angle_{s}")]) for s in "rl"]
+    shape = (walker.nsim, nrec)
+    trace = WalkTrace(
+        t=np.arange(nrec) * every * dt,
+        q=np.empty(shape + (9,)), qd=np.empty(shape + (9,)), leg_load=np.empty(shape + (2,)),
+        leg_state=np.empty(shape + (2,), dtype=np.int8), excitation=np.empty(shape + (14,)),
+        knee_limit_torque=np.empty(shape + (2,)), fall_time=walker.fall_time,
+        initial_height=walker.initial_height.copy(), conditions=walker.conditions, period=every * dt,
+    )
+
+    def record(k: int) -> None:
+        trace.q[:, k] = sim.q
+        trace.qd[:, k] = sim.qd
+        trace.leg_load[:, k] = sim.leg_load
+        trace.leg_state[:, k] = walker.leg_state
+        trace.excitation[:, k] = sim.excitation
+        trace.knee_limit_torque[:, k] = sim._qfrc[:, knee]
+
+    record(0)
+    action = None
+    active = None
+    for step in range(1, nstep + 1):
+        if exo_policy is not None and (step - 1) % control_every == 0:
+            action = exo_policy(sim.observation)
+        walker.step(action, active)
+        if stop_fallen and walker.fallen.any():
+            if walker.fallen.all():
+                for k in range(-(-step // every), nrec):  # the rest repeat the final state
+                    record(k)
+                break
+            active = np.flatnonzero(~walker.fallen)
+        if step % every == 0:
+            record(step // every)
+        if progress is not None and step % 1000 == 0:
+            progress(step * dt)
+    trace.fall_time = walker.fall_time.copy()
+    return trace
