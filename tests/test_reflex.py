@@ -1,12 +1,12 @@
 """The GH2010 gait-state reflex controller: state machine, reflex formulas, delays, parameters, files."""
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import shared_reference
 
 from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
 from exo_gait.reflex.controller import ReflexController, ReflexSensors
@@ -25,7 +25,7 @@ from exo_gait.reflex.params import (
     states_of_mask_name,
 )
 
-REFERENCE = Path(os.environ.get("EXO_GAIT_SCONE_REFERENCE", "/work/shared/reference/scone-h0914"))
+REFERENCE = shared_reference() / "scone-h0914"
 PAR_FILES = ("ResultH0914Gait10.par", "Result.H0914.GH2010v8.S10W-572.par", "Benchmark_230119.H0914.GH2010.D30.par")
 needs_reference = pytest.mark.skipif(not REFERENCE.is_dir(), reason=f"SCONE reference files not at {REFERENCE}")
 
