@@ -85,6 +85,11 @@ class Evaluator:
         return totals, per_candidate
 
 
+def _resumable(config: dict) -> dict:
+    """The settings a checkpoint must share with the run that resumes it (more generations is fine)."""
+    return {k: v for k, v in config.items() if k != "generations"}
+
+
 def _atomic_write(path: Path, data: bytes) -> None:
     tmp = path.with_suffix(path.suffix + ".tmp")
     tmp.write_bytes(data)
@@ -114,7 +119,7 @@ def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: boo
     state = None
     if ckpt_path.exists():
         state = pickle.loads(ckpt_path.read_bytes())
-        if state["config"] != asdict(cfg):
+        if _resumable(state["config"]) != _resumable(asdict(cfg)):
             raise SystemExit(
                 f"{ckpt_path} belongs to another configuration; delete it or rerun with the same options"
             )
@@ -123,6 +128,7 @@ def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: boo
             np.zeros(len(names)), 1.0, {"popsize": cfg.popsize, "seed": cfg.seed, "verbose": -9}
         )
         state = {"config": asdict(cfg), "es": es, "generation": 0, "best": (np.inf, None, None), "wall": 0.0}
+    state["config"] = asdict(cfg)
     es = state["es"]
     evaluator = Evaluator(cfg)
     start_gen = state["generation"]

@@ -1,0 +1,161 @@
+"""Reflex-controlled walking: initial state, falls, traces, gait statistics, objective, CMA-ES."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from exo_gait.bags import read_gait_bag
+from exo_gait.gait.measure import ObjectiveWeights, gait_stats, objective
+from exo_gait.gait.optimize import OptimizeConfig, run_optimization
+from exo_gait.gait.run import record_bag, walk_command, walk_conditions
+from exo_gait.gait.walk import INITIAL_LOAD, PELVIS_TY, Walker, WalkTrace, walk
+from exo_gait.model import DOF_NAMES
+from exo_gait.reflex.params import GH2010, load_init_state, load_params
+
+HEALTHY = "params/reflex/healthy.yaml"
+
+
+@pytest.fixture(scope="module")
+def healthy_params():
+    from exo_gait.gait.run import HEALTHY_REFLEX
+
+    return load_params(HEALTHY_REFLEX)
+
+
+def test_initial_height_makes_the_feet_carry_the_initial_load(healthy_params):
+    params = np.tile(healthy_params, (2, 1))
+    params[:, INITIAL_LOAD] = [0.2, 0.5]
+    walker = Walker(["healthy", "healthy"], params)
+    walker.reset()
+    walker.sim._qvel[:] = 0.0  # the initial load is defined at rest
+    walker.sim.batch.forward()
+    np.testing.assert_allclose(walker.sim.leg_load.sum(axis=1), [0.2, 0.5], rtol=0.02)
+    assert walker.initial_height[0] > walker.initial_height[1]  # more load: lower
+
+
+def test_initial_state_adds_the_optimized_offsets(healthy_params):
+    params = healthy_params.copy()
+    params[GH2010.index("knee_angle_l.offset")] = 0.1
+    params[GH2010.index("hip_flexion_r.offset")] = -0.05
+    walker = Walker(["healthy"], params)
+    walker.reset()
+    init = load_init_state()
+    q = walker.sim.q[0]
+    knee, hip = DOF_NAMES.index("knee_angle_l"), DOF_NAMES.index("hip_flexion_r")
+    assert q[knee] == pytest.approx(init.positions[knee] + 0.1)
+    assert q[hip] == pytest.approx(init.positions[hip] - 0.05)
+
+
+def test_a_limp_model_falls_and_stops_while_the_walker_goes_on(healthy_params):
+    limp = GH2010.defaults()
+    for name in GH2010.names:  # no reflex gains, no constant drive: excitation stays minimal
+        if name.split(".")[-1] in ("KL", "KF", "KP", "KV", "C0"):
+            limp[GH2010.index(name)] = 0.0
+    walker = Walker(["healthy", "healthy"], np.stack([healthy_params, limp]))
+    walker.reset()
+    trace = walk(walker, 2.0, period=0.01)
+    assert not trace.fell[0] and trace.fell[1]
+    assert 0.05 < trace.fall_time[1] < 1.5
+    after = trace.t > trace.fall_time[1] + 0.02
+    # a fallen simulation is frozen at its fall
+    np.testing.assert_array_equal(trace.q[1, after], np.broadcast_to(trace.q[1, after][0], trace.q[1, after].shape))
+    assert trace.q[1, -1, PELVIS_TY] < 0.85 * trace.initial_height[1] + 0.02
+    assert trace.q[0, -1, DOF_NAMES.index("pelvis_tx")] > 1.0  # the other one walked on
+
+
+def _synthetic_trace(stride=1.0, shift_l=0.5, stance=0.6, seconds=10.0, speed=1.2, period=0.01):
+    """Two legs striking every `stride` s (left `shift_l` s after right), each loaded for
+    `stance` of the stride, with sinusoidal joint angles of known ranges."""
+    t = np.arange(0, seconds + 1e-9, period)
+    T = t.size
+    q = np.zeros((1, T, 9))
+    q[0, :, DOF_NAMES.index("pelvis_tx")] = speed * t
+    q[0, :, DOF_NAMES.index("pelvis_ty")] = 0.95
+    leg_state = np.full((1, T, 2), 3, dtype=np.int8)
+    load = np.zeros((1, T, 2))
+    for leg, offset in enumerate((0.0, shift_l)):
+        phase = ((t - offset) % stride) / stride
+        on = phase < stance
+        leg_state[0, :, leg] = np.where(on, 0, 3)
+        load[0, :, leg] = np.where(on, 1.0, 0.0)
+        side = "rl"[leg]
+        angle = 2 * np.pi * (t - offset) / stride
+        q[0, :, DOF_NAMES.index(f"hip_flexion_{side}")] = np.radians(20) * np.sin(angle)  # 40° range
+        q[0, :, DOF_NAMES.index(f"knee_angle_{side}")] = -np.radians(30) * (1 - np.cos(angle))  # 60° peak
+        q[0, :, DOF_NAMES.index(f"ankle_angle_{side}")] = np.radians(15) * np.sin(angle)  # 30° range
+    load[0, int(3.0 / period), 0] = 1.7  # one peak at 3 s
+    return WalkTrace(
+        t=t, q=q, qd=np.zeros_like(q), leg_load=load, leg_state=leg_state, excitation=np.full((1, T, 14), 0.1),
+        knee_limit_torque=np.zeros((1, T, 2)), fall_time=np.array([np.nan]), initial_height=np.array([0.95]),
+        conditions=["healthy"], period=period,
+    )
+
+
+def test_gait_statistics_of_a_known_gait():
+    s = gait_stats(_synthetic_trace(), t_start=2.0)[0]
+    assert s.mean_speed == pytest.approx(1.2, abs=1e-6)
+    assert s.steps == 16  # 8 strikes per leg in (2, 10]
+    assert s.step_time_r == pytest.approx(0.5, abs=0.011) and s.step_time_l == pytest.approx(0.5, abs=0.011)
+    assert s.step_time_asymmetry < 0.03
+    assert s.stance_fraction == pytest.approx(0.6, abs=0.02)
+    assert s.peak_grf_bw == pytest.approx(1.7)
+    assert s.hip_range_deg == pytest.approx(40, abs=0.5)
+    assert s.knee_swing_flexion_deg == pytest.approx(60, abs=0.5)
+    assert s.ankle_range_deg == pytest.approx(30, abs=0.5)
+    assert not s.fell
+
+
+def test_step_time_asymmetry_sees_a_limp():
+    s = gait_stats(_synthetic_trace(shift_l=0.6), t_start=2.0)[0]
+    # right steps take 0.4 s (from left strike), left steps 0.6 s: |0.4 − 0.6| / 0.5
+    assert s.step_time_asymmetry == pytest.approx(0.4, abs=0.05)
+
+
+def test_objective_rewards_walking_longer_and_at_the_target_speed():
+    good = gait_stats(_synthetic_trace(), t_start=2.0)[0]
+    slow = gait_stats(_synthetic_trace(speed=0.8), t_start=2.0)[0]
+    fell = gait_stats(_synthetic_trace(), t_start=2.0)[0]
+    fell.fell, fell.fall_time = True, 5.0
+    w = ObjectiveWeights()
+    assert objective(good, w)["fall"] == 0.0 and objective(good, w)["speed"] == 0.0
+    assert objective(slow, w)["speed"] == pytest.approx(w.speed * (0.4 - w.speed_tolerance))
+    assert objective(fell, w)["fall"] == pytest.approx(w.fall * 0.5)
+    assert objective(good, w)["total"] < objective(slow, w)["total"] < objective(fell, w)["total"] + 40
+
+
+def test_optimization_resumes_where_it_stopped(tmp_path):
+    common = dict(popsize=4, duration=0.6, t_start=0.2, variants=2, nthread=1, init=HEALTHY)
+    straight = run_optimization(OptimizeConfig(out=str(tmp_path / "a.yaml"), generations=3, **common), quiet=True)
+    run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=2, **common), quiet=True)
+    with pytest.raises(SystemExit, match="another configuration"):
+        run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=3, seed=9, **common), quiet=True)
+    resumed = run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=3, **common), quiet=True)
+    assert resumed["generations"] == 3
+    assert resumed["best_score"] == straight["best_score"]
+    a = [json.loads(line)["best"] for line in (tmp_path / "a.history.jsonl").read_text().splitlines()]
+    b = [json.loads(line)["best"] for line in (tmp_path / "b.history.jsonl").read_text().splitlines()]
+    assert a == b
+    assert load_params(tmp_path / "b.yaml").shape == (len(GH2010.names),)
+
+
+def test_walk_command_reports_the_gait_and_records_a_bag(tmp_path):
+    result = walk_command("healthy", duration=3.0, record=str(tmp_path / "bag"))
+    for key in ("condition", "duration", "fell", "fall_time", "distance", "mean_speed", "steps",
+                "peak_grf_bw", "step_time_asymmetry", "stance_fraction"):
+        assert key in result
+    rec = read_gait_bag(tmp_path / "bag")
+    end = result["fall_time"] if result["fell"] else 3.0
+    assert rec.q.shape[1] == 9 and rec.t[-1] == pytest.approx(end, abs=0.011)
+    assert rec.q[-1, DOF_NAMES.index("pelvis_tx")] == pytest.approx(result["distance"] + rec.q[0, 1], abs=1e-4)
+
+
+def test_a_recorded_bag_holds_the_walk_exactly(tmp_path):
+    walked = walk_conditions(["healthy"], duration=1.0)
+    record_bag(walked, 0, tmp_path / "bag")
+    rec = read_gait_bag(tmp_path / "bag")
+    np.testing.assert_array_equal(rec.q, walked.trace.q[0])
+    np.testing.assert_array_equal(rec.qd, walked.trace.qd[0])
+    np.testing.assert_array_equal(rec.excitation, walked.trace.excitation[0])
+    np.testing.assert_array_equal(rec.leg_state, walked.trace.leg_state[0])
