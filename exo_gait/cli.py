@@ -59,7 +59,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 def cmd_demo(args: argparse.Namespace) -> int:
     from exo_gait.demo import run
 
-    return run(duration=args.duration)
+    return run(duration=args.duration, out=args.out)
 
 
 def cmd_optimize_reflex(args: argparse.Namespace) -> int:
@@ -129,7 +129,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_walk)
 
     p = sub.add_parser("demo", help="the main job on embedded defaults (what `make demo` runs)")
-    p.add_argument("--duration", type=float, default=5.0, help="simulated seconds")
+    p.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default 10)")
+    p.add_argument("--out", default="out/demo", help="folder for figures (default out/demo)")
     p.set_defaults(func=cmd_demo)
     return parser
 

@@ -1,47 +1,52 @@
 """`make demo`: the main job on embedded defaults.
 
-Until the reflex gait exists this prints the model summary and a short simulation summary: the
-healthy and the short-hamstring model dropped from a standing pose with constant low excitation,
-two patients in one batch.
+Walks the healthy model and the short-hamstring patient under the reflex controller alone (one
+batch, committed reflex sets), prints their gait statistics and the DTW between them, and writes a
+joint-trajectory plot.
 """
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 
-from exo_gait.impairments import impaired_params, parse_condition
-from exo_gait.model import DOF_NAMES, MUSCLE_NAMES, ModelInfo, load_model
-from exo_gait.sim import BatchSim
+from exo_gait.gait.run import walk_conditions
+from exo_gait.metrics import dtw
+from exo_gait.plots import plot_joint_trajectories
+from exo_gait.sim import observation
+
+DEMO_CONDITIONS = ("healthy", "short_hamstring")
 
 
-def run(duration: float = 5.0) -> int:
-    info = ModelInfo(load_model())
-    print(f"H0914: {len(DOF_NAMES)} DoF, {len(MUSCLE_NAMES)} muscles, {info.total_mass:.2f} kg")
-    conditions = ["healthy", "short_hamstring"]
-    sim = BatchSim(len(conditions), impaired_params(conditions))
-    q0 = np.zeros(len(DOF_NAMES))
-    q0[DOF_NAMES.index("pelvis_ty")] = 0.94
-    q0[DOF_NAMES.index("knee_angle_r")] = q0[DOF_NAMES.index("knee_angle_l")] = -0.1
-    sim.reset(qpos=q0)
-    excitation = np.full((sim.nsim, len(MUSCLE_NAMES)), 0.05)
-    nstep = int(round(duration / sim.config.dt))
+def gait_observations(trace, i: int, start: float, end: float | None = None) -> np.ndarray:
+    """18-d observation trajectory (T, 18) of simulation i between start and end (s)."""
+    keep = (trace.t >= start) & (trace.t <= (trace.t[-1] if end is None else end))
+    return observation(trace.q[i, keep], trace.qd[i, keep])
+
+
+def run(duration: float = 10.0, out: str | Path = "out/demo") -> int:
     start = time.perf_counter()
-    height0 = sim.q[:, DOF_NAMES.index("pelvis_ty")].copy()
-    fall_time = np.full(sim.nsim, np.nan)
-    for k in range(nstep):
-        diverged = sim.step(excitation)
-        if diverged.size:
-            print(f"simulations {diverged.tolist()} diverged at t = {(k + 1) * sim.config.dt:.3f} s")
-            sim.reset(diverged, qpos=q0)
-        fallen = (sim.q[:, DOF_NAMES.index("pelvis_ty")] < 0.85 * height0) & np.isnan(fall_time)
-        fall_time[fallen] = (k + 1) * sim.config.dt
+    walked = walk_conditions(list(DEMO_CONDITIONS), duration=duration)
     wall = time.perf_counter() - start
-    for i, condition in enumerate(conditions):
-        imp = parse_condition(condition)
+    tr = walked.trace
+    for s in walked.stats:
+        status = f"fell at {s.fall_time:.2f} s" if s.fell else f"walked {s.duration:g} s"
         print(
-            f"{condition:>16} ({imp.describe()}): pelvis height {sim.q[i, 2]:.3f} m after {duration:g} s, "
-            f"below 85 % at {fall_time[i]:.3f} s, hamstring force {sim.muscles.force[i, 0]:.0f} N"
+            f"{s.condition:>16}: {status}, {s.mean_speed:.2f} m/s, {s.steps} steps, peak GRF {s.peak_grf_bw:.2f} BW, "
+            f"stance {100 * s.stance_fraction:.0f} %, hip/knee/ankle {s.hip_range_deg:.0f}/"
+            f"{s.knee_swing_flexion_deg:.0f}/{s.ankle_range_deg:.0f} deg"
         )
-    print(f"simulated {sim.nsim} x {duration:g} s in {wall:.2f} s wall ({sim.nsim * duration / wall:.1f}x real time)")
+    t0 = min(2.0, duration / 2)
+    t1 = min(t0 + 5.0, duration)
+    patient = gait_observations(tr, 1, t0, t1)
+    reference = gait_observations(tr, 0, t0)
+    result = dtw(patient, reference, open_end=True, return_path=False)
+    print(f"DTW (normalized, open end) short_hamstring vs healthy over {t1 - t0:g} s: {result.normalized_distance:.4f}")
+    path = plot_joint_trajectories(
+        {f"healthy": (tr.t, tr.q[0]), "pathological short_hamstring": (tr.t, tr.q[1])},
+        Path(out) / "joint_trajectories.png", window=(t0, t1), title="Reflex-only gait: healthy vs short_hamstring",
+    )
+    print(f"wrote {path}")
+    print(f"simulated {len(DEMO_CONDITIONS)} x {duration:g} s in {wall:.1f} s wall")
     return 0
