@@ -37,6 +37,7 @@ class GaitStats:
     step_time_asymmetry: float  # |r − l| / mean(r, l)
     stance_fraction: float  # share of each stride the foot carries load, mean of both legs
     peak_grf_bw: float  # highest single-leg vertical ground force in the window
+    grf_excess: float  # mean over the window of Σ_legs max(0, load − grf_max), body weights
     hip_range_deg: float  # mean over strides of the hip's range of motion
     knee_swing_flexion_deg: float  # mean over strides of the peak knee flexion (positive)
     ankle_range_deg: float
@@ -70,8 +71,11 @@ def _per_stride(values: np.ndarray, strike_idx: np.ndarray, reduce) -> float:
     return float(np.mean([reduce(values[a:b]) for a, b in zip(strike_idx[:-1], strike_idx[1:])]))
 
 
-def gait_stats(trace: WalkTrace, t_start: float = 2.0, muscle_params: MuscleParams | None = None) -> list[GaitStats]:
-    """Statistics of every simulation of `trace`, analysed from `t_start` s to its end or fall."""
+def gait_stats(
+    trace: WalkTrace, t_start: float = 2.0, muscle_params: MuscleParams | None = None, grf_max: float = 1.4
+) -> list[GaitStats]:
+    """Statistics of every simulation of `trace`, analysed from `t_start` s to its end or fall;
+    `grf_max` (body weights) is the bound of `grf_excess`."""
     params = muscle_params if muscle_params is not None else MuscleParams.h0914(1)
     volume = params.fmax[0] * params.lopt[0]
     volume = volume / volume.sum()
@@ -101,7 +105,9 @@ def gait_stats(trace: WalkTrace, t_start: float = 2.0, muscle_params: MusclePara
             ankle_rng.append(_per_stride(q[:, ANKLE[leg]], idx, np.ptp))
         # loads before 1 s include the landing from the initial state (as SCONE's start_time = 1)
         grf_lo = max(lo, int(np.searchsorted(t, 1.0)))
-        peak = float(trace.leg_load[i, grf_lo:hi].max()) if hi > grf_lo else 0.0
+        loads = trace.leg_load[i, grf_lo:hi]
+        peak = float(loads.max()) if hi > grf_lo else 0.0
+        excess = float(np.maximum(loads - grf_max, 0.0).sum(axis=1).mean()) if hi > grf_lo else 0.0
         knee_tau = np.maximum(np.abs(trace.knee_limit_torque[i, window]) - 5.0, 0.0)
         out.append(
             GaitStats(
@@ -117,6 +123,7 @@ def gait_stats(trace: WalkTrace, t_start: float = 2.0, muscle_params: MusclePara
                 step_time_asymmetry=float(asym),
                 stance_fraction=float(np.nanmean(stance)) if np.isfinite(stance).any() else np.nan,
                 peak_grf_bw=peak,
+                grf_excess=excess,
                 hip_range_deg=float(np.degrees(np.nanmean(hip_rng))) if np.isfinite(hip_rng).any() else np.nan,
                 knee_swing_flexion_deg=float(np.degrees(np.nanmean(knee_flex))) if np.isfinite(knee_flex).any() else np.nan,
                 ankle_range_deg=float(np.degrees(np.nanmean(ankle_rng))) if np.isfinite(ankle_rng).any() else np.nan,
@@ -136,9 +143,10 @@ class ObjectiveWeights:
     fall: float = 100.0  # × share of the duration not walked
     speed: float = 100.0  # per m/s beyond the tolerance
     effort: float = 20.0  # × mean volume-weighted squared excitation
-    grf_max: float = 1.4  # body weights
-    grf: float = 10.0  # per body weight above grf_max (peak)
-    knee_limit: float = 0.05  # per mean N·m of knee limit torque beyond 5 N·m
+    grf_max: float = 1.4  # body weights (gait_stats' grf_max)
+    grf: float = 10.0  # per body weight of peak above grf_max
+    grf_excess: float = 100.0  # per body weight of mean excess above grf_max (SCONE's measure)
+    knee_limit: float = 0.5  # per mean N·m of knee limit torque beyond 5 N·m
     asymmetry: float = 50.0  # × step-time asymmetry beyond 2 %
     range: float = 0.5  # per degree outside the healthy ranges below
     hip_range_deg: tuple[float, float] = (32.0, 48.0)
@@ -146,6 +154,17 @@ class ObjectiveWeights:
     ankle_range_deg: tuple[float, float] = (22.0, 38.0)
     stance_fraction: tuple[float, float] = (0.56, 0.66)
     stance: float = 100.0  # per unit of stance fraction outside its range
+
+
+OBJECTIVES = {
+    # the expert: SCONE's measure plus the healthy-gait targets
+    "healthy": ObjectiveWeights(),
+    # a patient adapts to walk at all: survive, move on (0.8..1.4 m/s free), little effort and
+    # ground force; no healthy-shape terms, so its gait keeps what the impairment does to it
+    "patient": ObjectiveWeights(
+        target_speed=1.1, speed_tolerance=0.3, asymmetry=0.0, range=0.0, stance=0.0, grf=2.0, grf_excess=20.0,
+    ),
+}
 
 
 def _outside(value: float, bounds: tuple[float, float]) -> float:
@@ -161,7 +180,7 @@ def objective(stats: GaitStats, w: ObjectiveWeights = ObjectiveWeights()) -> dic
         "fall": w.fall * (1.0 - walked / stats.duration),
         "speed": w.speed * max(abs(stats.mean_speed - w.target_speed) - w.speed_tolerance, 0.0),
         "effort": w.effort * stats.effort,
-        "grf": w.grf * max(stats.peak_grf_bw - w.grf_max, 0.0),
+        "grf": w.grf * max(stats.peak_grf_bw - w.grf_max, 0.0) + w.grf_excess * stats.grf_excess,
         "knee_limit": w.knee_limit * stats.knee_limit_nm,
         "asymmetry": w.asymmetry * (max(stats.step_time_asymmetry - 0.02, 0.0) if np.isfinite(stats.step_time_asymmetry) else 0.2),
         "ranges": w.range

@@ -17,14 +17,14 @@ import pickle
 import shlex
 import sys
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import cma
 import numpy as np
 from tqdm import tqdm
 
-from exo_gait.gait.measure import ObjectiveWeights, gait_stats, objective
+from exo_gait.gait.measure import OBJECTIVES, ObjectiveWeights, gait_stats, objective
 from exo_gait.gait.walk import Walker, WalkConfig, walk
 from exo_gait.reflex.params import GH2010, load_params, write_gains_yaml
 from exo_gait.sim import SimConfig
@@ -47,7 +47,14 @@ class OptimizeConfig:
     rel_std: float = 0.05  # initial search std relative to |p0|
     min_std: float = 0.01  # floor of the initial search std
     nthread: int = 2  # MuJoCo threads
-    weights: ObjectiveWeights = field(default_factory=ObjectiveWeights)
+    objective: str = "healthy"  # weights preset of measure.OBJECTIVES: healthy or patient
+    weights: ObjectiveWeights | None = None  # explicit weights (default: the preset's)
+
+    def __post_init__(self):
+        if self.objective not in OBJECTIVES:
+            raise ValueError(f"objective must be one of {sorted(OBJECTIVES)}, got {self.objective!r}")
+        if self.weights is None:
+            self.weights = OBJECTIVES[self.objective]
 
 
 def optimized_names() -> list[str]:
@@ -76,7 +83,7 @@ class Evaluator:
         for v in range(1, cfg.variants):
             w.reset(np.flatnonzero(variant == v), rng=np.random.default_rng(1000 + v))
         trace = walk(w, cfg.duration, period=0.002)
-        parts = [objective(s, cfg.weights) for s in gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]))]
+        parts = [objective(s, cfg.weights) for s in gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]), cfg.weights.grf_max)]
         totals = np.array([p["total"] for p in parts]).reshape(pop, cfg.variants).mean(axis=1)
         per_candidate = []
         for c in range(pop):
