@@ -50,11 +50,6 @@ def time_step(nsim: int, steps: int = 2000, seed: int = 0) -> dict:
 
 
 def run() -> dict:
-    """Timings of the reflex controller step at nsim 1, 64, 256: {"nsim=<n>": {...}}."""
-    return {f"nsim={n}": time_step(n) for n in (1, 64, 256)}
-
-
-if __name__ == "__main__":
-    for key, r in run().items():
-        print(f"{key:>9}: {r['us_per_sim_step']:.3f} µs/sim-step, {r['us_per_batch_call']:.1f} µs/call, "
-              f"{r['sim_steps_per_s']:.3g} sim-steps/s")
+    """Timings of the reflex controller step at nsim 1, 64, 256 (one thread)."""
+    rows = [time_step(n) for n in (1, 64, 256)]
+    return {"results": [{k: (round(v, 3) if isinstance(v, float) else v) for k, v in r.items()} for r in rows]}
