@@ -88,6 +88,36 @@ def _prepare_step(
     _joint_limit_torques(qpos, qvel, limits, qfrc)
 
 
+@nb.njit(cache=True)
+def _sanitize_inputs(excitation, exo_action, bad):
+    """Flag simulations with a non-finite input (bad[i] = True) and neutralize their inputs."""
+    for i in range(excitation.shape[0]):
+        ok = True
+        for j in range(excitation.shape[1]):
+            ok &= math.isfinite(excitation[i, j])
+        for j in range(exo_action.shape[1]):
+            ok &= math.isfinite(exo_action[i, j])
+        bad[i] = not ok
+        if not ok:
+            excitation[i, :] = MIN_ACTIVATION
+            exo_action[i, :] = 0.0
+
+
+@nb.njit(cache=True)
+def _flag_diverged(qpos, qvel, time, expected_time, stepped, half_dt, bad):
+    """bad[i] |= state non-finite, runaway velocity, or (if stepped) time not advanced by dt —
+    MuJoCo restarts an unstable simulation on its own."""
+    for i in range(qpos.shape[0]):
+        ok = True
+        for j in range(qpos.shape[1]):
+            ok &= math.isfinite(qpos[i, j])
+        for j in range(qvel.shape[1]):
+            ok &= math.isfinite(qvel[i, j]) and abs(qvel[i, j]) <= MAX_QVEL
+        if stepped[i] and abs(time[i] - expected_time[i]) > half_dt:
+            ok = False
+        bad[i] |= not ok
+
+
 def observation(q: np.ndarray, qd: np.ndarray) -> np.ndarray:
     """The 18-d policy observation (DESIGN §4): DoF positions with pelvis_tx set to 0, then the
     9 velocities, in DOF_NAMES order. q, qd (nsim, 9) -> (nsim, 18)."""
@@ -133,7 +163,9 @@ class BatchSim:
         self._limits = np.ascontiguousarray(self.info.joint_limits)
         self._dof_qpos = self.info.dof_qpos
         self._dof_qvel = self.info.dof_qvel
-        self._zero_action = np.zeros((self.nsim, NEXO))
+        self._action = np.zeros((self.nsim, NEXO))  # exo action of the current step (sanitized copy)
+        self._bad = np.zeros(self.nsim, dtype=np.bool_)
+        self._all = np.ones(self.nsim, dtype=np.bool_)
         self.excitation = np.full((self.nsim, NMUSCLE), MIN_ACTIVATION)
         self.exo_torque = np.zeros((self.nsim, NEXO))
         self.reset()
@@ -252,38 +284,36 @@ class BatchSim:
         state, non-finite input, or reset by MuJoCo); their state is meaningless until reset().
         Inactive simulations keep their physical state (their muscle state still advances).
         """
-        excitation = self._input("excitation", excitation, NMUSCLE)
-        exo_action = self._zero_action if exo_action is None else self._input("exo_action", exo_action, NEXO)
-        bad_input = ~(np.isfinite(excitation).all(axis=1) & np.isfinite(exo_action).all(axis=1))
-        if bad_input.any():
-            excitation = np.where(bad_input[:, None], MIN_ACTIVATION, excitation)
-            exo_action = np.where(bad_input[:, None], 0.0, exo_action)
-        self.excitation[:] = excitation
+        self.excitation[:] = self._input("excitation", excitation, NMUSCLE)
+        if exo_action is None:
+            self._action[:] = 0.0
+        else:
+            self._action[:] = self._input("exo_action", exo_action, NEXO)
+        bad = self._bad
+        _sanitize_inputs(self.excitation, self._action, bad)
         m, p = self.muscles, self.muscles.params
         _prepare_step(
-            self._ten_length, self._ten_velocity, excitation, exo_action,
+            self._ten_length, self._ten_velocity, self.excitation, self._action,
             m.state.lce, m.state.act, p.fmax, p.lopt, p.lslack, m.cos_pennation, p.vmax, m.dt, m.nsub,
             m.force, m.force_norm, m.lce_norm, m.vce_norm,
             self._ctrl, self._qpos, self._qvel, self._limits, self._qfrc,
         )
         self.exo_torque[:] = self._ctrl[:, NMUSCLE:]
         expected_time = self._time + self.config.dt
-        failed = np.zeros(self.nsim, dtype=bool)
+        if active is None:
+            stepped = self._all
+        else:
+            stepped = np.zeros(self.nsim, dtype=np.bool_)
+            stepped[active] = True
         try:
             self.batch.step(active, stage=mujoco.mjtStage.mjSTAGE_VEL)
         except mujoco.batch.SimulationError as err:
-            failed[np.asarray(err.ids, dtype=np.int64)] = True
-        finite = np.isfinite(self._qpos).all(axis=1) & np.isfinite(self._qvel).all(axis=1)
-        runaway = np.abs(self._qvel).max(axis=1) > MAX_QVEL
-        restarted = np.abs(self._time - expected_time) > 0.5 * self.config.dt
-        if active is not None:
-            stepped = np.zeros(self.nsim, dtype=bool)
-            stepped[active] = True
-            restarted &= stepped
-        return np.flatnonzero(failed | ~finite | runaway | restarted | bad_input)
+            bad[np.asarray(err.ids, dtype=np.int64)] = True
+        _flag_diverged(self._qpos, self._qvel, self._time, expected_time, stepped, 0.5 * self.config.dt, bad)
+        return np.flatnonzero(bad)
 
     def _input(self, name: str, value: np.ndarray, width: int) -> np.ndarray:
         value = np.asarray(value, dtype=np.float64)
         if value.shape != (self.nsim, width):
             raise ValueError(f"{name} must have shape (nsim, {width}) = ({self.nsim}, {width}), got {value.shape}")
-        return np.ascontiguousarray(value)
+        return value
