@@ -50,8 +50,20 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from exo_gait.bench.reflex import run
 
         result = run()
+    elif args.what == "train":
+        from exo_gait.bench.train import run
+
+        result = run()
     else:  # pragma: no cover - argparse restricts choices
         raise AssertionError(args.what)
+    _print(result, args.json)
+    return 0
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from exo_gait.irl.train import train
+
+    result = train(args.config, resume=args.resume)
     _print(result, args.json)
     return 0
 
@@ -99,7 +111,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_info)
 
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["sim", "dtw", "reflex"], help="what to measure")
+    p.add_argument("what", choices=["sim", "dtw", "reflex", "train"], help="what to measure")
     p.add_argument("--nsim", type=int, nargs="+", default=[1, 64, 256], help="batch sizes (sim)")
     p.add_argument("--seconds", type=float, default=0.3, help="simulated seconds per timing run (sim)")
     p.add_argument("--json", action="store_true", help="print JSON")
@@ -130,6 +142,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--record", default=None, metavar="DIR", help="write the walk as a rosbag2 MCAP bag")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_walk)
+
+    p = sub.add_parser("train", help="train an exoskeleton policy by inverse RL (GAIL/VAIL on PPO)")
+    p.add_argument("--config", required=True, help="training config, e.g. params/train/gail_gp.yaml")
+    p.add_argument("--resume", action="store_true", help="continue the run from its checkpoint")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_train)
 
     p = sub.add_parser("demo", help="the main job on embedded defaults (what `make demo` runs)")
     p.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default 10)")

@@ -1,0 +1,387 @@
+"""Training: PPO + GAIL/VAIL on the vector environment, from an expert gait bag.
+
+`train(config_path, resume=False) -> dict` runs one variant described by a YAML file in
+params/train/ (sections `env`, `ppo`, `disc`, `vail` map onto the dataclasses of env.py, ppo.py,
+gail.py, vail.py; the rest onto `TrainConfig`). Per update (Algorithms 3, 5, 6):
+
+1. rollout: `rollout_steps` control steps of every simulation; observations normalized online
+   (Welford); Gaussian actions (k·4 with chunking); the discriminator's features of each reached
+   observation s' are stored (MLP variants: s' standardized by the expert's fixed mean/std;
+   LSTM variant: the LSTM latent of s');
+2. discriminator update on agent vs expert features;
+3. rewards r = −log(1 − D(s')); at truncation (10 s) γ·V(s') is added (bootstrap), at a fall not;
+4. PPO update (GAE, clipped surrogate).
+
+Run directory `<out_dir>/<name>/`: `tb/` TensorBoard events, `checkpoint.pt`, `policy.pt`.
+Checkpoints are written atomically (temp + os.replace) every `checkpoint_every` updates, at the
+boundary of a *segment*: every simulation restarts its episode at the start of each segment, in
+a straight run as in a resumed one, so a resumed run continues the very same run (same RNG
+streams, same parameters) without having to serialize MuJoCo's internal state.
+Evaluation every `eval_every` updates: one deterministic rollout per condition (exact initial
+state, `eval_seconds`), the DTW (open end, normalized) of its 18-d observation trajectory against
+the expert's; logged as eval/dtw (mean) and eval/dtw/<condition>.
+"""
+from __future__ import annotations
+
+import dataclasses
+import os
+import time
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+import yaml
+
+from exo_gait.bags import read_gait_bag
+from exo_gait.env import ChunkedEnv, EnvConfig, ExoEnv
+from exo_gait.gait.run import reflex_file_for
+from exo_gait.gait.walk import WalkConfig, Walker, walk
+from exo_gait.irl.gail import Discriminator, DiscriminatorConfig, update_discriminator
+from exo_gait.irl.lstm import LSTMActorCritic
+from exo_gait.irl.normalization import RunningMeanStd
+from exo_gait.irl.policy import PolicyRunner, export_policy
+from exo_gait.irl.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
+from exo_gait.irl.vail import VAILConfig, VAILDiscriminator
+from exo_gait.metrics import dtw
+from exo_gait.reflex.params import load_params
+from exo_gait.sim import SimConfig, observation
+
+REPO = Path(__file__).resolve().parents[2]
+OBS_CLIP = 10.0
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """One training run (a variant of the thesis)."""
+
+    name: str = "gail"  # run name; run directory = out_dir/name
+    seed: int = 0  # seeds torch, the environment's initial-state noise and the minibatch order
+    total_steps: int = 18_000_000  # policy steps (simulations × 10 ms steps); thesis 1.8e7 single, 2e7 unified
+    expert_bag: str = "bags/healthy"  # gait bag of the expert (relative to the repository or absolute)
+    algo: str = "gail"  # "gail" or "vail"
+    lstm: bool = False  # LSTM encoder in front of actor, critic and discriminator
+    rollout_steps: int = 64  # control steps per simulation per update
+    chunk_k: int = 1  # actions per policy output (thesis: 4 for the unified policy); 1 = no chunking
+    chunk_m: float = 0.01  # temporal-ensembling decay m, weights exp(−m·i)
+    torch_threads: int = 1  # torch intra-op threads (MuJoCo threads: env.nthread)
+    out_dir: str = "runs/train"  # parent of the run directory (relative to the repository or absolute)
+    checkpoint_every: int = 25  # updates per segment (checkpoint + episode restart)
+    eval_every: int = 10  # updates between evaluations (0: only at the end)
+    eval_seconds: float = 5.0  # s, length of an evaluation rollout
+    env: EnvConfig = field(default_factory=EnvConfig)
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+    disc: DiscriminatorConfig = field(default_factory=DiscriminatorConfig)
+    vail: VAILConfig = field(default_factory=VAILConfig)
+
+
+_SECTIONS = {"env": EnvConfig, "ppo": PPOConfig, "disc": DiscriminatorConfig, "vail": VAILConfig}
+
+
+def _build(cls, values: dict, where: str):
+    names = {f.name: f for f in dataclasses.fields(cls)}
+    unknown = set(values) - set(names)
+    if unknown:
+        raise ValueError(f"{where}: unknown keys {sorted(unknown)}; expected some of {sorted(names)}")
+    hints = typing.get_type_hints(cls)
+    kw = {}
+    for k, v in values.items():
+        if k in _SECTIONS and cls is TrainConfig:
+            kw[k] = _build(_SECTIONS[k], v or {}, f"{where}.{k}")
+        elif isinstance(v, list) or "tuple" in str(hints[k]):
+            kw[k] = tuple(v) if isinstance(v, (list, tuple)) else (v,)
+        else:
+            kw[k] = v
+    return cls(**kw)
+
+
+def load_config(path: str | Path) -> TrainConfig:
+    """TrainConfig from a YAML file (sections env, ppo, disc, vail)."""
+    path = Path(path)
+    data = yaml.safe_load(path.read_text()) or {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: expected a mapping of TrainConfig fields")
+    cfg = _build(TrainConfig, data, str(path))
+    if cfg.algo not in ("gail", "vail"):
+        raise ValueError(f"{path}: algo {cfg.algo!r}; expected 'gail' or 'vail'")
+    if cfg.algo == "vail" and cfg.lstm:
+        raise ValueError(f"{path}: VAIL with an LSTM is not a thesis variant; choose algo gail with lstm, or vail")
+    return cfg
+
+
+def _resolve(p: str | Path) -> Path:
+    p = Path(p)
+    return p if p.is_absolute() else REPO / p
+
+
+def expert_observations(bag: str | Path, control_period: float) -> np.ndarray:
+    """The expert's observation trajectory (T, 18) from a gait bag, at the control period."""
+    rec = read_gait_bag(bag)
+    if len(rec.t) < 3:
+        raise ValueError(f"{bag}: expert bag holds {len(rec.t)} samples; record a longer gait")
+    dt = float(np.median(np.diff(rec.t)))
+    stride = int(round(control_period / dt))
+    if stride < 1 or abs(stride * dt - control_period) > 0.1 * control_period:
+        raise ValueError(f"{bag}: samples every {dt:.4g} s; the expert must be sampled at a divisor of "
+                         f"the control period {control_period} s (record with period 0.01)")
+    return observation(rec.q[::stride], rec.qd[::stride])
+
+
+def _atomic_save(obj, path: Path) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(obj, tmp)
+    os.replace(tmp, path)
+
+
+class Trainer:
+    """State of one run; `run()` trains to config.total_steps."""
+
+    def __init__(self, config: TrainConfig, run_dir: Path):
+        self.config = c = config
+        self.run_dir = run_dir
+        torch.set_num_threads(c.torch_threads)
+        torch.manual_seed(c.seed)
+        self.gen = torch.Generator().manual_seed(c.seed)
+        self.env = ChunkedEnv(ExoEnv(c.env, seed=c.seed), c.chunk_k, c.chunk_m)
+        n, obs_dim, act_dim = self.env.nsim, self.env.obs_dim, self.env.action_dim
+        self.agent = (LSTMActorCritic if c.lstm else ActorCritic)(obs_dim, act_dim, c.ppo)
+        self.opt = torch.optim.Adam(self.agent.parameters(), lr=c.ppo.learning_rate, eps=1e-5)
+        feat_dim = self.agent.hidden if c.lstm else obs_dim
+        if c.algo == "vail":
+            self.disc = VAILDiscriminator(feat_dim, c.disc, c.vail)
+        else:
+            self.disc = Discriminator(feat_dim, c.disc)
+        self.disc_opt = torch.optim.Adam(self.disc.parameters(), lr=c.disc.learning_rate)
+        self.normalizer = RunningMeanStd.zeros(obs_dim)
+        self.expert_obs = expert_observations(_resolve(c.expert_bag), c.env.control_period)
+        self.expert_mean = self.expert_obs.mean(axis=0)
+        self.expert_std = self.expert_obs.std(axis=0) + 1e-3
+        self.update = 0
+        self.global_step = 0
+        self.timing = {"rollout_env": 0.0, "rollout_policy": 0.0, "discriminator": 0.0, "ppo": 0.0, "eval": 0.0}
+        eval_conds = list(dict.fromkeys(c.env.conditions))
+        params = np.stack([load_params(reflex_file_for(x)) for x in eval_conds])
+        self.eval_walker = Walker(eval_conds, params, WalkConfig(c.env.fall_fraction, 0.0, SimConfig(dt=c.env.dt)))
+        self.eval_conditions = eval_conds
+
+    # ------------------------------------------------------------------ features & policy --
+    def _norm(self, obs: np.ndarray) -> torch.Tensor:
+        return torch.from_numpy(self.normalizer.normalize(obs, OBS_CLIP))
+
+    def _disc_features_mlp(self, obs: np.ndarray) -> torch.Tensor:
+        z = (obs - self.expert_mean) / self.expert_std
+        return torch.from_numpy(np.clip(z, -OBS_CLIP, OBS_CLIP).astype(np.float32))
+
+    @torch.no_grad()
+    def expert_features(self) -> torch.Tensor:
+        if not self.config.lstm:
+            return self._disc_features_mlp(self.expert_obs)
+        x = self._norm(self.expert_obs).unsqueeze(1)  # (T, 1, D), one episode from its start
+        starts = torch.zeros(x.shape[:2])
+        starts[0] = 1.0
+        return self.agent.encode(x, starts, self.agent.initial_state(1)).squeeze(1)
+
+    # ---------------------------------------------------------------------------- rollout --
+    @torch.no_grad()
+    def rollout(self) -> tuple[Rollout, torch.Tensor, torch.Tensor, dict]:
+        c, env, agent = self.config, self.env, self.agent
+        T, n = c.rollout_steps, env.nsim
+        if self.update % c.checkpoint_every == 0 or not hasattr(self, "obs"):  # segment start: every episode restarts
+            self.obs = env.reset()
+            self.starts = np.ones(n, dtype=np.float32)
+            self.state = agent.initial_state(n)
+        obs_b = torch.zeros(T, n, env.obs_dim)
+        act_b = torch.zeros(T, n, env.action_dim)
+        lp_b, val_b, done_b, start_b = (torch.zeros(T, n) for _ in range(4))
+        boot_b = torch.zeros(T, n)
+        feat_b = []
+        lengths = []
+        state0 = self.state
+        std = agent.log_std.exp()
+        t_env = t_pol = 0.0
+        for t in range(T):
+            t0 = time.perf_counter()
+            self.normalizer.update(self.obs)
+            x = self._norm(self.obs)
+            starts = torch.from_numpy(self.starts)
+            mean, value, self.state = agent.step(x, self.state, starts)
+            action = mean + std * torch.randn(mean.shape, generator=self.gen)
+            obs_b[t], act_b[t], val_b[t], start_b[t] = x, action, value, starts
+            lp_b[t] = log_prob(mean, agent.log_std, action)
+            t1 = time.perf_counter()
+            out = env.step(action.numpy().astype(np.float64))
+            t2 = time.perf_counter()
+            if c.lstm:
+                z = agent.features(self._norm(out.final_obs), self.state)
+                feat_b.append(z)
+                v_final = agent.value_of_features(z)
+            else:
+                feat_b.append(self._disc_features_mlp(out.final_obs))
+                v_final = agent.value(self._norm(out.final_obs)) if out.truncated.any() else None
+            if out.truncated.any():
+                boot_b[t] = torch.from_numpy(out.truncated.astype(np.float32)) * v_final
+            done_b[t] = torch.from_numpy(out.done.astype(np.float32))
+            lengths += out.episode_length[out.done].tolist()
+            self.obs = out.obs
+            self.starts = out.done.astype(np.float32)
+            t_pol += (t1 - t0) + (time.perf_counter() - t2)
+            t_env += t2 - t1
+        _, next_value, _ = agent.step(self._norm(self.obs), self.state, torch.from_numpy(self.starts))
+        self.timing["rollout_env"] += t_env
+        self.timing["rollout_policy"] += t_pol
+        ro = Rollout(obs_b, act_b, lp_b, val_b, torch.zeros(T, n), done_b, start_b, state0, next_value)
+        info = {"episode/length_s": float(np.mean(lengths)) * c.env.control_period if lengths else float("nan"),
+                "episode/count": float(len(lengths))}
+        return ro, torch.stack(feat_b), boot_b, info
+
+    # ----------------------------------------------------------------------------- update --
+    def train_update(self) -> dict[str, float]:
+        c = self.config
+        ro, feats, boot, info = self.rollout()
+        t0 = time.perf_counter()
+        T, n = ro.rewards.shape
+        agent_feats = feats.reshape(T * n, -1)
+        d_stats = update_discriminator(self.disc, self.disc_opt, self.expert_features(), agent_feats, c.disc, self.gen)
+        self.disc.eval()
+        with torch.no_grad():
+            reward = self.disc.reward(agent_feats).reshape(T, n)
+        ro.rewards = reward + c.ppo.gamma * boot
+        t1 = time.perf_counter()
+        if c.ppo.anneal_lr:
+            frac = 1.0 - self.global_step / c.total_steps
+            for g in self.opt.param_groups:
+                g["lr"] = frac * c.ppo.learning_rate
+        p_stats = ppo_update(self.agent, self.opt, ro, c.ppo, self.gen)
+        t2 = time.perf_counter()
+        self.timing["discriminator"] += t1 - t0
+        self.timing["ppo"] += t2 - t1
+        self.update += 1
+        self.global_step += T * n
+        return {**d_stats, **p_stats, **info, "reward/mean": float(reward.mean())}
+
+    # ------------------------------------------------------------------------------- eval --
+    def policy_payload(self) -> dict:
+        """The policy file's dict, in memory (see policy.py)."""
+        tmp = self.run_dir / "policy.eval.pt"
+        export_policy(tmp, self.agent, self.normalizer, self.config.chunk_k, self.config.chunk_m,
+                      self.config.env.conditions, self.config, OBS_CLIP)
+        payload = torch.load(tmp, weights_only=True)
+        tmp.unlink()
+        return payload
+
+    def evaluate(self) -> dict[str, float]:
+        """DTW of one deterministic rollout per condition against the expert."""
+        t0 = time.perf_counter()
+        runner = PolicyRunner(self.policy_payload())
+        w = self.eval_walker
+        w.reset()
+        runner.reset(w.nsim)
+        trace = walk(w, self.config.eval_seconds, period=self.config.env.control_period, exo_policy=runner.act)
+        out = {}
+        for i, cond in enumerate(self.eval_conditions):
+            end = trace.q.shape[1]
+            if trace.fell[i]:
+                end = max(2, int(np.searchsorted(trace.t, trace.fall_time[i], side="right")))
+            obs = observation(trace.q[i, :end], trace.qd[i, :end])
+            out[f"eval/dtw/{cond}"] = dtw(obs, self.expert_obs, open_end=True, return_path=False).normalized_distance
+            out[f"eval/walk_seconds/{cond}"] = float(trace.t[end - 1])
+        out["eval/dtw"] = float(np.mean([out[f"eval/dtw/{x}"] for x in self.eval_conditions]))
+        out["eval/walk_seconds"] = float(np.mean([out[f"eval/walk_seconds/{x}"] for x in self.eval_conditions]))
+        self.timing["eval"] += time.perf_counter() - t0
+        return out
+
+    # ------------------------------------------------------------------------- checkpoint --
+    def checkpoint(self) -> Path:
+        path = self.run_dir / "checkpoint.pt"
+        _atomic_save({
+            "config": dataclasses.asdict(self.config), "update": self.update, "global_step": self.global_step,
+            "agent": self.agent.state_dict(), "opt": self.opt.state_dict(),
+            "disc": self.disc.state_dict(), "disc_opt": self.disc_opt.state_dict(),
+            "normalizer": self.normalizer.state_dict(), "gen": self.gen.get_state(),
+            "torch_rng": torch.get_rng_state(), "env_rng": self.env.env.rng.bit_generator.state,
+            "timing": self.timing,
+        }, path)
+        return path
+
+    def restore(self, path: Path) -> None:
+        ck = torch.load(path, weights_only=False)
+        if ck["config"] != dataclasses.asdict(self.config):
+            raise ValueError(f"{path}: checkpoint was written with another config; resume with the same YAML")
+        self.update, self.global_step = ck["update"], ck["global_step"]
+        self.agent.load_state_dict(ck["agent"])
+        self.opt.load_state_dict(ck["opt"])
+        self.disc.load_state_dict(ck["disc"])
+        self.disc_opt.load_state_dict(ck["disc_opt"])
+        self.normalizer = RunningMeanStd.from_state_dict(ck["normalizer"])
+        self.gen.set_state(ck["gen"])
+        torch.set_rng_state(ck["torch_rng"])
+        self.env.env.rng.bit_generator.state = ck["env_rng"]
+        self.timing = ck["timing"]
+
+    def export(self) -> Path:
+        return export_policy(self.run_dir / "policy.pt", self.agent, self.normalizer, self.config.chunk_k,
+                             self.config.chunk_m, self.config.env.conditions, self.config, OBS_CLIP)
+
+
+def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path | None = None,
+                 max_updates: int | None = None, progress: bool = True) -> dict:
+    """Train `config` (see train()); max_updates stops early (tests, benchmarks)."""
+    from torch.utils.tensorboard import SummaryWriter
+    from tqdm import tqdm
+
+    run_dir = Path(run_dir) if run_dir is not None else _resolve(config.out_dir) / config.name
+    run_dir.mkdir(parents=True, exist_ok=True)
+    ck_path = run_dir / "checkpoint.pt"
+    trainer = Trainer(config, run_dir)
+    if resume:
+        if not ck_path.exists():
+            raise FileNotFoundError(f"{ck_path}: nothing to resume; start the run without --resume")
+        trainer.restore(ck_path)
+    elif ck_path.exists():
+        raise FileExistsError(f"{ck_path} exists: resume it (--resume) or choose another name/out_dir")
+    steps_per_update = config.rollout_steps * trainer.env.nsim
+    total_updates = max(1, config.total_steps // steps_per_update)
+    if max_updates is not None:
+        total_updates = min(total_updates, trainer.update + max_updates)
+    writer = SummaryWriter(str(run_dir / "tb"), purge_step=trainer.global_step if resume else None)
+    bar = tqdm(total=total_updates * steps_per_update, initial=trainer.global_step, unit="step",
+               unit_scale=True, disable=not progress, dynamic_ncols=True)
+    stats: dict[str, float] = {}
+    evals: dict[str, float] = {}
+    t_start, steps_start = time.perf_counter(), trainer.global_step
+    try:
+        while trainer.update < total_updates:
+            t0 = time.perf_counter()
+            stats = trainer.train_update()
+            sps = steps_per_update / (time.perf_counter() - t0)
+            stats["perf/steps_per_s"] = sps
+            last = trainer.update == total_updates
+            if (config.eval_every and trainer.update % config.eval_every == 0) or last:
+                evals = trainer.evaluate()
+                stats.update(evals)
+            for k, v in stats.items():
+                if np.isfinite(v):
+                    writer.add_scalar(k, v, trainer.global_step)
+            if trainer.update % config.checkpoint_every == 0 or last:
+                trainer.checkpoint()
+            bar.update(steps_per_update)
+            bar.set_postfix(sps=f"{sps:.0f}", dtw=f"{evals.get('eval/dtw', float('nan')):.3f}",
+                            reward=f"{stats['reward/mean']:.3f}")
+    finally:
+        bar.close()
+        writer.close()
+    policy = trainer.export()
+    elapsed = time.perf_counter() - t_start
+    return {
+        "run_dir": str(run_dir), "policy_file": str(policy), "updates": trainer.update,
+        "steps": trainer.global_step,
+        "steps_per_s": (trainer.global_step - steps_start) / elapsed if elapsed > 0 else float("nan"),
+        "timing_s": dict(trainer.timing), "last": stats,
+    }
+
+
+def train(config_path: str | Path, resume: bool = False) -> dict:
+    """Train the variant of a YAML config (params/train/*.yaml); resume continues its checkpoint.
+    Returns a summary: run_dir, policy_file, updates, steps, steps_per_s, timing_s, last scalars."""
+    return train_config(load_config(config_path), resume=resume)

@@ -1,0 +1,227 @@
+"""PPO, discriminators (GAIL, SN, GP, VAIL), Welford normalization, policy file, resume."""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from exo_gait.env import EnvConfig
+from exo_gait.irl.gail import Discriminator, DiscriminatorConfig, gradient_penalty, update_discriminator
+from exo_gait.irl.normalization import RunningMeanStd
+from exo_gait.irl.policy import export_policy, load_policy_file
+from exo_gait.irl.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
+from exo_gait.irl.train import TrainConfig, train_config
+from exo_gait.irl.vail import VAILConfig, VAILDiscriminator, dual_ascent
+
+
+# --------------------------------------------------------------------------------- PPO --
+class PointMass:
+    """1-D point mass, x' = x + 0.1·clip(a, −1, 1), reward −x², 20-step episodes, x0 ~ U(−1, 1)."""
+
+    def __init__(self, n: int, rng: np.random.Generator):
+        self.n, self.rng = n, rng
+        self.x = rng.uniform(-1, 1, n)
+        self.t = np.zeros(n, dtype=int)
+
+    def obs(self) -> np.ndarray:
+        return self.x[:, None].astype(np.float32)
+
+    def step(self, a: np.ndarray):
+        self.x = self.x + 0.1 * np.clip(a[:, 0], -1, 1)
+        r = -self.x**2
+        self.t += 1
+        done = self.t >= 20
+        self.x[done] = self.rng.uniform(-1, 1, done.sum())
+        self.t[done] = 0
+        return r, done
+
+
+def _mean_return(agent, env, steps=40) -> float:
+    total = np.zeros(env.n)
+    with torch.no_grad():
+        for _ in range(steps):
+            mean, _, _ = agent.step(torch.from_numpy(env.obs()))
+            r, _ = env.step(mean.numpy())
+            total += r
+    return float(total.mean() / (steps / 20))
+
+
+def test_ppo_learns_to_hold_a_point_mass_at_the_origin():
+    torch.manual_seed(0)
+    gen = torch.Generator().manual_seed(0)
+    cfg = PPOConfig(hidden=(64, 64), learning_rate=3e-3, epochs=4, minibatches=4, gamma=0.95, init_log_std=-0.5)
+    agent = ActorCritic(1, 1, cfg)
+    opt = torch.optim.Adam(agent.parameters(), lr=cfg.learning_rate, eps=1e-5)
+    env = PointMass(32, np.random.default_rng(0))
+    before = _mean_return(agent, PointMass(64, np.random.default_rng(1)))
+    T = 40
+    for _ in range(25):
+        buf = {k: torch.zeros(T, env.n) for k in ("lp", "v", "r", "d")}
+        obs_b, act_b = torch.zeros(T, env.n, 1), torch.zeros(T, env.n, 1)
+        with torch.no_grad():
+            for t in range(T):
+                x = torch.from_numpy(env.obs())
+                mean, v, _ = agent.step(x)
+                a = mean + agent.log_std.exp() * torch.randn(mean.shape, generator=gen)
+                r, d = env.step(a.numpy())
+                obs_b[t], act_b[t] = x, a
+                buf["lp"][t], buf["v"][t] = log_prob(mean, agent.log_std, a), v
+                buf["r"][t], buf["d"][t] = torch.from_numpy(r).float(), torch.from_numpy(d).float()
+            next_v = agent.step(torch.from_numpy(env.obs()))[1]
+        ro = Rollout(obs_b, act_b, buf["lp"], buf["v"], buf["r"], buf["d"], torch.zeros(T, env.n), None, next_v)
+        ppo_update(agent, opt, ro, cfg, gen)
+    after = _mean_return(agent, PointMass(64, np.random.default_rng(1)))
+    # doing nothing returns about −6.7 per episode; driving x to 0 at full speed about −1.5
+    assert before < -5.0
+    assert after > -3.0, f"return {before:.2f} → {after:.2f}"
+
+
+# ----------------------------------------------------------------------- discriminators --
+def test_gradient_penalty_gradient_agrees_with_finite_differences():
+    torch.manual_seed(0)
+    disc = Discriminator(5, DiscriminatorConfig(hidden=(8, 8), grad_penalty=1.0)).double()
+    expert, agent = torch.randn(16, 5, dtype=torch.float64), torch.randn(16, 5, dtype=torch.float64) + 1.0
+
+    def penalty() -> torch.Tensor:
+        return gradient_penalty(disc.logits, expert, agent, 0.0, torch.Generator().manual_seed(3))
+
+    disc.zero_grad()
+    penalty().backward()
+    params = list(disc.parameters())
+    h = 1e-6
+    for p in params:
+        grad = (p.grad if p.grad is not None else torch.zeros_like(p)).view(-1)  # output bias: no effect
+        flat = p.data.view(-1)
+        for i in range(0, flat.numel(), max(1, flat.numel() // 5)):
+            old = flat[i].item()
+            flat[i] = old + h
+            up = penalty().item()
+            flat[i] = old - h
+            down = penalty().item()
+            flat[i] = old
+            assert (up - down) / (2 * h) == pytest.approx(grad[i].item(), rel=1e-4, abs=1e-7)
+
+
+def test_spectral_norm_keeps_every_layer_at_unit_largest_singular_value():
+    torch.manual_seed(0)
+    cfg = DiscriminatorConfig(spectral_norm=True, batch_size=64, epochs=5)
+    disc = Discriminator(18, cfg)
+    opt = torch.optim.Adam(disc.parameters(), lr=1e-2)
+    expert, agent = torch.randn(512, 18) * 3, torch.randn(512, 18) * 3 + 2
+    update_discriminator(disc, opt, expert, agent, cfg, torch.Generator().manual_seed(0))
+    disc.train()
+    with torch.no_grad():
+        for _ in range(20):  # power iterations on the final weights
+            disc.logits(expert[:4])
+    disc.eval()
+    layers = [m for m in disc.net if isinstance(m, torch.nn.Linear)]
+    assert len(layers) == 3
+    for lin in layers:
+        sigma = torch.linalg.matrix_norm(lin.weight.detach(), ord=2).item()
+        assert sigma == pytest.approx(1.0, abs=1e-2)
+
+
+def test_vail_beta_rises_while_kl_exceeds_ic_and_falls_otherwise():
+    assert dual_ascent(1.0, 0.5, 0.1, 0.1) == pytest.approx(1.04)
+    assert dual_ascent(1.0, 0.0, 0.1, 0.1) == pytest.approx(0.99)
+    assert dual_ascent(0.001, 0.0, 0.1, 0.1) == 0.0
+    torch.manual_seed(0)
+    cfg = DiscriminatorConfig(batch_size=64, grad_penalty=1.0)
+    expert, agent = torch.randn(256, 18), torch.randn(256, 18) + 1
+    gen = torch.Generator().manual_seed(0)
+    rising = VAILDiscriminator(18, cfg, VAILConfig(info_constraint=0.0, beta_step=0.1))  # KL > 0 = I_c
+    opt = torch.optim.Adam(rising.parameters(), lr=1e-3)
+    betas = []
+    for _ in range(3):
+        stats = update_discriminator(rising, opt, expert, agent, cfg, gen)
+        assert stats["vail/kl"] > 0.0
+        betas.append(float(rising.beta))
+    assert betas[0] > 0 and betas[2] > betas[1] > betas[0]
+    falling = VAILDiscriminator(18, cfg, VAILConfig(info_constraint=1e3, beta_init=1.0, beta_step=1e-4))
+    opt = torch.optim.Adam(falling.parameters(), lr=1e-3)
+    stats = update_discriminator(falling, opt, expert, agent, cfg, gen)
+    assert stats["vail/kl"] < 1e3 and float(falling.beta) < 1.0
+    assert stats["vail/beta"] > float(falling.beta)
+
+
+def test_vail_reward_uses_the_encoder_mean():
+    torch.manual_seed(0)
+    disc = VAILDiscriminator(4, DiscriminatorConfig(hidden=(8,)))
+    x = torch.randn(10, 4)
+    r1, r2 = disc.reward(x), disc.reward(x)
+    assert torch.equal(r1, r2)
+    expected = torch.nn.functional.softplus(disc.head(disc.encode(x)[0]).squeeze(-1))
+    assert torch.allclose(r1, expected)
+
+
+# ----------------------------------------------------------------------- normalization --
+def test_welford_merge_equals_batch_statistics():
+    rng = np.random.default_rng(0)
+    data = rng.normal(3.0, 2.0, size=(1000, 18)) * rng.uniform(0.1, 10, 18)
+    rms = RunningMeanStd.zeros(18)
+    for part in np.array_split(data, [1, 7, 100, 101, 640]):
+        rms.update(part)
+    assert rms.count == 1000
+    assert np.allclose(rms.mean, data.mean(axis=0), rtol=1e-12)
+    assert np.allclose(rms.var, data.var(axis=0), rtol=1e-10)
+    a, b = RunningMeanStd.zeros(18), RunningMeanStd.zeros(18)
+    a.update(data[:300])
+    b.update(data[300:])
+    a.merge(b)
+    assert np.allclose(a.mean, data.mean(axis=0)) and np.allclose(a.var, data.var(axis=0))
+
+
+# -------------------------------------------------------------------------- policy file --
+def test_policy_file_acts_like_the_trained_mean(tmp_path):
+    torch.manual_seed(0)
+    agent = ActorCritic(18, 4, PPOConfig(hidden=(16, 16)))
+    rms = RunningMeanStd.zeros(18)
+    rms.update(np.random.default_rng(0).normal(size=(100, 18)))
+    path = export_policy(tmp_path / "policy.pt", agent, rms, chunk_k=1, chunk_m=0.01)
+    runner = load_policy_file(path)
+    obs = np.random.default_rng(1).normal(size=(3, 18))
+    with torch.no_grad():
+        expected = agent.actor(torch.from_numpy(rms.normalize(obs))).numpy()
+    assert np.allclose(runner.act(obs), expected, atol=1e-6)
+    assert np.allclose(runner.torque(obs), 50 * np.tanh(expected), atol=1e-4)
+    assert runner.payload["normalizer"]["count"] == 100
+
+
+# ------------------------------------------------------------------------------- resume --
+@pytest.fixture(scope="module")
+def expert_bag(tmp_path_factory):
+    from exo_gait.gait.run import record_bag, walk_conditions
+
+    path = tmp_path_factory.mktemp("bags") / "healthy"
+    return record_bag(walk_conditions(["healthy"], duration=2.0), 0, path)
+
+
+def _tiny(bag, **kw) -> TrainConfig:
+    base = TrainConfig(
+        name="tiny", seed=3, total_steps=4 * 8 * 4, expert_bag=str(bag), rollout_steps=8, checkpoint_every=2,
+        eval_every=0, eval_seconds=0.1, env=EnvConfig(conditions=("short_hamstring", "weak_hamstring"), nsim=4, nthread=1),
+        ppo=PPOConfig(hidden=(16, 16), epochs=2, minibatches=2),
+        disc=DiscriminatorConfig(hidden=(8, 8), grad_penalty=1.0, batch_size=16),
+    )
+    return dataclasses.replace(base, **kw)
+
+
+@pytest.mark.parametrize("variant", [dict(), dict(algo="vail", chunk_k=4), dict(lstm=True)], ids=["gail_gp", "vail_chunk", "lstm"])
+def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
+    cfg = _tiny(expert_bag, **variant)
+    straight = train_config(cfg, run_dir=tmp_path / "straight", progress=False)
+    assert straight["updates"] == 4
+    train_config(cfg, run_dir=tmp_path / "split", max_updates=2, progress=False)
+    resumed = train_config(cfg, resume=True, run_dir=tmp_path / "split", progress=False)
+    assert resumed["updates"] == 4 and resumed["steps"] == straight["steps"]
+    a = torch.load(tmp_path / "straight" / "checkpoint.pt", weights_only=False)
+    b = torch.load(tmp_path / "split" / "checkpoint.pt", weights_only=False)
+    for part in ("agent", "disc"):
+        for k in a[part]:
+            assert torch.equal(a[part][k], b[part][k]), f"{part}.{k} differs after resume"
+    assert a["normalizer"] == b["normalizer"]
+    runner = load_policy_file(resumed["policy_file"])
+    assert runner.act(np.zeros((2, 18))).shape == (2, 4)
+    assert np.isfinite(straight["last"]["eval/dtw"])
