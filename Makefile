@@ -4,7 +4,10 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv demo test bench bench-tests colcon clean
+.PHONY: venv demo test bench bench-tests colcon bags clean
+
+CONDITIONS := healthy short_hamstring weak_hamstring weak_iliopsoas short_hamstring_0.9 \
+	weak_hamstring_0.4 weak_hamstring_0.8+short_hamstring_0.9 short_iliopsoas_0.7
 
 venv: $(STAMP)
 
@@ -30,6 +33,10 @@ bench: venv
 colcon: venv
 	rm -rf /tmp/exo_gait_ws && mkdir -p /tmp/exo_gait_ws/src && ln -s $(CURDIR) /tmp/exo_gait_ws/src/exo_gait
 	cd /tmp/exo_gait_ws && $(CURDIR)/$(BIN)/colcon build --symlink-install
+
+# The committed gait bags: each condition walking 30 s under its committed reflex set.
+bags: venv
+	for c in $(CONDITIONS); do $(BIN)/exo-gait walk --condition $$c --duration 30 --record bags/$$c --json > bags/$$c.json || exit 1; done
 
 clean:
 	rm -rf $(VENV) build install log *.egg-info

@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 
 
 def _print(result: dict, as_json: bool) -> None:
@@ -65,6 +66,50 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     result = train(args.config, resume=args.resume)
     _print(result, args.json)
+    return 0
+
+
+def _exo_policy(spec: str | None):
+    """A policy file (or None) as the callable observation (n, 18) -> exo action (n, 4)."""
+    if spec is None:
+        return None
+    from exo_gait.irl.policy import load_policy_file
+
+    return load_policy_file(spec).act
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from exo_gait.evaluate import evaluate
+
+    result = evaluate(
+        args.condition, exo_policy=_exo_policy(args.policy), rollouts=args.rollouts, seed=args.seed,
+        duration=args.duration, reference=Path(args.reference), noise=args.noise, reflex=args.reflex,
+    )
+    if args.out:
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.out).write_text(json.dumps(result, indent=2))
+    _print(result if args.json else _evaluation_summary(result), args.json)
+    return 0
+
+
+def _evaluation_summary(result: dict) -> dict:
+    out = {"condition": result["condition"]}
+    for gait in ("pathological", "corrected"):
+        if gait in result:
+            r = result[gait]
+            out[gait] = ", ".join(f"{m} {r[m]['mean']:.4f} ± {r[m]['std']:.4f}" for m in ("mse", "mae", "dtw")) + f", falls {r['falls']}"
+    return out
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from exo_gait.report import report_command
+
+    path = report_command(
+        args.out, args.conditions, policy=_exo_policy(args.policy), rollouts=args.rollouts, seed=args.seed,
+        runs=args.runs, duration=args.duration, reference=Path(args.reference), noise=args.noise,
+        algorithm=args.algorithm, reflex=args.reflex,
+    )
+    print(f"wrote {path}")
     return 0
 
 
@@ -148,6 +193,31 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--resume", action="store_true", help="continue the run from its checkpoint")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_train)
+
+    def evaluation_args(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--policy", default=None, help="policy file (.pt from exo-gait train); omit for reflexes alone")
+        p.add_argument("--rollouts", type=int, default=10, help="rollouts per gait (default 10)")
+        p.add_argument("--seed", type=int, default=0, help="first seed of the initial-state noise (default 0)")
+        p.add_argument("--duration", type=float, default=10.0, help="seconds per rollout (default 10)")
+        p.add_argument("--noise", type=float, default=0.01, help="initial-state noise std, rad (default 0.01)")
+        p.add_argument("--reference", default="bags/healthy", help="healthy reference bag (default bags/healthy)")
+        p.add_argument("--reflex", default=None, help="reflex parameter file (default: the condition's committed set)")
+
+    p = sub.add_parser("evaluate", help="MSE, MAE and DTW of pathological and corrected gait against the healthy one")
+    p.add_argument("--condition", required=True, help="named condition or spec string")
+    evaluation_args(p)
+    p.add_argument("--out", default=None, help="also write the JSON result to this file")
+    p.add_argument("--json", action="store_true", help="print the full JSON")
+    p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("report", help="Markdown report with thesis-style tables and figures")
+    p.add_argument("--out", default="out/report", help="output folder (default out/report)")
+    p.add_argument("--conditions", nargs="+", default=["short_hamstring", "weak_hamstring", "weak_iliopsoas"],
+                   help="conditions to evaluate (default: the three training conditions)")
+    p.add_argument("--algorithm", default="policy", help="label of the policy in the tables")
+    p.add_argument("--runs", nargs="*", default=[], help="training run folders whose eval/dtw curves to plot")
+    evaluation_args(p)
+    p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("demo", help="the main job on embedded defaults (what `make demo` runs)")
     p.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default 10)")

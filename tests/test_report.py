@@ -1,0 +1,178 @@
+"""The evaluation report: tables, figures, TensorBoard curves, stick-figure kinematics (exo_gait.report)."""
+from __future__ import annotations
+
+import json
+import re
+
+import mujoco
+import numpy as np
+import pytest
+
+from exo_gait.evaluate import Gait
+from exo_gait.gait.run import record_bag, walk_conditions
+from exo_gait.model import DOF_NAMES, load_model
+from exo_gait.plots import STICK_POINTS, stick_figure_points
+from exo_gait.report import read_scalars, report_command, results_tables, stride_frames, write_report
+
+IMAGE = re.compile(r"!\[[^\]]*\]\(([^)]+)\)")
+
+
+def _stat(mean, std=0.1):
+    return {"mean": mean, "std": std}
+
+
+def _row(condition, algorithm=None, corrected=True):
+    gait = lambda m: {"mse": _stat(m), "mae": _stat(2 * m), "dtw": _stat(m / 2), "falls": 1,  # noqa: E731
+                      "mean_walked_time": 4.5, "rollouts": [{}] * 10}
+    row = {"condition": condition, "rollouts": 10, "pathological": gait(0.9)}
+    if corrected:
+        row["corrected"] = gait(0.5)
+    if algorithm:
+        row["algorithm"] = algorithm
+    return row
+
+
+def _summary_writer(log_dir, points):
+    from torch.utils.tensorboard import SummaryWriter
+
+    writer = SummaryWriter(str(log_dir))
+    for step, value in points:
+        writer.add_scalar("eval/dtw", value, step)
+        writer.add_scalar("train/loss", -value, step)
+    writer.close()
+
+
+@pytest.fixture(scope="module")
+def reference_bag(tmp_path_factory):
+    walked = walk_conditions(["healthy"], duration=2.0)
+    return record_bag(walked, 0, tmp_path_factory.mktemp("reference") / "healthy")
+
+
+def test_tensorboard_scalars_written_by_summary_writer_are_read_back_in_step_order(tmp_path):
+    points = [(0, 0.53), (2000, 0.41), (1000, 0.47), (3000, 0.19)]
+    _summary_writer(tmp_path / "run", points)
+    steps, values = read_scalars(tmp_path / "run")
+    np.testing.assert_array_equal(steps, [0, 1000, 2000, 3000])
+    np.testing.assert_allclose(values, [0.53, 0.47, 0.41, 0.19], rtol=1e-6)  # float32 in the events
+
+
+def test_a_rerun_writing_the_same_steps_again_keeps_the_latest_values(tmp_path):
+    _summary_writer(tmp_path / "run", [(0, 1.0), (10, 0.9)])
+    _summary_writer(tmp_path / "run", [(10, 0.5), (20, 0.4)])  # a second event file
+    steps, values = read_scalars(tmp_path / "run")
+    np.testing.assert_array_equal(steps, [0, 10, 20])
+    np.testing.assert_allclose(values, [1.0, 0.5, 0.4], rtol=1e-6)
+
+
+def test_missing_event_files_or_tags_raise_errors_naming_the_run(tmp_path):
+    with pytest.raises(FileNotFoundError, match="nowhere: no such TensorBoard run folder"):
+        read_scalars(tmp_path / "nowhere")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(FileNotFoundError, match="empty: holds no TensorBoard event file"):
+        read_scalars(tmp_path / "empty")
+    _summary_writer(tmp_path / "run", [(0, 1.0)])
+    with pytest.raises(ValueError, match=r"no scalar 'eval/mse'.*'eval/dtw', 'train/loss'"):
+        read_scalars(tmp_path / "run", tag="eval/mse")
+
+
+def test_tables_follow_the_thesis_layout_with_mean_plus_minus_std():
+    one = results_tables([_row("short_hamstring", "VAIL"), _row("weak_iliopsoas", "VAIL", corrected=False)])
+    assert "| Environment | Gait | MSE | MAE | DTW | Falls | Walked (s) |" in one
+    assert "| Short hamstring | Pathological | 0.900 ± 0.100 | 1.800 ± 0.100 | 0.450 ± 0.100 | 1/10 | 4.50 |" in one
+    assert "|  | Corrected | 0.500 ± 0.100 | 1.000 ± 0.100 | 0.250 ± 0.100 | 1/10 | 4.50 |" in one
+    assert "| Iliopsoas weakness | Pathological |" in one and one.count("Corrected") == 1
+    several = results_tables([_row("short_hamstring", "Vanilla"), _row("short_hamstring", "With gradient penalty")])
+    assert "| Algorithm | Gait |" in several and "| With gradient penalty | Pathological |" in several
+
+
+def test_bad_rows_are_refused_with_the_row_named(tmp_path):
+    with pytest.raises(ValueError, match=r"rows\[1\]: has \['condition'\]"):
+        write_report(tmp_path, [_row("healthy"), {"condition": "x"}])
+    bad = _row("healthy")
+    bad["corrected"]["dtw"] = _stat(float("nan"))
+    with pytest.raises(ValueError, match=r"rows\[0\] \(healthy\): corrected dtw"):
+        write_report(tmp_path, [bad])
+    with pytest.raises(ValueError, match="rows: empty"):
+        write_report(tmp_path, [])
+
+
+def test_report_writes_report_md_and_every_png_it_references_exists_and_is_not_empty(reference_bag, tmp_path):
+    _summary_writer(tmp_path / "runs" / "vail", [(0, 0.6), (1000, 0.3)])
+    (tmp_path / "runs" / "no_events").mkdir()
+    push = lambda obs: np.tile([1.0, -1.0, 1.0, -1.0], (obs.shape[0], 1))  # noqa: E731
+    out = tmp_path / "report"
+    md_path = report_command(out, ["healthy", "short_hamstring"], push, rollouts=2, seed=0, duration=1.5,
+                             reference=reference_bag, algorithm="constant push",
+                             runs=[tmp_path / "runs" / "vail", tmp_path / "runs" / "no_events"])
+    assert md_path == out / "report.md"
+    md = md_path.read_text(encoding="utf-8")
+    images = IMAGE.findall(md)
+    assert len(images) == 2 * 3 + 1  # per condition: trajectories, DTW matching, stick figures; + training
+    for rel in images:
+        png = out / rel
+        assert png.is_file() and png.stat().st_size > 1000, rel
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "| Short hamstring | Pathological |" in md and "|  | Corrected |" in md
+    assert "no_events: holds no TensorBoard event file" in md  # said, not crashed
+    assert "vail: 2 points" in md
+    rows = json.loads((out / "evaluation.json").read_text())
+    assert [r["condition"] for r in rows] == ["healthy", "short_hamstring"]
+    assert rows[1]["pathological"]["falls"] == 2 and rows[0]["algorithm"] == "constant push"
+
+
+def test_a_report_without_runs_or_figures_says_so(tmp_path):
+    md = write_report(tmp_path, [_row("healthy")]).read_text(encoding="utf-8")
+    assert "No TensorBoard runs were given" in md and not IMAGE.findall(md)
+
+
+def test_stick_figure_kinematics_match_mujoco_body_positions_set_by_joint_name():
+    model = load_model()
+    rng = np.random.default_rng(3)
+    q = np.zeros((5, 9))
+    q[:, DOF_NAMES.index("pelvis_tx")] = rng.uniform(-1, 5, 5)
+    q[:, DOF_NAMES.index("pelvis_ty")] = rng.uniform(0.8, 1.0, 5)
+    for dof in DOF_NAMES:
+        if dof not in ("pelvis_tx", "pelvis_ty"):
+            q[:, DOF_NAMES.index(dof)] = rng.uniform(-0.8, 0.8, 5)
+    points = stick_figure_points(q, model)
+    data = mujoco.MjData(model)
+    bodies = {"pelvis": "pelvis", "torso": "torso", "hip_r": "femur_r", "knee_r": "tibia_r", "ankle_r": "calcn_r",
+              "hip_l": "femur_l", "knee_l": "tibia_l", "ankle_l": "calcn_l"}
+    for k in range(len(q)):
+        for dof, value in zip(DOF_NAMES, q[k]):  # by name, independent of ModelInfo's index map
+            data.joint(dof).qpos[0] = value
+        mujoco.mj_forward(model, data)
+        for point, body in bodies.items():
+            np.testing.assert_allclose(points[k, STICK_POINTS.index(point)], data.body(body).xpos[[0, 2]], atol=1e-12)
+    p = {name: points[:, i] for i, name in enumerate(STICK_POINTS)}
+    # rigid segments: thigh 0.396 m, shank 0.43 m (h0914.xml), torso bone 0.3214 m, whatever the pose
+    np.testing.assert_allclose(np.linalg.norm(p["knee_r"] - p["hip_r"], axis=1), 0.396, atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(p["ankle_l"] - p["knee_l"], axis=1), 0.43, atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(p["head"] - p["torso"], axis=1), np.hypot(0.03, 0.32), atol=1e-6)
+    # the planar convention: hip flexion swings the knee forward of the hip (pelvis upright)
+    straight = np.zeros((1, 9))
+    straight[0, DOF_NAMES.index("pelvis_ty")] = 0.95
+    straight[0, DOF_NAMES.index("hip_flexion_r")] = 0.5
+    s = stick_figure_points(straight, model)[0]
+    knee, hip = s[STICK_POINTS.index("knee_r")], s[STICK_POINTS.index("hip_r")]
+    np.testing.assert_allclose(knee - hip, [0.396 * np.sin(0.5), -0.396 * np.cos(0.5)], atol=1e-9)
+
+
+def test_stick_frames_are_taken_at_dtw_matched_indices():
+    t = np.arange(300) * 0.01
+    q = np.zeros((300, 9))
+    q[:, 3] = np.sin(2 * np.pi * t)
+    ref = Gait(t, q, np.zeros_like(q), label="healthy")
+    late = Gait(t[:200], q[10:210], np.zeros((200, 9)), label="corrected")  # 0.1 s ahead of the reference
+    from exo_gait.metrics import dtw
+
+    pairs = dtw(late.observations, ref.observations).path
+    gi, ri = stride_frames(late, ref, pairs, frames=5)
+    assert len(gi) == 5 and gi[0] >= 0 and gi[-1] < 200 and gi[-1] - gi[0] == 120
+    interior = (gi > 20) & (gi < 180)
+    np.testing.assert_array_equal(ri[interior], gi[interior] + 10)
+
+
+def test_stick_figure_points_refuse_bad_joint_angles():
+    with pytest.raises(ValueError, match=r"expected finite \(T, 9\)"):
+        stick_figure_points(np.zeros((3, 8)))
