@@ -42,6 +42,6 @@ setup(
     tests_require=["pytest"],
     entry_points={
         "console_scripts": [f"{PACKAGE.replace('_', '-')}={PACKAGE}.cli:main"]
-        + [f"{name}={PACKAGE}.nodes.{name}:main" for name in NODES if False],
+        + [f"{name}={PACKAGE}.nodes.{name}:main" for name in NODES],
     },
 )

@@ -51,6 +51,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from exo_gait.bench.reflex import run
 
         result = run()
+    elif args.what == "graph":
+        from exo_gait.bench.graph import run
+
+        result = run()
     elif args.what == "train":
         from exo_gait.bench.train import run
 
@@ -113,6 +117,12 @@ def cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_up(args: argparse.Namespace) -> int:
+    from exo_gait.nodes.graph import run_from_args
+
+    return run_from_args(args)
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     from exo_gait.demo import run
 
@@ -156,7 +166,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_info)
 
     p = sub.add_parser("bench", help="benchmarks that print figures")
-    p.add_argument("what", choices=["sim", "dtw", "reflex", "train"], help="what to measure")
+    p.add_argument("what", choices=["sim", "dtw", "reflex", "train", "graph"], help="what to measure")
     p.add_argument("--nsim", type=int, nargs="+", default=[1, 64, 256], help="batch sizes (sim)")
     p.add_argument("--seconds", type=float, default=0.3, help="simulated seconds per timing run (sim)")
     p.add_argument("--json", action="store_true", help="print JSON")
@@ -218,6 +228,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--runs", nargs="*", default=[], help="training run folders whose eval/dtw curves to plot")
     evaluation_args(p)
     p.set_defaults(func=cmd_report)
+
+    from exo_gait.nodes.graph import build_parser as graph_arguments
+
+    p = sub.add_parser("up", help="start the ROS 2 node graph, one process per node, and summarize the run")
+    graph_arguments(p)
+    p.set_defaults(func=cmd_up)
 
     p = sub.add_parser("demo", help="the main job on embedded defaults (what `make demo` runs)")
     p.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default 10)")

@@ -18,6 +18,7 @@ from .arrays import (
 from .cdr import from_cdr, to_cdr
 from .diagnostics import diagnostic_array_to_metrics, diagnostic_level, metrics_to_diagnostic_array
 from .joint_state import joint_state_to_msg, msg_to_joint_state
+from .sensing import SENSING_LABELS, msg_to_sensing, sensing_to_msg
 from .stamps import clock_msg, clock_to_seconds, time_msg, time_to_seconds
 from .topics import (
     CLOCK_TOPIC,

@@ -1,0 +1,100 @@
+"""assist_policy node: the exoskeleton's assistance policy, one command per control period.
+
+Subscribes /joint_states; on the first joint state of every control period (10 ms of stamps) it
+builds the 18-d observation (`sim.observation`), runs the policy (`exo_gait.policies.load_policy`:
+"zero", "pd" or a trained policy file, with action chunking and temporal ensembling when the
+policy has them) and publishes 4 torques (N·m; hip_r, knee_r, hip_l, knee_l) on
+/exo_effort_controller/commands — what a ros2_control JointGroupEffortController (a real
+exoskeleton driver) takes. No joint states, no commands: the driver's timeout then gives zero torque.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from rclpy.node import Node
+
+import msg_adapters as ma
+from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, write_summary
+from exo_gait.policies import load_policy
+from exo_gait.sim import observation
+
+PARAMETERS = {
+    "policy": "zero",  # "zero", "pd" or a policy file path
+    "kp": [5.0, 5.0, 5.0, 5.0],  # N·m/rad, pd policy, EXO_JOINTS order
+    "kd": [0.5, 0.5, 0.5, 0.5],  # N·m·s/rad, pd policy
+    "q_target": [0.0, 0.0, 0.0, 0.0],  # rad, pd policy
+    "chunk": 0,  # actions per prediction of a chunked policy; 0 = as the file says
+    "ensemble_m": 0.01,  # m of the temporal-ensembling weights exp(-m·i)
+    "control_period": 0.01,  # s of joint-state stamps between commands
+    "qos_depth": 1000,
+    "summary_path": "",
+}
+
+
+class AssistPolicyNode(Node):
+    def __init__(self):
+        super().__init__("assist_policy")
+        p = declare(self, PARAMETERS)
+        self.p = p
+        self.policy = load_policy(p["policy"], kp=p["kp"], kd=p["kd"], q_target=p["q_target"],
+                                  chunk=p["chunk"] or None, ensemble_m=p["ensemble_m"])
+        qos = stream_qos(p["qos_depth"])
+        self.pub = self.create_publisher(ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, qos)
+        self.inbox = Inbox(self, ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC, qos,
+                           self.on_joint_state)
+        self.period = float(p["control_period"])
+        self.last_stamp = None
+        self.published = 0
+        self.compute_us: list[float] = []
+        self.get_logger().info(f"policy {self.policy.name}, one command per {self.period} s")
+
+    def on_joint_state(self, msg) -> None:
+        t0 = time.perf_counter()
+        try:
+            q, qd = ma.msg_to_joint_state(msg)
+            stamp = ma.time_to_seconds(msg.header.stamp)
+        except ValueError as exc:
+            self.get_logger().error(f"joint state ignored: {exc}", throttle_duration_sec=1.0)
+            return
+        if self.last_stamp is not None:
+            if stamp < self.last_stamp:  # the walk restarted
+                self.policy.reset()
+            elif stamp < self.last_stamp + self.period - 1e-6:
+                return  # not yet the next control period
+        self.last_stamp = stamp
+        torques = np.asarray(self.policy(observation(q, qd)), dtype=np.float64)
+        if torques.shape != (4,) or not np.isfinite(torques).all():
+            self.get_logger().error(f"policy {self.policy.name} returned {torques.tolist()}; expected 4 finite "
+                                    "torques (N·m); publishing zero torque", throttle_duration_sec=1.0)
+            torques = np.zeros(4)
+        self.pub.publish(ma.command_to_msg(torques))
+        self.published += 1
+        if len(self.compute_us) < 100_000:
+            self.compute_us.append(1e6 * (time.perf_counter() - t0))
+
+    def loop(self, stop: StopFlag) -> None:
+        """Answer joint states as they arrive (read directly: lowest latency), and spin the rest
+        of the node (clock, parameter services) between them."""
+        from rclpy.executors import SingleThreadedExecutor
+
+        executor = SingleThreadedExecutor(context=self.context)
+        executor.add_node(self)
+        while not stop:
+            if not self.inbox.wait(0.02):
+                executor.spin_once(timeout_sec=0)
+        executor.remove_node(self)
+
+    def finish(self) -> None:
+        c = np.asarray(self.compute_us) if self.compute_us else np.full(1, np.nan)
+        write_summary(self.p["summary_path"], {
+            "node": "assist_policy", "policy": self.policy.name, "published": {ma.COMMAND_TOPIC: self.published},
+            "callback_us_p50": float(np.percentile(c, 50)), "callback_us_p99": float(np.percentile(c, 99))})
+
+
+def main(args=None) -> int:
+    return run(AssistPolicyNode, args, lambda node, stop: node.loop(stop))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,136 @@
+"""Shared plumbing of the nodes: stop on SIGINT/SIGTERM, a low-overhead message inbox for the
+1 kHz lock-step exchange, parameter helpers, QoS profiles and run summaries."""
+from __future__ import annotations
+
+import json
+import signal
+import time
+from pathlib import Path
+from typing import Any, Callable
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
+
+
+def stream_qos(depth: int = 1000) -> QoSProfile:
+    """Reliable keep-last QoS for the graph's streams (deep enough that a recorder keeps all)."""
+    return QoSProfile(depth=int(depth), reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
+
+
+def record_qos() -> QoSProfile:
+    """Reliable keep-all QoS for the recorder's subscriptions (no sample dropped by its reader)."""
+    return QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
+
+
+class StopFlag:
+    """Set by SIGINT or SIGTERM (rclpy's own handlers are off, so nodes finish cleanly:
+    flush bags, write summaries, wait for their last messages to be acknowledged)."""
+
+    def __init__(self):
+        self.requested = False
+        self.signal: int | None = None
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, self._handle)
+
+    def _handle(self, signum, _frame) -> None:
+        self.requested = True
+        self.signal = signum
+
+    def __bool__(self) -> bool:
+        return self.requested or not rclpy.ok()
+
+
+class Inbox:
+    """A subscription read directly (no executor): `take()` the next message without waiting,
+    `wait(timeout_s)` for one. Both pass every message through `handle(msg)` — the callback the
+    executor calls too — so spinning the node elsewhere loses nothing."""
+
+    def __init__(self, node: Node, msg_type, topic: str, qos: QoSProfile, handle: Callable[[Any], None],
+                 raw: bool = False):
+        self.handle = handle
+        self.sub = node.create_subscription(msg_type, topic, handle, qos, raw=raw)
+        self._ws = _rclpy.WaitSet(1, 0, 0, 0, 0, 0, node.context.handle)
+
+    def take(self) -> bool:
+        """Handle one waiting message; False when none was waiting."""
+        got = self.sub.handle.take_message(self.sub.msg_type, self.sub.raw)
+        if got is None:
+            return False
+        self.handle(got[0])
+        return True
+
+    def wait(self, timeout_s: float) -> bool:
+        """Handle the next message, waiting up to timeout_s (s, wall); False on timeout."""
+        if self.take():
+            return True
+        deadline = time.perf_counter() + timeout_s
+        while True:
+            left = deadline - time.perf_counter()
+            if left <= 0:
+                return False
+            self._ws.clear_entities()
+            self._ws.add_subscription(self.sub.handle)
+            self._ws.wait(int(left * 1e9))
+            if self.take():
+                return True
+
+    def publisher_count(self) -> int:
+        return self.sub.get_publisher_count()
+
+
+def declare(node: Node, defaults: dict[str, Any]) -> dict[str, Any]:
+    """Declare every parameter of `defaults` (name -> default) and return their values."""
+    return {name: node.declare_parameter(name, value).value for name, value in defaults.items()}
+
+
+def write_summary(path: str, summary: dict) -> None:
+    """Write a node's run summary as JSON at `path` (nothing when path is empty)."""
+    if path:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(path).with_suffix(".tmp")
+        tmp.write_text(json.dumps(summary, indent=2, default=float))
+        tmp.replace(path)
+
+
+def spin_until_stopped(node: Node, stop: StopFlag, step_s: float = 0.05) -> None:
+    """Spin `node` on a single-threaded executor until SIGINT/SIGTERM."""
+    executor = SingleThreadedExecutor(context=node.context)
+    executor.add_node(node)
+    try:
+        while not stop:
+            executor.spin_once(timeout_sec=step_s)
+    finally:
+        executor.remove_node(node)
+
+
+def run(node_class: Callable[[], Node], args=None, body: Callable[[Node, StopFlag], None] | None = None) -> int:
+    """main() of a node: init without rclpy's signal handlers, build, spin (or `body`), finish
+    (`node.finish()` when it has one), shut down. Exceptions are logged, never re-raised past here."""
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = StopFlag()
+    node = None
+    code = 0
+    try:
+        node = node_class()
+        (body or spin_until_stopped)(node, stop)
+    except Exception as exc:  # noqa: BLE001 - a node reports and exits; it never takes others down
+        if node is not None:
+            node.get_logger().fatal(f"stopped by {type(exc).__name__}: {exc}")
+        else:
+            print(f"[FATAL] node could not start: {type(exc).__name__}: {exc}", flush=True)
+        code = 1
+    finally:
+        if node is not None:
+            finish = getattr(node, "finish", None)
+            if finish is not None:
+                try:
+                    finish()
+                except Exception as exc:  # noqa: BLE001
+                    node.get_logger().error(f"finishing failed: {type(exc).__name__}: {exc}")
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code

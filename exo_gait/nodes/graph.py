@@ -1,0 +1,212 @@
+"""`exo-gait up`: the whole graph, every node its own process, supervised.
+
+Starts reflex_controller, assist_policy, dtw_evaluator, (bag_recorder) and simulator as
+`python -m exo_gait.nodes.<name> --ros-args --params-file params/nodes.yaml --params-file <run overrides>`
+on one ROS_DOMAIN_ID with discovery kept on localhost, waits for the simulator to finish its
+`duration` (or for Ctrl-C), then stops every node with SIGINT — simulator first, recorder last —
+and prints a summary (sim time, real-time factor, DTW, message counts) from the nodes' own
+run summaries. A node that dies is reported; the others go on.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+NODES_YAML = REPO_ROOT / "params" / "nodes.yaml"
+NODE_NAMES = ("simulator", "reflex_controller", "assist_policy", "dtw_evaluator", "bag_recorder", "bag_player")
+
+
+def default_domain_id() -> int:
+    """A ROS_DOMAIN_ID for this run (10..99, from the process id) so parallel runs do not meet."""
+    return 10 + os.getpid() % 90
+
+
+def node_env(domain_id: int) -> dict:
+    """Environment of a node process: the domain, localhost discovery, this source tree importable."""
+    env = dict(os.environ)
+    env["ROS_DOMAIN_ID"] = str(int(domain_id))
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    env["PYTHONPATH"] = os.pathsep.join([str(REPO_ROOT)] + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
+    env["PYTHONUNBUFFERED"] = "1"
+    env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
+    return env
+
+
+class Graph:
+    """Node processes on one domain; logs and summaries under `run_dir`."""
+
+    def __init__(self, domain_id: int | None = None, run_dir: str | Path | None = None,
+                 params_file: Path | None = NODES_YAML):
+        self.domain_id = default_domain_id() if domain_id is None else int(domain_id)
+        self.run_dir = Path(run_dir) if run_dir else Path(tempfile.mkdtemp(prefix="exo_gait_up_"))
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        self.params_file = params_file if params_file and Path(params_file).exists() else None
+        self.procs: dict[str, subprocess.Popen] = {}
+        self._logs: dict[str, object] = {}
+        self.env = node_env(self.domain_id)
+
+    def summary_path(self, name: str) -> Path:
+        return self.run_dir / f"{name}.summary.json"
+
+    def log_path(self, name: str) -> Path:
+        return self.run_dir / f"{name}.log"
+
+    def start(self, name: str, params: dict | None = None, node: str | None = None) -> subprocess.Popen:
+        """Start node module `node` (default `name`) as process `name` with parameter overrides."""
+        node = node or name
+        if node not in NODE_NAMES:
+            raise ValueError(f"unknown node {node!r}; expected one of {NODE_NAMES}")
+        overrides = {"summary_path": str(self.summary_path(name)), **(params or {})}
+        override_file = self.run_dir / f"{name}.params.yaml"
+        override_file.write_text(yaml.safe_dump({node: {"ros__parameters": overrides}}))
+        cmd = [sys.executable, "-m", f"exo_gait.nodes.{node}", "--ros-args"]
+        if self.params_file is not None:
+            cmd += ["--params-file", str(self.params_file)]
+        cmd += ["--params-file", str(override_file)]
+        log = open(self.log_path(name), "ab")
+        self._logs[name] = log
+        self.summary_path(name).unlink(missing_ok=True)
+        proc = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT, cwd=str(REPO_ROOT),
+                                start_new_session=True)
+        self.procs[name] = proc
+        return proc
+
+    def alive(self, name: str) -> bool:
+        proc = self.procs.get(name)
+        return proc is not None and proc.poll() is None
+
+    def stop(self, name: str, timeout: float = 10.0, sig: int = signal.SIGINT) -> int | None:
+        """Signal process `name` (SIGINT: clean stop) and wait; SIGKILL after `timeout` s."""
+        proc = self.procs.get(name)
+        if proc is None:
+            return None
+        if proc.poll() is None:
+            try:
+                proc.send_signal(sig)
+                proc.wait(timeout)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait(5)
+        log = self._logs.pop(name, None)
+        if log is not None:
+            log.close()
+        return proc.returncode
+
+    def stop_all(self, order: list[str] | None = None) -> dict[str, int | None]:
+        names = order or list(self.procs)
+        names += [n for n in self.procs if n not in names]
+        return {name: self.stop(name) for name in names}
+
+    def log(self, name: str) -> str:
+        path = self.log_path(name)
+        return path.read_text(errors="replace") if path.exists() else ""
+
+    def summary(self, name: str) -> dict | None:
+        path = self.summary_path(name)
+        try:
+            return json.loads(path.read_text())
+        except (OSError, ValueError):
+            return None
+
+
+def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "lockstep", duration: float = 10.0,
+       record: str | None = None, domain_id: int | None = None, reference_bag: str | None = None,
+       run_dir: str | None = None, overwrite: bool = False) -> dict:
+    """Run the graph for `duration` s of sim time (0: until Ctrl-C); returns the summary dict.
+
+    condition: patient condition. policy: "zero", "pd", a policy file, or None (no assist_policy
+    node: zero torque). mode: "lockstep" or "realtime". record: bag directory to record into.
+    reference_bag: healthy reference for the DTW evaluator (default: params/nodes.yaml's).
+    """
+    if mode not in ("lockstep", "realtime"):
+        raise ValueError(f"mode {mode!r}: expected 'lockstep' or 'realtime'")
+    graph = Graph(domain_id, run_dir)
+    common = {"condition": condition}
+    wall0 = time.perf_counter()
+    interrupted = False
+    try:
+        graph.start("reflex_controller", common)
+        if policy:
+            graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True})
+        evaluator = {"use_sim_time": True}
+        if reference_bag:
+            evaluator["reference_bag"] = str(reference_bag)
+        graph.start("dtw_evaluator", evaluator)
+        if record:
+            graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
+        graph.start("simulator", {**common, "mode": mode, "duration": float(duration),
+                                  "require_policy": bool(policy) and mode == "lockstep",
+                                  "joint_state_subscribers": int(bool(policy)) + 1 + int(bool(record))})
+        while graph.alive("simulator"):
+            for name in list(graph.procs):
+                if name != "simulator" and not graph.alive(name) and name not in getattr(graph, "_reported", set()):
+                    graph.__dict__.setdefault("_reported", set()).add(name)
+                    print(f"[exo-gait up] node {name} exited with {graph.procs[name].returncode}; "
+                          f"see {graph.log_path(name)}", file=sys.stderr)
+            time.sleep(0.1)
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        codes = graph.stop_all(["simulator", "assist_policy", "reflex_controller", "dtw_evaluator", "bag_recorder"])
+    sim = graph.summary("simulator") or {}
+    ev = graph.summary("dtw_evaluator") or {}
+    rec = graph.summary("bag_recorder") or {}
+    result = {
+        "condition": condition, "policy": policy, "mode": mode, "domain_id": graph.domain_id,
+        "sim_time": sim.get("sim_time"), "wall_time": sim.get("wall_time"),
+        "real_time_factor": sim.get("real_time_factor"), "falls": sim.get("falls"),
+        "dtw": (ev.get("last") or {}).get("dtw"), "mse": (ev.get("last") or {}).get("mse"),
+        "mae": (ev.get("last") or {}).get("mae"), "evaluation_problem": ev.get("problem") or None,
+        "published": sim.get("published"), "commands": sim.get("commands"),
+        "recorded": rec.get("recorded"), "bag": rec.get("bag"),
+        "exit_codes": codes, "interrupted": interrupted, "logs": str(graph.run_dir),
+        "supervisor_wall_time": time.perf_counter() - wall0,
+    }
+    return result
+
+
+def build_parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
+    """The `exo-gait up` arguments, on `p` (a sub-command parser) or a new parser."""
+    if p is None:
+        p = argparse.ArgumentParser(prog="exo-gait up", description="run the exo_gait ROS 2 graph, one process per node")
+    p.add_argument("--condition", default="healthy", help="patient condition (default healthy)")
+    p.add_argument("--policy", default="zero", help="'zero', 'pd', a policy file, or 'none' (default zero)")
+    p.add_argument("--mode", choices=["lockstep", "realtime"], default="lockstep")
+    p.add_argument("--duration", type=float, default=10.0, help="s of sim time; 0 = until Ctrl-C (default 10)")
+    p.add_argument("--record", default=None, metavar="DIR", help="record the graph's topics into this bag")
+    p.add_argument("--reference-bag", default=None, help="healthy reference gait bag for the DTW evaluator")
+    p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID (default: from the process id)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_from_args(build_parser().parse_args(argv))
+
+
+def run_from_args(args: argparse.Namespace) -> int:
+    result = up(args.condition, None if args.policy == "none" else args.policy, args.mode, args.duration,
+                args.record, args.domain_id, args.reference_bag)
+    if args.json:
+        print(json.dumps(result, indent=2, default=str))
+    else:
+        rtf = result["real_time_factor"]
+        print(f"sim time {result['sim_time']} s, real-time factor {rtf if rtf is None else round(rtf, 2)}, "
+              f"DTW {result['dtw']}")
+        for key, value in result.items():
+            print(f"{key}: {value}")
+    return 0 if all(c in (0, None) for c in result["exit_codes"].values()) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,98 @@
+"""reflex_controller node: SCONE's GH2010 gait controller (`ReflexController.step`) on the
+simulator's muscle sensing, one update per physics step (1 kHz).
+
+Subscribes /muscle_sensing (a ReflexSensors sample with its step index), publishes
+/muscle_excitation (14 excitations in [0.01, 1], MUSCLE_NAMES) in answer to every sample, and
+/leg_states (gait state per leg) every leg_state_period s. A sample with step 0 (a walk's first)
+initializes the controller exactly as `Walker.reset` does; so does the first sample this node
+sees, when it joins a running walk.
+"""
+from __future__ import annotations
+
+import numpy as np
+from rclpy.node import Node
+
+import msg_adapters as ma
+from exo_gait.gait.run import reflex_file_for
+from exo_gait.gait.walk import leg_length
+from exo_gait.impairments import impaired_params
+from exo_gait.model import MUSCLE_NAMES
+from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, write_summary
+from exo_gait.reflex.controller import ReflexController
+from exo_gait.reflex.params import load_init_state, load_params
+from exo_gait.sim import BatchSim
+
+PARAMETERS = {
+    "condition": "healthy",  # the patient, for SCONE's leg length (m) of its model
+    "reflex_file": "",  # reflex gains (.yaml or .par); "" = the condition's committed set
+    "leg_state_period": 0.01,  # s (in physics steps of 1 ms) between /leg_states messages
+    "qos_depth": 1000,
+    "summary_path": "",
+}
+
+
+def model_leg_length(condition: str) -> float:
+    """SCONE's leg length (m) in the initial pose, computed as the Walker computes it."""
+    sim = BatchSim(1, impaired_params([condition]))
+    sim.reset(qpos=load_init_state().positions)
+    return leg_length(sim)
+
+
+class ReflexControllerNode(Node):
+    def __init__(self):
+        super().__init__("reflex_controller")
+        p = declare(self, PARAMETERS)
+        self.p = p
+        reflex = p["reflex_file"] or str(reflex_file_for(p["condition"]))
+        self.controller = ReflexController(load_params(reflex), leg_length=model_leg_length(p["condition"]))
+        self.state = None
+        self.leg_every = max(1, round(p["leg_state_period"] / self.controller.dt))
+        qos = stream_qos(p["qos_depth"])
+        self.pub_excitation = self.create_publisher(ma.topic_class(ma.EXCITATION_TOPIC), ma.EXCITATION_TOPIC, qos)
+        self.pub_legs = self.create_publisher(ma.topic_class(ma.LEG_STATES_TOPIC), ma.LEG_STATES_TOPIC, qos)
+        self.inbox = Inbox(self, ma.topic_class(ma.MUSCLE_SENSING_TOPIC), ma.MUSCLE_SENSING_TOPIC, qos, self.on_sensing)
+        self.counts = {ma.EXCITATION_TOPIC: 0, ma.LEG_STATES_TOPIC: 0}
+        self.updates = 0
+        self.get_logger().info(f"GH2010 reflexes from {reflex}, leg length {self.controller.leg_length:.4f} m")
+
+    def on_sensing(self, msg) -> None:
+        try:
+            sensors, step = ma.msg_to_sensing(msg)
+        except ValueError as exc:
+            self.get_logger().error(f"muscle sensing rejected: {exc}; no excitations for this sample",
+                                    throttle_duration_sec=1.0)
+            return
+        if self.state is None or step == 0:
+            self.state = self.controller.init_state(1, sensors)
+            if step != 0:
+                self.get_logger().warn(f"joined a running walk at step {step}: reflex delays start from this sample")
+        excitation = self.controller.step(self.state, sensors)
+        self.pub_excitation.publish(ma.labelled_array_to_msg(excitation[0], MUSCLE_NAMES))
+        self.counts[ma.EXCITATION_TOPIC] += 1
+        self.updates += 1
+        if step % self.leg_every == 0:
+            self.pub_legs.publish(ma.leg_states_to_msg(np.maximum(self.state.leg_state[0], 0)))
+            self.counts[ma.LEG_STATES_TOPIC] += 1
+
+    def loop(self, stop: StopFlag) -> None:
+        while not stop:
+            self.inbox.wait(0.1)
+
+    def finish(self) -> None:
+        from rclpy.duration import Duration
+
+        for pub in (self.pub_excitation, self.pub_legs):
+            try:
+                pub.wait_for_all_acked(Duration(seconds=2.0))
+            except Exception:  # noqa: BLE001
+                pass
+        write_summary(self.p["summary_path"], {"node": "reflex_controller", "updates": self.updates,
+                                               "published": dict(self.counts)})
+
+
+def main(args=None) -> int:
+    return run(ReflexControllerNode, args, lambda node, stop: node.loop(stop))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,289 @@
+"""simulator node: the H0914 walker in MuJoCo, stepped at 1 kHz, as the exoskeleton's stand-in.
+
+Per physics step k (t = k·dt, dt = 1 ms): publish the muscle sensing (/muscle_sensing, a
+ReflexSensors sample); take the reflex controller's excitations (/muscle_excitation); apply them
+and the exo torques with `BatchSim.step` — the same step code as `Walker.step`. Every control
+period (10 ms) publish /joint_states and take /exo_effort_controller/commands (N·m, hip_r, knee_r,
+hip_l, knee_l; validated, clamped to ±torque_limit, zero when older than command_timeout s of sim
+time). /clock carries the sim time every clock_period s.
+
+mode "lockstep": waits for each step's excitations and, while an assist policy publishes, for
+each period's command; deterministic (same /joint_states as the in-process Walker). A missing
+reflex controller pauses the simulation with a warning; a missing policy means zero exo torque,
+with a warning, until commands return. mode "realtime": paced by the wall clock, zero-order hold
+of the latest excitations and command, as hardware would.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from rclpy.node import Node
+
+import msg_adapters as ma
+from exo_gait.gait.run import reflex_file_for
+from exo_gait.gait.walk import PELVIS_TY, WalkConfig, Walker, reflex_sensors
+from exo_gait.model import MUSCLE_NAMES
+from exo_gait.muscles import MIN_ACTIVATION
+from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, write_summary
+from exo_gait.reflex.params import load_params
+from exo_gait.safety import DEFAULT_TIMEOUT, CommandGuard, reject, torque_to_action
+
+PARAMETERS = {
+    "condition": "healthy",  # impairment condition (exo_gait.impairments)
+    "reflex_file": "",  # reflex parameters (initial state offsets, initial load); "" = the condition's set
+    "mode": "lockstep",  # "lockstep" or "realtime"
+    "duration": 0.0,  # s of sim time, then exit; 0 = until stopped
+    "control_period": 0.01,  # s: /joint_states and command period
+    "clock_period": 0.01,  # s: /clock period
+    "command_timeout": DEFAULT_TIMEOUT,  # s of sim time: older commands give zero torque
+    "torque_limit": 50.0,  # N·m clamp
+    "command_wait": 0.25,  # s (wall, lockstep): longest wait for a period's command before zero torque
+    "excitation_warn": 1.0,  # s (wall, lockstep): warn (and re-send the sensing) after waiting this long
+    "require_policy": False,  # lockstep: wait at start until an assist policy publishes commands
+    "joint_state_subscribers": 0,  # at start, wait until /joint_states has this many subscribers
+    "start_timeout": 30.0,  # s (wall): longest wait for the reflex controller (and policy) at start
+    "on_fall": "stop",  # "stop" (exit), "reset" (restart the walk) or "continue"
+    "qos_depth": 1000,
+    "summary_path": "",  # JSON run summary written at exit
+}
+
+
+class SimulatorNode(Node):
+    def __init__(self):
+        super().__init__("simulator")
+        p = declare(self, PARAMETERS)
+        self.p = p
+        if p["mode"] not in ("lockstep", "realtime"):
+            raise ValueError(f"parameter mode is {p['mode']!r}; expected 'lockstep' or 'realtime'")
+        if p["on_fall"] not in ("stop", "reset", "continue"):
+            raise ValueError(f"parameter on_fall is {p['on_fall']!r}; expected 'stop', 'reset' or 'continue'")
+        reflex = p["reflex_file"] or str(reflex_file_for(p["condition"]))
+        self.walker = Walker([p["condition"]], load_params(reflex), WalkConfig())
+        self.walker.reset()
+        self.sim = self.walker.sim
+        self.dt = self.sim.config.dt
+        self.control_steps = max(1, round(p["control_period"] / self.dt))
+        self.clock_steps = max(1, round(p["clock_period"] / self.dt))
+        self.guard = CommandGuard(p["torque_limit"], p["command_timeout"])
+        qos = stream_qos(p["qos_depth"])
+        self.pub_clock = self.create_publisher(ma.topic_class(ma.CLOCK_TOPIC), ma.CLOCK_TOPIC, qos)
+        self.pub_joints = self.create_publisher(ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC, qos)
+        self.pub_sensing = self.create_publisher(ma.topic_class(ma.MUSCLE_SENSING_TOPIC), ma.MUSCLE_SENSING_TOPIC, qos)
+        self.excitation_inbox = Inbox(self, ma.topic_class(ma.EXCITATION_TOPIC), ma.EXCITATION_TOPIC, qos,
+                                      self.on_excitation)
+        self.command_inbox = Inbox(self, ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, qos, self.on_command)
+        self.excitation = np.full((1, len(MUSCLE_NAMES)), MIN_ACTIVATION)
+        self.new_excitation = False
+        self.new_command = False
+        self.total_steps = 0  # physics steps since start (sim time = total_steps·dt)
+        self.episode_steps = 0  # since the last (re)start of the walk
+        self.counts = {ma.CLOCK_TOPIC: 0, ma.JOINT_STATES_TOPIC: 0, ma.MUSCLE_SENSING_TOPIC: 0}
+        self.received = {ma.EXCITATION_TOPIC: 0, ma.COMMAND_TOPIC: 0}
+        self.policy_lost = False
+        self.falls: list[float] = []
+        self.paused_s = 0.0
+        self.wall_start = None
+        self.wall_end = None
+        self.get_logger().info(f"{p['condition']} with {reflex}, {p['mode']}, dt {self.dt} s")
+
+    # -- callbacks ---------------------------------------------------------------------------
+    @property
+    def now_s(self) -> float:
+        return self.total_steps * self.dt
+
+    def on_excitation(self, msg) -> None:
+        self.received[ma.EXCITATION_TOPIC] += 1
+        try:
+            self.excitation[0] = ma.msg_to_labelled_array(msg, MUSCLE_NAMES)
+            self.new_excitation = True
+        except ValueError as exc:
+            self.get_logger().error(f"excitation rejected: {exc}; keeping the previous excitations",
+                                    throttle_duration_sec=1.0)
+
+    def on_command(self, msg) -> None:
+        self.received[ma.COMMAND_TOPIC] += 1
+        try:
+            verdict = self.guard.offer(ma.msg_to_command(msg), self.now_s)
+        except ValueError as exc:
+            verdict = self.guard.offer_verdict(reject(str(exc)), self.now_s)
+        if verdict.error is not None:
+            self.get_logger().error(verdict.error)
+        if verdict.accepted:
+            self.new_command = True
+            if self.policy_lost:
+                self.policy_lost = False
+                self.get_logger().info("exo commands are back; applying the assist policy's torques again")
+
+    # -- publishing --------------------------------------------------------------------------
+    def publish_sensing(self) -> None:
+        self.pub_sensing.publish(ma.sensing_to_msg(reflex_sensors(self.sim), self.episode_steps))
+        self.counts[ma.MUSCLE_SENSING_TOPIC] += 1
+
+    def publish_period(self) -> None:
+        t = self.now_s
+        if self.total_steps % self.clock_steps == 0:
+            self.pub_clock.publish(ma.clock_msg(t))
+            self.counts[ma.CLOCK_TOPIC] += 1
+        if self.total_steps % self.control_steps == 0:
+            self.pub_joints.publish(ma.joint_state_to_msg(self.sim.q[0], self.sim.qd[0], t))
+            self.counts[ma.JOINT_STATES_TOPIC] += 1
+
+    # -- waiting (lockstep) ------------------------------------------------------------------
+    def wait_for_peers(self, stop: StopFlag) -> None:
+        """At start: the reflex controller (and, with require_policy, a policy) must be there."""
+        t0 = time.perf_counter()
+        last_warn = t0
+        while not stop:
+            ctrl = self.excitation_inbox.publisher_count() > 0 and self.pub_sensing.get_subscription_count() > 0
+            pol = not self.p["require_policy"] or self.p["mode"] != "lockstep" or (self.command_inbox.publisher_count() > 0
+                                                   and self.pub_joints.get_subscription_count() > 0)
+            subs = self.pub_joints.get_subscription_count() >= self.p["joint_state_subscribers"]
+            if ctrl and pol and subs:
+                break
+            now = time.perf_counter()
+            if now - t0 > self.p["start_timeout"] and not (ctrl and pol):
+                raise RuntimeError(
+                    f"no {'reflex_controller' if not ctrl else 'assist_policy'} after {self.p['start_timeout']} s: "
+                    f"start it (ros2 run exo_gait {'reflex_controller' if not ctrl else 'assist_policy'}) "
+                    "with the same ROS_DOMAIN_ID, or raise start_timeout")
+            if now - last_warn > 2.0:
+                last_warn = now
+                self.get_logger().warn(f"waiting to start: reflex controller {'up' if ctrl else 'missing'}, "
+                                       f"assist policy {'up' if pol else 'missing'}, /joint_states subscribers "
+                                       f"{self.pub_joints.get_subscription_count()} of {self.p['joint_state_subscribers']}")
+            if now - t0 > self.p["start_timeout"] and not subs:
+                self.get_logger().warn("starting without every expected /joint_states subscriber")
+                break
+            time.sleep(0.02)
+        time.sleep(0.2)  # let late matches settle so the first messages are not lost
+
+    def wait_excitation(self, stop: StopFlag) -> bool:
+        """Lockstep: wait for this step's excitations; pause (with warnings) while no reflex
+        controller answers. False when stopped meanwhile."""
+        inbox = self.excitation_inbox
+        if inbox.wait(self.p["excitation_warn"]):
+            return True
+        t0 = time.perf_counter()
+        publishers = inbox.publisher_count()
+        while not stop:
+            self.get_logger().warn(
+                f"lockstep paused at t = {self.now_s:.3f} s: no excitations on {ma.EXCITATION_TOPIC} "
+                f"({publishers} publisher(s)); start the reflex_controller node (same ROS_DOMAIN_ID) to go on",
+                throttle_duration_sec=2.0)
+            if inbox.wait(0.1):
+                self.paused_s += time.perf_counter() - t0
+                self.get_logger().info("reflex controller answered; lockstep resumed")
+                return True
+            now_publishers = inbox.publisher_count()
+            if now_publishers > 0 and now_publishers != publishers and self.pub_sensing.get_subscription_count() > 0:
+                time.sleep(0.2)  # a new controller: let it match, then send it this step's sensing
+                self.publish_sensing()
+            publishers = now_publishers
+        self.paused_s += time.perf_counter() - t0
+        return False
+
+    def wait_command(self) -> None:
+        """Lockstep, at a control period: wait for this period's command while a policy publishes."""
+        if self.policy_lost or self.command_inbox.publisher_count() == 0:
+            if not self.policy_lost:
+                self.policy_lost = True
+                self.get_logger().warn(
+                    f"no assist policy publishes {ma.COMMAND_TOPIC}: walking with zero exo torque "
+                    f"(after {self.guard.timeout} s) until commands return")
+            while self.command_inbox.take():
+                pass
+            return
+        self.new_command = False
+        deadline = time.perf_counter() + self.p["command_wait"]
+        while not self.new_command:
+            if not self.command_inbox.wait(deadline - time.perf_counter()):
+                self.policy_lost = True
+                self.get_logger().warn(
+                    f"no command from the assist policy within {self.p['command_wait']} s at t = {self.now_s:.2f} s: "
+                    f"walking with zero exo torque (after {self.guard.timeout} s) until commands return")
+                return
+
+    # -- the loop ----------------------------------------------------------------------------
+    def step_physics(self) -> bool:
+        """Apply the current excitations and torques for one step; False when the walk ends."""
+        action = torque_to_action(self.guard.torques(self.now_s), self.guard.limit)
+        diverged = self.sim.step(self.excitation, action[None])
+        self.total_steps += 1
+        self.episode_steps += 1
+        height = self.sim._qpos[0, self.sim.info.dof_qpos[PELVIS_TY]]
+        if diverged.size or height < self.walker.config.fall_fraction * self.walker.initial_height[0]:
+            self.falls.append(self.now_s)
+            what = "diverged" if diverged.size else "fell"
+            self.get_logger().error(f"the model {what} at t = {self.now_s:.3f} s (on_fall: {self.p['on_fall']})")
+            if self.p["on_fall"] == "stop":
+                return False
+            if self.p["on_fall"] == "reset":
+                self.walker.reset()
+                self.episode_steps = 0
+        return True
+
+    def loop(self, stop: StopFlag) -> None:
+        lockstep = self.p["mode"] == "lockstep"
+        end_steps = round(self.p["duration"] / self.dt) if self.p["duration"] > 0 else None
+        self.wait_for_peers(stop)  # both modes: a walk needs its reflex controller from the start
+        self.wall_start = time.perf_counter()
+        next_tick = self.wall_start
+        while not stop and (end_steps is None or self.total_steps < end_steps):
+            self.publish_period()
+            self.publish_sensing()
+            if lockstep:
+                if self.total_steps % self.control_steps == 0:
+                    self.wait_command()
+                self.new_excitation = False
+                if not self.wait_excitation(stop):
+                    break
+            else:
+                next_tick += self.dt
+                self.excitation_inbox.wait(max(0.0, next_tick - time.perf_counter()))
+                while self.excitation_inbox.take():
+                    pass
+                while self.command_inbox.take():
+                    pass
+                if self.command_inbox.publisher_count() == 0 and self.guard.accepted and not self.policy_lost:
+                    self.policy_lost = True
+                    self.get_logger().warn("the assist policy is gone: walking with zero exo torque")
+                if not self.guard.fresh(self.now_s):
+                    self.get_logger().warn(f"exo commands older than {self.guard.timeout} s: zero exo torque",
+                                           throttle_duration_sec=5.0)
+                lag = time.perf_counter() - next_tick
+                if lag > 0.1:
+                    self.get_logger().warn(f"real time lost by {lag:.3f} s; resynchronizing", throttle_duration_sec=5.0)
+                    next_tick = time.perf_counter()
+            if not self.step_physics():
+                break
+        self.publish_period()
+        self.wall_end = time.perf_counter()
+
+    def finish(self) -> None:
+        for pub in (self.pub_clock, self.pub_joints, self.pub_sensing):
+            try:
+                from rclpy.duration import Duration
+                pub.wait_for_all_acked(Duration(seconds=2.0))
+            except Exception:  # noqa: BLE001 - best effort at exit
+                pass
+        wall = (self.wall_end or time.perf_counter()) - (self.wall_start or time.perf_counter())
+        summary = {
+            "node": "simulator", "mode": self.p["mode"], "condition": self.p["condition"],
+            "sim_time": self.now_s, "steps": self.total_steps, "wall_time": wall,
+            "real_time_factor": self.now_s / wall if wall > 0 else None, "paused_s": self.paused_s,
+            "published": dict(self.counts), "received": dict(self.received), "falls": self.falls,
+            "commands": {"accepted": self.guard.accepted, "rejected": self.guard.rejected,
+                         "clamped": self.guard.clamped},
+        }
+        write_summary(self.p["summary_path"], summary)
+        self.get_logger().info(f"stopped at t = {self.now_s:.3f} s after {wall:.2f} s wall "
+                               f"(real-time factor {summary['real_time_factor'] or 0:.2f})")
+
+
+def main(args=None) -> int:
+    return run(SimulatorNode, args, lambda node, stop: node.loop(stop))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

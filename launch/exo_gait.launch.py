@@ -1,0 +1,38 @@
+"""ROS 2 launch of the exo_gait graph (for real ROS installs; `exo-gait up` does the same without
+launch). ros2 launch exo_gait exo_gait.launch.py condition:=healthy policy:=zero mode:=lockstep
+record:=true bag:=bags/recording"""
+import os
+
+from ament_index_python.packages import get_package_share_directory
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument
+from launch.conditions import IfCondition
+from launch.substitutions import LaunchConfiguration
+from launch_ros.actions import Node
+
+
+def generate_launch_description():
+    params = os.path.join(get_package_share_directory("exo_gait"), "params", "nodes.yaml")
+    condition = LaunchConfiguration("condition")
+    args = [
+        DeclareLaunchArgument("condition", default_value="healthy"),
+        DeclareLaunchArgument("policy", default_value="zero"),
+        DeclareLaunchArgument("mode", default_value="lockstep"),
+        DeclareLaunchArgument("duration", default_value="0.0"),
+        DeclareLaunchArgument("record", default_value="false"),
+        DeclareLaunchArgument("bag", default_value="bags/recording"),
+        DeclareLaunchArgument("reference_bag", default_value="bags/healthy"),
+    ]
+    nodes = [
+        Node(package="exo_gait", executable="reflex_controller", parameters=[params, {"condition": condition}]),
+        Node(package="exo_gait", executable="assist_policy",
+             parameters=[params, {"policy": LaunchConfiguration("policy"), "use_sim_time": True}]),
+        Node(package="exo_gait", executable="dtw_evaluator",
+             parameters=[params, {"reference_bag": LaunchConfiguration("reference_bag"), "use_sim_time": True}]),
+        Node(package="exo_gait", executable="bag_recorder", condition=IfCondition(LaunchConfiguration("record")),
+             parameters=[params, {"output": LaunchConfiguration("bag")}]),
+        Node(package="exo_gait", executable="simulator",
+             parameters=[params, {"condition": condition, "mode": LaunchConfiguration("mode"),
+                                  "duration": LaunchConfiguration("duration"), "require_policy": True}]),
+    ]
+    return LaunchDescription(args + nodes)

@@ -1,0 +1,45 @@
+"""Reflex-controller sensing (one `ReflexSensors` row + its step index) ⇄ labelled
+Float64MultiArray on /muscle_sensing (simulator → reflex_controller, every physics step).
+
+Labels (SENSING_LABELS, 65): `force.<muscle>`, `length.<muscle>`, `velocity.<muscle>` (MUSCLE_NAMES
+order; force / Fmax, CE length / l_opt, CE velocity / l_opt in 1/s), `dof_pos.<dof>` (rad, m),
+`dof_vel.<dof>` (rad/s, m/s) in DOF_NAMES order, `leg_load.r`, `leg_load.l` (body weights),
+`foot_x.r`, `foot_x.l` (m), and `step`: physics steps since the episode start (0 = first sample
+after a reset: the controller initializes from it).
+"""
+from __future__ import annotations
+
+import numpy as np
+from std_msgs.msg import Float64MultiArray
+
+from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
+from exo_gait.reflex.controller import ReflexSensors
+
+from .arrays import labelled_array_to_msg, msg_to_labelled_array
+
+SENSING_FIELDS = (("force", MUSCLE_NAMES), ("length", MUSCLE_NAMES), ("velocity", MUSCLE_NAMES),
+                  ("dof_pos", DOF_NAMES), ("dof_vel", DOF_NAMES), ("leg_load", ("r", "l")),
+                  ("foot_x", ("r", "l")))
+SENSING_LABELS = tuple(f"{field}.{name}" for field, names in SENSING_FIELDS for name in names) + ("step",)
+_SLICES = []
+_start = 0
+for _field, _names in SENSING_FIELDS:
+    _SLICES.append((_field, slice(_start, _start + len(_names))))
+    _start += len(_names)
+_SLICES = tuple(_SLICES)
+
+
+def sensing_to_msg(sensors: ReflexSensors, step: int, row: int = 0) -> Float64MultiArray:
+    """Labelled Float64MultiArray of simulation `row` of `sensors` at physics step `step`
+    (since the episode start). Raises ValueError on non-finite values."""
+    values = np.concatenate([np.asarray(getattr(sensors, f), dtype=np.float64)[row] for f, _ in SENSING_FIELDS]
+                            + [np.array([float(step)])])
+    return labelled_array_to_msg(values, SENSING_LABELS)
+
+
+def msg_to_sensing(msg: Float64MultiArray) -> tuple[ReflexSensors, int]:
+    """(ReflexSensors with nsim = 1, step) of a /muscle_sensing message; ValueError when it is
+    mislabelled or not finite (see msg_to_labelled_array)."""
+    values = msg_to_labelled_array(msg, SENSING_LABELS)
+    parts = {f: values[s][None, :].copy() for f, s in _SLICES}
+    return ReflexSensors(**parts), int(values[-1])

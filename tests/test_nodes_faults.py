@@ -1,0 +1,90 @@
+"""Safety and faults on a real multi-process graph (DESIGN §6): bad commands, stale commands, a
+killed and restarted assist policy, a missing reflex controller in lock-step."""
+from __future__ import annotations
+
+import signal
+import time
+
+import pytest
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Float64MultiArray
+
+import msg_adapters as ma
+
+from ros_graph import Graph, Listener, domain_for, wait_for
+
+pytestmark = pytest.mark.ros
+
+
+@pytest.fixture
+def graph_and_listener(request, tmp_path):
+    dom = domain_for(request.node.name)
+    graph = Graph(dom, tmp_path / "run")
+    listener = Listener(dom)
+    clock = {"t": -1.0}
+    listener.node.create_subscription(Clock, ma.CLOCK_TOPIC, lambda m: clock.__setitem__("t", ma.clock_to_seconds(m)), 10)
+    yield graph, listener, clock
+    graph.stop_all(["simulator", "assist_policy", "reflex_controller"])
+    listener.close()
+
+
+def advancing(listener, clock, seconds: float = 1.0) -> bool:
+    before = clock["t"]
+    listener.spin(seconds)
+    return clock["t"] > before
+
+
+def test_bad_and_stale_commands(graph_and_listener):
+    graph, listener, clock = graph_and_listener
+    graph.start("reflex_controller")
+    graph.start("simulator", {"mode": "realtime"})
+    pub = listener.publisher(Float64MultiArray, ma.COMMAND_TOPIC)
+    listener.spin_until(lambda: pub.get_subscription_count() > 0 and clock["t"] > 0.2, 60, "the simulator to run")
+    for data in ([1.0, 2.0, 3.0], [float("nan"), 0.0, 0.0, 0.0], [80.0, 0.0, 0.0, -80.0], [1.0, 1.0, 1.0, 1.0]):
+        pub.publish(Float64MultiArray(data=data))
+        listener.spin(0.02)
+    listener.spin(0.5)  # the last command goes stale after 50 ms
+    assert graph.alive("simulator")
+    assert graph.stop("simulator") == 0
+    s = graph.summary("simulator")
+    assert s["commands"] == {"accepted": 2, "rejected": 2, "clamped": 1}, s
+    log = graph.log("simulator")
+    assert "expected 4 values" in log and "not finite" in log
+    assert "exceeds ±50.0 N·m" in log and "clamped to [50.0, 0.0, 0.0, -50.0]" in log
+    assert "older than 0.05 s: zero exo torque" in log
+
+
+@pytest.mark.parametrize("kill", [signal.SIGKILL])
+def test_policy_killed_then_restarted(graph_and_listener, kill):
+    graph, listener, clock = graph_and_listener
+    graph.start("reflex_controller")
+    graph.start("assist_policy", {"policy": "pd"})
+    graph.start("simulator", {"require_policy": True, "command_wait": 0.2})
+    listener.spin_until(lambda: clock["t"] > 0.5, 90, "the lock-step graph to walk")
+    graph.stop("assist_policy", sig=kill)
+    wait_for(lambda: "zero exo torque" in graph.log("simulator"), 20, "the simulator to report zero torque")
+    assert advancing(listener, clock), "the simulator stopped walking without its policy"
+    graph.start("assist_policy", {"policy": "pd"})
+    wait_for(lambda: "commands are back" in graph.log("simulator"), 60, "the restarted policy to take over")
+    accepted = graph.summary  # noqa: F841 - summary is written at exit
+    assert advancing(listener, clock)
+    assert graph.alive("simulator") and graph.alive("reflex_controller")
+    assert graph.stop("simulator") == 0
+    s = graph.summary("simulator")
+    assert s["commands"]["accepted"] > 0 and s["falls"] == []
+
+
+def test_missing_reflex_controller_pauses_lockstep(graph_and_listener):
+    graph, listener, clock = graph_and_listener
+    graph.start("reflex_controller")
+    graph.start("simulator", {"excitation_warn": 0.3})
+    listener.spin_until(lambda: clock["t"] > 0.3, 90, "the lock-step graph to walk")
+    graph.stop("reflex_controller")
+    wait_for(lambda: "lockstep paused" in graph.log("simulator"), 20, "the pause warning")
+    listener.spin(0.3)
+    assert not advancing(listener, clock, 1.0), "lock-step went on without excitations"
+    assert graph.alive("simulator")
+    graph.start("reflex_controller")
+    wait_for(lambda: "lockstep resumed" in graph.log("simulator"), 60, "lock-step to resume")
+    assert advancing(listener, clock)
+    assert graph.stop("simulator") == 0

@@ -1,0 +1,87 @@
+"""Lock-step graph (simulator + reflex_controller + assist_policy, each its own process) gives the
+in-process Walker's /joint_states; the recorder keeps every message published."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from exo_gait.bags import BagReader, read_joint_states
+from exo_gait.gait.run import reflex_file_for
+from exo_gait.gait.walk import WalkConfig, Walker, walk
+from exo_gait.policies import load_policy
+from exo_gait.reflex.params import load_params
+from exo_gait.safety import check_command, torque_to_action
+
+from ros_graph import Graph, domain_for, wait_for
+
+pytestmark = pytest.mark.ros
+RECORD_TOPICS = ["/clock", "/joint_states", "/exo_effort_controller/commands", "/muscle_excitation",
+                 "/leg_states", "/muscle_sensing"]
+
+
+def in_process(condition: str, policy_spec: str, duration: float):
+    walker = Walker([condition], load_params(reflex_file_for(condition)), WalkConfig())
+    walker.reset()
+    policy = load_policy(policy_spec)
+
+    def exo(obs):
+        return torque_to_action(check_command(policy(obs[0])).torques)[None]
+
+    return walk(walker, duration, period=0.01, exo_policy=exo)
+
+
+def run_lockstep(tmp_path, name: str, policy: str, duration: float, record: bool = True):
+    graph = Graph(domain_for(name), tmp_path / "run")
+    bag = tmp_path / "bag"
+    try:
+        if record:
+            graph.start("bag_recorder", {"output": str(bag), "topics": RECORD_TOPICS})
+        graph.start("reflex_controller")
+        graph.start("assist_policy", {"policy": policy})
+        if record:
+            wait_for(lambda: "recording" in graph.log("bag_recorder"), 60, "the recorder to start")
+        graph.start("simulator", {"duration": duration, "require_policy": True,
+                                  "joint_state_subscribers": 1 + int(record)})
+        wait_for(lambda: not graph.alive("simulator"), 120 + 3 * duration, "the simulator to finish")
+    finally:
+        codes = graph.stop_all(["simulator", "assist_policy", "reflex_controller", "bag_recorder"])
+    return graph, bag, codes
+
+
+@pytest.mark.parametrize("policy", ["zero", "pd"])
+def test_lockstep_matches_in_process_walker(tmp_path, policy):
+    duration = 1.0
+    graph, bag, codes = run_lockstep(tmp_path, f"lockstep_{policy}", policy, duration)
+    assert codes["simulator"] == 0, graph.log("simulator")
+    _, q, qd, _, _ = read_joint_states(bag)
+    ref = in_process("healthy", policy, duration)
+    assert q.shape == ref.q[0].shape, (q.shape, ref.q.shape, graph.log("simulator"))
+    assert np.max(np.abs(q - ref.q[0])) <= 1e-9
+    assert np.max(np.abs(qd - ref.qd[0])) <= 1e-9
+    if policy == "pd":
+        assert graph.summary("simulator")["commands"]["accepted"] == round(duration / 0.01)
+
+
+def check_counts(graph, bag):
+    published = {**graph.summary("simulator")["published"], **graph.summary("reflex_controller")["published"],
+                 **graph.summary("assist_policy")["published"]}
+    recorded = BagReader(bag).topics
+    for topic in RECORD_TOPICS:
+        assert recorded[topic].count == published[topic], (topic, recorded[topic].count, published[topic])
+    return published
+
+
+def test_recorder_keeps_every_message_short(tmp_path):
+    graph, bag, codes = run_lockstep(tmp_path, "recorder_short", "pd", 3.0)
+    assert all(c == 0 for c in codes.values()), codes
+    published = check_counts(graph, bag)
+    assert published["/muscle_sensing"] == 3000
+
+
+@pytest.mark.benchmark
+def test_recorder_keeps_every_message_60s(tmp_path):
+    graph, bag, codes = run_lockstep(tmp_path, "recorder_60s", "pd", 60.0)
+    assert all(c == 0 for c in codes.values()), codes
+    published = check_counts(graph, bag)
+    assert published["/muscle_sensing"] == 60000
+    print("simulator:", graph.summary("simulator"))
