@@ -32,8 +32,6 @@ assist_policy:
     kp: [5.0, 5.0, 5.0, 5.0]    # N·m/rad (pd), hip_r, knee_r, hip_l, knee_l
     kd: [0.5, 0.5, 0.5, 0.5]    # N·m·s/rad (pd)
     q_target: [0.0, 0.0, 0.0, 0.0]  # rad (pd)
-    chunk: 0                    # actions per prediction; 0 = from the policy file
-    ensemble_m: 0.01            # temporal ensembling weights exp(-m·i)
     control_period: 0.01        # s
     qos_depth: 1000
 dtw_evaluator:

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from exo_gait.model import DOF_NAMES
-from exo_gait.env import ChunkedEnv, EnvConfig, ExoEnv, TemporalEnsemble, ensemble_weights
+from exo_gait.chunking import TemporalEnsemble, ensemble_weights
+from exo_gait.env import ChunkedEnv, EnvConfig, ExoEnv
 
 
 def test_patients_are_mixed_in_one_batch():

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from exo_gait.evaluation import GaitEvaluator, Reference
-from exo_gait.policies import ActionModelPolicy, PDPolicy, TemporalEnsemble, load_policy
+from exo_gait.policies import PDPolicy, load_policy
 from exo_gait.safety import CommandGuard, check_command, torque_to_action
 from exo_gait.sim import observation
 
@@ -48,27 +48,21 @@ def test_builtin_policies():
         load_policy("no/such/policy.pt")
 
 
-def test_temporal_ensemble_weights_oldest_first():
-    ens = TemporalEnsemble(k=3, m=0.5)
-    a0 = ens.add(np.array([[1.0], [2.0], [3.0]]))
-    assert a0[0] == 1.0
-    a1 = ens.add(np.array([[10.0], [20.0], [30.0]]))  # predictions for t=1: 2 (oldest) and 10
-    w = np.exp(-0.5 * np.arange(2))
-    assert a1[0] == pytest.approx((2.0 * w[0] + 10.0 * w[1]) / w.sum())
-
-
-def test_chunked_model_policy_and_torchscript(tmp_path):
+def test_assist_policy_loads_a_trained_policy_file_with_its_chunking(tmp_path):
     torch = pytest.importorskip("torch")
+    from exo_gait.irl.normalization import RunningMeanStd
+    from exo_gait.irl.policy import export_policy
+    from exo_gait.irl.ppo import ActorCritic, PPOConfig
 
-    class Net(torch.nn.Module):
-        def forward(self, obs):
-            return torch.ones(obs.shape[0], 16) * 0.5
-
-    path = tmp_path / "policy.pt"
-    torch.jit.script(Net()).save(str(path))
+    torch.manual_seed(0)
+    agent = ActorCritic(18, 16, PPOConfig(hidden=(16, 16)))  # k = 4 chunks of 4 actions
+    path = export_policy(tmp_path / "policy.pt", agent, RunningMeanStd.zeros(18), chunk_k=4, chunk_m=0.01)
     policy = load_policy(str(path))
-    assert isinstance(policy, ActionModelPolicy) and policy.ensemble.k == 4
-    np.testing.assert_allclose(policy(np.zeros(18)), 50 * np.tanh(0.5), rtol=1e-6)
+    obs = np.zeros(18)
+    with torch.no_grad():
+        first = agent.actor(torch.zeros(1, 18)).numpy()[0, :4]  # only one chunk so far: its first action
+    np.testing.assert_allclose(policy(obs), 50 * np.tanh(first), atol=1e-4)
+    assert np.all(np.abs(policy(obs)) <= 50.0)
 
 
 def test_evaluator_zero_for_the_reference_itself():

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from exo_gait.env import TemporalEnsemble
+from exo_gait.chunking import TemporalEnsemble
 from exo_gait.irl.lstm import LSTMActorCritic
 from exo_gait.irl.normalization import RunningMeanStd
 from exo_gait.irl.ppo import ActorCritic, PPOConfig

@@ -24,8 +24,6 @@ PARAMETERS = {
     "kp": [5.0, 5.0, 5.0, 5.0],  # N·m/rad, pd policy, EXO_JOINTS order
     "kd": [0.5, 0.5, 0.5, 0.5],  # N·m·s/rad, pd policy
     "q_target": [0.0, 0.0, 0.0, 0.0],  # rad, pd policy
-    "chunk": 0,  # actions per prediction of a chunked policy; 0 = as the file says
-    "ensemble_m": 0.01,  # m of the temporal-ensembling weights exp(-m·i)
     "control_period": 0.01,  # s of joint-state stamps between commands
     "qos_depth": 1000,
     "summary_path": "",
@@ -37,8 +35,7 @@ class AssistPolicyNode(Node):
         super().__init__("assist_policy")
         p = declare(self, PARAMETERS)
         self.p = p
-        self.policy = load_policy(p["policy"], kp=p["kp"], kd=p["kd"], q_target=p["q_target"],
-                                  chunk=p["chunk"] or None, ensemble_m=p["ensemble_m"])
+        self.policy = load_policy(p["policy"], kp=p["kp"], kd=p["kd"], q_target=p["q_target"])
         qos = stream_qos(p["qos_depth"])
         self.pub = self.create_publisher(ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, qos)
         self.inbox = Inbox(self, ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC, qos,
