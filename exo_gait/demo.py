@@ -13,7 +13,7 @@ import numpy as np
 
 from exo_gait.gait.run import walk_conditions
 from exo_gait.metrics import dtw
-from exo_gait.plots import plot_joint_trajectories
+from exo_gait.plots import plot_dof_trajectories
 from exo_gait.sim import observation
 
 DEMO_CONDITIONS = ("healthy", "short_hamstring")
@@ -43,8 +43,8 @@ def run(duration: float = 10.0, out: str | Path = "out/demo") -> int:
     reference = gait_observations(tr, 0, t0)
     result = dtw(patient, reference, open_end=True, return_path=False)
     print(f"DTW (normalized, open end) short_hamstring vs healthy over {t1 - t0:g} s: {result.normalized_distance:.4f}")
-    path = plot_joint_trajectories(
-        {f"healthy": (tr.t, tr.q[0]), "pathological short_hamstring": (tr.t, tr.q[1])},
+    path = plot_dof_trajectories(
+        {"healthy": (tr.t, tr.q[0]), "pathological short_hamstring": (tr.t, tr.q[1])},
         Path(out) / "joint_trajectories.png", window=(t0, t1), title="Reflex-only gait: healthy vs short_hamstring",
     )
     print(f"wrote {path}")

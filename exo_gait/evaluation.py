@@ -18,7 +18,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from exo_gait.bags import read_gait_bag
 from exo_gait.metrics import dtw, mae, mse
 from exo_gait.sim import observation
 
@@ -32,11 +31,11 @@ class Reference:
 
     @classmethod
     def from_bag(cls, path) -> "Reference":
-        """The /joint_states of a gait bag (exo_gait.bags.read_gait_bag) as a Reference."""
-        rec = read_gait_bag(path)
-        if len(rec.t) < 2:
-            raise ValueError(f"{path}: the reference bag holds {len(rec.t)} joint states; expected a walk of many")
-        return cls(np.asarray(rec.t), observation(rec.q, rec.qd))
+        """The healthy gait bag as a Reference (loaded and checked by evaluate.load_reference)."""
+        from exo_gait.evaluate import load_reference
+
+        gait = load_reference(path)
+        return cls(gait.t, gait.observations)
 
 
 class GaitEvaluator:
