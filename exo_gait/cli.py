@@ -129,10 +129,30 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return run(duration=args.duration, out=args.out)
 
 
+def _weights(preset: str, overrides: list[str]):
+    """Objective weights: the preset with KEY=VALUE overrides (None when there are none)."""
+    if not overrides:
+        return None
+    import dataclasses
+
+    from exo_gait.gait.measure import OBJECTIVES
+
+    base = OBJECTIVES[preset]
+    names = {f.name for f in dataclasses.fields(base)}
+    changes = {}
+    for item in overrides:
+        key, sep, value = item.partition("=")
+        if not sep or key not in names:
+            raise SystemExit(f"--weight {item!r}: expected KEY=VALUE with KEY one of {sorted(names)}")
+        changes[key] = float(value)
+    return dataclasses.replace(base, **changes)
+
+
 def cmd_optimize_reflex(args: argparse.Namespace) -> int:
     from exo_gait.gait.optimize import OptimizeConfig, command_line, run_optimization
 
     cfg = OptimizeConfig(
+        weights=_weights(args.objective, args.weight),
         condition=args.condition, init=args.init, out=args.out, generations=args.generations,
         popsize=args.popsize, seed=args.seed, duration=args.duration, variants=args.variants,
         nthread=args.nthread, objective=args.objective, rel_std=args.rel_std,
@@ -184,6 +204,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--objective", choices=["healthy", "patient"], default="healthy",
                    help="healthy: SCONE's measure + healthy-gait targets at 1.2 m/s; patient: walk at all (default healthy)")
     p.add_argument("--rel-std", type=float, default=0.05, help="initial CMA-ES std relative to each parameter (default 0.05)")
+    p.add_argument("--weight", action="append", default=[], metavar="KEY=VALUE",
+                   help="override one objective weight or target (measure.ObjectiveWeights), e.g. grf=40; repeatable")
     p.add_argument("--out", required=True, help="YAML file for the best parameters; a .ckpt.pkl beside it resumes")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_optimize_reflex)

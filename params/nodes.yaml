@@ -28,7 +28,7 @@ reflex_controller:
 assist_policy:
   ros__parameters:
     use_sim_time: true
-    policy: zero                # zero | pd | path to a policy file (.pt TorchScript)
+    policy: zero                # zero | pd | path to a policy file (.pt from exo-gait train)
     kp: [5.0, 5.0, 5.0, 5.0]    # N·m/rad (pd), hip_r, knee_r, hip_l, knee_l
     kd: [0.5, 0.5, 0.5, 0.5]    # N·m·s/rad (pd)
     q_target: [0.0, 0.0, 0.0, 0.0]  # rad (pd)
