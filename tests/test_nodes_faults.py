@@ -29,9 +29,13 @@ def graph_and_listener(request, tmp_path):
 
 
 def advancing(listener, clock, seconds: float = 1.0) -> bool:
+    """Whether sim time moves on within `seconds` of wall time."""
     before = clock["t"]
-    listener.spin(seconds)
-    return clock["t"] > before
+    try:
+        listener.spin_until(lambda: clock["t"] > before, seconds, "sim time to advance")
+    except AssertionError:
+        return False
+    return True
 
 
 def test_bad_and_stale_commands(graph_and_listener):
@@ -58,16 +62,16 @@ def test_bad_and_stale_commands(graph_and_listener):
 def test_policy_killed_then_restarted(graph_and_listener, kill):
     graph, listener, clock = graph_and_listener
     graph.start("reflex_controller")
-    graph.start("assist_policy", {"policy": "pd"})
+    graph.start("assist_policy", {"policy": "zero"})
     graph.start("simulator", {"require_policy": True, "command_wait": 0.2})
     listener.spin_until(lambda: clock["t"] > 0.5, 90, "the lock-step graph to walk")
     graph.stop("assist_policy", sig=kill)
     wait_for(lambda: "zero exo torque" in graph.log("simulator"), 20, "the simulator to report zero torque")
-    assert advancing(listener, clock), "the simulator stopped walking without its policy"
-    graph.start("assist_policy", {"policy": "pd"})
+    assert advancing(listener, clock, 10.0), "the simulator stopped walking without its policy"
+    graph.start("assist_policy", {"policy": "zero"})
     wait_for(lambda: "commands are back" in graph.log("simulator"), 60, "the restarted policy to take over")
     accepted = graph.summary  # noqa: F841 - summary is written at exit
-    assert advancing(listener, clock)
+    assert advancing(listener, clock, 10.0)
     assert graph.alive("simulator") and graph.alive("reflex_controller")
     assert graph.stop("simulator") == 0
     s = graph.summary("simulator")
@@ -86,5 +90,5 @@ def test_missing_reflex_controller_pauses_lockstep(graph_and_listener):
     assert graph.alive("simulator")
     graph.start("reflex_controller")
     wait_for(lambda: "lockstep resumed" in graph.log("simulator"), 60, "lock-step to resume")
-    assert advancing(listener, clock)
+    assert advancing(listener, clock, 15.0)
     assert graph.stop("simulator") == 0

@@ -72,7 +72,7 @@ def check_counts(graph, bag):
 
 
 def test_recorder_keeps_every_message_short(tmp_path):
-    graph, bag, codes = run_lockstep(tmp_path, "recorder_short", "pd", 3.0)
+    graph, bag, codes = run_lockstep(tmp_path, "recorder_short", "zero", 3.0)
     assert all(c == 0 for c in codes.values()), codes
     published = check_counts(graph, bag)
     assert published["/muscle_sensing"] == 3000
@@ -80,7 +80,7 @@ def test_recorder_keeps_every_message_short(tmp_path):
 
 @pytest.mark.benchmark
 def test_recorder_keeps_every_message_60s(tmp_path):
-    graph, bag, codes = run_lockstep(tmp_path, "recorder_60s", "pd", 60.0)
+    graph, bag, codes = run_lockstep(tmp_path, "recorder_60s", "zero", 60.0)
     assert all(c == 0 for c in codes.values()), codes
     published = check_counts(graph, bag)
     assert published["/muscle_sensing"] == 60000

@@ -1,7 +1,8 @@
 """bag_recorder node: writes chosen topics of the live graph into a rosbag2 MCAP bag.
 
 Raw subscriptions (reliable, keep-all) deliver each message's exact CDR bytes, written unchanged
-with `BagWriter.write_serialized` as they arrive; the bag time is the receive time on this node's
+with `BagWriter.write_serialized` as they arrive (taken directly from the subscriptions, without an
+executor's per-message overhead); the bag time is the receive time on this node's
 clock (wall time, or sim time with use_sim_time), as `ros2 bag record` does. On SIGINT/SIGTERM the
 node drains what is still arriving (until `drain` s pass without a message), then closes the bag.
 """
@@ -13,7 +14,7 @@ from rclpy.node import Node
 
 import msg_adapters as ma
 from exo_gait.bags import BagWriter
-from exo_gait.nodes.common import StopFlag, declare, record_qos, run, write_summary
+from exo_gait.nodes.common import Inbox, StopFlag, declare, drain, record_qos, run, waitset_for, write_summary
 
 DEFAULT_TOPICS = [ma.CLOCK_TOPIC, ma.JOINT_STATES_TOPIC, ma.COMMAND_TOPIC, ma.EXCITATION_TOPIC,
                   ma.LEG_STATES_TOPIC, ma.EVALUATION_TOPIC, ma.DTW_TOPIC]
@@ -38,12 +39,11 @@ class BagRecorderNode(Node):
         self.writer = BagWriter(p["output"], overwrite=p["overwrite"])
         self.counts = {}
         self.last_message = time.perf_counter()
-        self.subs = []
+        self.inboxes = []
         for topic in p["topics"]:
             self.writer.add_topic(topic, ma.TOPIC_TYPES[topic])
             self.counts[topic] = 0
-            self.subs.append(self.create_subscription(ma.topic_class(topic), topic, self._writer_for(topic),
-                                                      record_qos(), raw=True))
+            self.inboxes.append(Inbox(self, ma.topic_class(topic), topic, record_qos(), self._writer_for(topic), raw=True))
         self.get_logger().info(f"recording {list(p['topics'])} into {p['output']}")
 
     def _writer_for(self, topic: str):
@@ -54,15 +54,11 @@ class BagRecorderNode(Node):
         return write
 
     def loop(self, stop: StopFlag) -> None:
-        from rclpy.executors import SingleThreadedExecutor
-
-        executor = SingleThreadedExecutor(context=self.context)
-        executor.add_node(self)
+        waitset = waitset_for(self.inboxes)
         while not stop.requested:
-            executor.spin_once(timeout_sec=0.05)
+            drain(self.inboxes, 0.05, waitset)
         while time.perf_counter() - self.last_message < self.p["drain"]:
-            executor.spin_once(timeout_sec=0.02)
-        executor.remove_node(self)
+            drain(self.inboxes, 0.02, waitset)
 
     def finish(self) -> None:
         path = self.writer.close()

@@ -53,7 +53,8 @@ class Inbox:
                  raw: bool = False):
         self.handle = handle
         self.sub = node.create_subscription(msg_type, topic, handle, qos, raw=raw)
-        self._ws = _rclpy.WaitSet(1, 0, 0, 0, 0, 0, node.context.handle)
+        self._ws_context = node.context.handle
+        self._ws = _rclpy.WaitSet(1, 0, 0, 0, 0, 0, self._ws_context)
 
     def take(self) -> bool:
         """Handle one waiting message; False when none was waiting."""
@@ -80,6 +81,31 @@ class Inbox:
 
     def publisher_count(self) -> int:
         return self.sub.get_publisher_count()
+
+
+def drain(inboxes: list[Inbox], timeout_s: float, waitset=None) -> int:
+    """Handle every message waiting on `inboxes`; when none is waiting, wait up to timeout_s
+    (s, wall) for any. Returns the number handled. `waitset`: reuse one made by `waitset_for`."""
+    handled = 0
+    for inbox in inboxes:
+        while inbox.take():
+            handled += 1
+    if handled:
+        return handled
+    ws = waitset if waitset is not None else waitset_for(inboxes)
+    ws.clear_entities()
+    for inbox in inboxes:
+        ws.add_subscription(inbox.sub.handle)
+    ws.wait(int(timeout_s * 1e9))
+    for inbox in inboxes:
+        while inbox.take():
+            handled += 1
+    return handled
+
+
+def waitset_for(inboxes: list[Inbox]):
+    """A wait set able to hold every subscription of `inboxes`."""
+    return _rclpy.WaitSet(len(inboxes), 0, 0, 0, 0, 0, inboxes[0]._ws_context)
 
 
 def declare(node: Node, defaults: dict[str, Any]) -> dict[str, Any]:
