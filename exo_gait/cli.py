@@ -155,7 +155,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         weights=_weights(args.objective, args.weight),
         condition=args.condition, init=args.init, out=args.out, generations=args.generations,
         popsize=args.popsize, seed=args.seed, duration=args.duration, variants=args.variants,
-        nthread=args.nthread, objective=args.objective, rel_std=args.rel_std,
+        nthread=args.nthread, objective=args.objective, rel_std=args.rel_std, init_noise=args.init_noise,
     )
     result = run_optimization(cfg, command=command_line())
     _print(result, args.json)
@@ -201,6 +201,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=10.0, help="simulated seconds per evaluation (default 10)")
     p.add_argument("--variants", type=int, default=2, help="numerical variants per candidate (default 2)")
     p.add_argument("--nthread", type=int, default=2, help="MuJoCo threads (default 2)")
+    p.add_argument("--init-noise", type=float, default=0.01,
+                   help="std of the initial-state perturbation of each variant after the first, rad (default 0.01)")
     p.add_argument("--objective", choices=["healthy", "patient"], default="healthy",
                    help="healthy: SCONE's measure + healthy-gait targets at 1.2 m/s; patient: walk at all (default healthy)")
     p.add_argument("--rel-std", type=float, default=0.05, help="initial CMA-ES std relative to each parameter (default 0.05)")

@@ -26,6 +26,7 @@ from tqdm import tqdm
 
 from exo_gait.gait.measure import OBJECTIVES, ObjectiveWeights, gait_stats, objective
 from exo_gait.gait.walk import Walker, WalkConfig, walk
+from exo_gait.model import DOF_NAMES
 from exo_gait.reflex.params import GH2010, load_params, write_gains_yaml
 from exo_gait.sim import SimConfig
 
@@ -43,7 +44,7 @@ class OptimizeConfig:
     duration: float = 10.0  # s simulated per evaluation
     t_start: float = 2.0  # s, start of the analysis window
     variants: int = 2  # numerical variants per candidate (1 = nominal only)
-    init_noise: float = 0.01  # rad, rad/s: initial-state noise of variants > 0
+    init_noise: float = 0.01  # rad, rad/s: std of the initial-state perturbation of variants > 0
     rel_std: float = 0.05  # initial search std relative to |p0|
     min_std: float = 0.01  # floor of the initial search std
     nthread: int = 2  # MuJoCo threads
@@ -80,8 +81,9 @@ class Evaluator:
         w.set_params(rows[:nsim], np.arange(nsim))
         variant = np.tile(np.arange(cfg.variants), pop)
         w.reset(np.flatnonzero(variant == 0))
-        for v in range(1, cfg.variants):
-            w.reset(np.flatnonzero(variant == v), rng=np.random.default_rng(1000 + v))
+        for v in range(1, cfg.variants):  # every candidate meets the same perturbation in variant v
+            noise = np.random.default_rng(1000 + v).normal(0.0, cfg.init_noise, size=(2, len(DOF_NAMES)))
+            w.reset(np.flatnonzero(variant == v), noise=noise)
         trace = walk(w, cfg.duration, period=0.002)
         parts = [objective(s, cfg.weights) for s in gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]), cfg.weights.grf_max)]
         totals = np.array([p["total"] for p in parts]).reshape(pop, cfg.variants).mean(axis=1)

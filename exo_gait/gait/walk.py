@@ -84,25 +84,34 @@ class Walker:
         self.params[ids] = reflex_params
         self.controller.set_params(self.params)
 
-    def initial_qpos(self, ids: np.ndarray, rng: np.random.Generator | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def initial_qpos(
+        self, ids: np.ndarray, rng: np.random.Generator | None = None, noise: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Initial DoF positions and velocities (n, 9) of simulations `ids`: the initial state plus
-        each row's offsets, optional noise, at the height where the feet carry `initial_load`."""
+        each row's offsets, optional noise, at the height where the feet carry `initial_load`.
+
+        Noise: `noise` (2, 9) or (n, 2, 9) — position and velocity offsets, rad, rad/s — or, when
+        None, Gaussian with std `config.init_noise` drawn from `rng` (none without an rng).
+        pelvis_tx and pelvis_ty get no noise."""
         qpos = np.tile(self.initial_state.positions, (ids.size, 1))
         qvel = np.tile(self.initial_state.velocities, (ids.size, 1))
         for dof, col in OFFSETS:
             qpos[:, dof] += self.params[ids, col]
-        if self.config.init_noise > 0.0 and rng is not None:
+        if noise is None and self.config.init_noise > 0.0 and rng is not None:
             noise = rng.normal(0.0, self.config.init_noise, size=(ids.size, 2, len(DOF_NAMES)))
+        if noise is not None:
+            noise = np.array(np.broadcast_to(noise, (ids.size, 2, len(DOF_NAMES))))
             noise[:, :, [PELVIS_TX, PELVIS_TY]] = 0.0
             qpos += noise[:, 0]
             qvel += noise[:, 1]
         qpos[:, PELVIS_TY] = self.sim.height_for_load(qpos, self.params[ids, INITIAL_LOAD], ids)
         return qpos, qvel
 
-    def reset(self, ids=None, rng: np.random.Generator | None = None) -> None:
-        """Restart simulations `ids` (all when None) from their initial state."""
+    def reset(self, ids=None, rng: np.random.Generator | None = None, noise: np.ndarray | None = None) -> None:
+        """Restart simulations `ids` (all when None) from their initial state (see initial_qpos
+        for the noise)."""
         ids = np.arange(self.nsim) if ids is None else np.atleast_1d(np.asarray(ids, dtype=np.int64))
-        qpos, qvel = self.initial_qpos(ids, rng)
+        qpos, qvel = self.initial_qpos(ids, rng, noise)
         self.sim.reset(ids, qpos=qpos, qvel=qvel)
         self.initial_height[ids] = qpos[:, PELVIS_TY]
         self.fallen[ids] = False
