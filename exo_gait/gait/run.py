@@ -78,6 +78,14 @@ def record_bag(walked: Walked, index: int, path: str | Path, overwrite: bool = T
     return Path(path)
 
 
+def _shown(path: Path) -> str:
+    """A path as shown to people: relative to the repository when inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(PARAMS_DIR.parents[1]))
+    except ValueError:
+        return str(path)
+
+
 def walk_command(
     condition: str, reflex: str | None = None, duration: float = 30.0, seed: int | None = None,
     record: str | None = None, noise: float = 0.01,
@@ -87,7 +95,7 @@ def walk_command(
     s = walked.stats[0]
     result = {
         "condition": condition,
-        "reflex": str(walked.reflex_file),
+        "reflex": _shown(walked.reflex_file),
         "duration": duration,
         "fell": s.fell,
         "fall_time": s.fall_time if s.fell else None,
