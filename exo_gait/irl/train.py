@@ -365,6 +365,7 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
                     writer.add_scalar(k, v, trainer.global_step)
             if trainer.update % config.checkpoint_every == 0 or last:
                 trainer.checkpoint()
+                trainer.export()  # a stopped run always leaves the policy of its last checkpoint
             bar.update(steps_per_update)
             bar.set_postfix(sps=f"{sps:.0f}", dtw=f"{evals.get('eval/dtw', float('nan')):.3f}",
                             reward=f"{stats['reward/mean']:.3f}")
