@@ -247,6 +247,8 @@ class BatchSim:
     def height_for_load(self, qpos: np.ndarray, load: np.ndarray | float, ids=None, iterations: int = 40) -> np.ndarray:
         """Pelvis heights (n,) m at which the pose `qpos` (n, 9) at rest carries `load` body
         weights on its feet (SCONE's `initial_load`), by bisection over MuJoCo's contact forces.
+        MuJoCo's contact force at rest jumps when a foot's second sphere touches, so the height
+        brackets the load (more just below, less just above) rather than always matching it.
         Uses simulations `ids` (all when None) as scratch space: reset them afterwards."""
         idx = np.arange(self.nsim) if ids is None else np.atleast_1d(np.asarray(ids, dtype=np.int64))
         qpos = np.array(np.broadcast_to(qpos, (idx.size, NDOF)), dtype=np.float64)

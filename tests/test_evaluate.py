@@ -90,10 +90,24 @@ def test_a_zero_policy_gives_the_same_numbers_as_no_policy(reference_bag):
         assert result["corrected"][m]["mean"] == pytest.approx(result["pathological"][m]["mean"], rel=1e-9, abs=1e-12)
 
 
-def test_fallen_rollouts_are_counted_and_compared_over_their_walked_span(reference_bag):
-    ev = run_evaluation("short_hamstring", rollouts=2, duration=DURATION, reference=reference_bag)
+@pytest.fixture(scope="module")
+def limp_reflex(tmp_path_factory):
+    """A reflex set without gains or drive: the model collapses within a second."""
+    from exo_gait.reflex.params import GH2010, write_gains_yaml
+
+    values = GH2010.as_dict(GH2010.defaults())
+    for name in values:
+        if name.split(".")[-1] in ("KL", "KF", "KP", "KV", "C0"):
+            values[name] = 0.0
+    path = tmp_path_factory.mktemp("limp") / "limp.yaml"
+    write_gains_yaml(path, values, source="test: no reflexes")
+    return path
+
+
+def test_fallen_rollouts_are_counted_and_compared_over_their_walked_span(reference_bag, limp_reflex):
+    ev = run_evaluation("healthy", rollouts=2, duration=DURATION, reference=reference_bag, reflex=limp_reflex)
     p = ev.summary["pathological"]
-    assert p["falls"] == 2, "short_hamstring falls within 2 s under the provisional healthy gains"
+    assert p["falls"] == 2, "a model without reflexes falls"
     assert 0.0 < p["mean_walked_time"] < DURATION
     for r, g in zip(p["rollouts"], ev.gaits["pathological"]):
         assert r["fell"] and g.fell

@@ -24,15 +24,38 @@ def healthy_params():
     return load_params(HEALTHY_REFLEX)
 
 
-def test_initial_height_makes_the_feet_carry_the_initial_load(healthy_params):
+def _carried(walker, qpos, height):
+    """Load (BW) the feet carry at rest with the pelvis at `height` (m), simulation 0."""
+    import mujoco
+
+    sim = walker.sim
+    q = qpos.copy()
+    q[PELVIS_TY] = height
+    sim.batch.reset([0], stage=mujoco.mjtStage.mjSTAGE_NONE)
+    sim._qpos[0, sim.info.dof_qpos] = q
+    sim.batch.forward([0])
+    return float(sim.leg_load[0].sum())
+
+
+@pytest.mark.parametrize("load", [0.2, 0.5])
+def test_initial_height_is_where_the_feet_take_the_initial_load(healthy_params, load):
+    """The load at rest rises as the pelvis lowers (with a jump when the second sphere of a foot
+    touches); the start height brackets the requested load within a millimetre."""
+    params = healthy_params.copy()
+    params[INITIAL_LOAD] = load
+    walker = Walker(["healthy"], params)
+    walker.reset()
+    h = walker.initial_height[0]
+    qpos = walker.sim.q[0].copy()
+    assert _carried(walker, qpos, h - 0.001) >= load >= _carried(walker, qpos, h + 0.001)
+
+
+def test_more_initial_load_starts_lower(healthy_params):
     params = np.tile(healthy_params, (2, 1))
     params[:, INITIAL_LOAD] = [0.2, 0.5]
     walker = Walker(["healthy", "healthy"], params)
     walker.reset()
-    walker.sim._qvel[:] = 0.0  # the initial load is defined at rest
-    walker.sim.batch.forward()
-    np.testing.assert_allclose(walker.sim.leg_load.sum(axis=1), [0.2, 0.5], rtol=0.02)
-    assert walker.initial_height[0] > walker.initial_height[1]  # more load: lower
+    assert walker.initial_height[0] > walker.initial_height[1]
 
 
 def test_initial_state_adds_the_optimized_offsets(healthy_params):

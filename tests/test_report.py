@@ -117,7 +117,7 @@ def test_report_writes_report_md_and_every_png_it_references_exists_and_is_not_e
     assert "vail: 2 points" in md
     rows = json.loads((out / "evaluation.json").read_text())
     assert [r["condition"] for r in rows] == ["healthy", "short_hamstring"]
-    assert rows[1]["pathological"]["falls"] == 2 and rows[0]["algorithm"] == "constant push"
+    assert len(rows[1]["pathological"]["rollouts"]) == 2 and rows[0]["algorithm"] == "constant push"
 
 
 def test_a_report_without_runs_or_figures_says_so(tmp_path):
