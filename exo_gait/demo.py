@@ -1,8 +1,12 @@
 """`make demo`: the main job on embedded defaults.
 
-Walks the healthy model and the short-hamstring patient under the reflex controller alone (one
-batch, committed reflex sets), prints their gait statistics and the DTW between them, and writes a
-joint-trajectory plot.
+1. Walks the healthy model and the short-hamstring patient under the reflex controller alone (one
+   batch, committed reflex sets), prints their gait statistics and the DTW between them, and writes
+   a joint-trajectory plot.
+2. When a trained policy is committed (DEMO_POLICY), runs the ROS 2 node graph — simulator, reflex
+   controller, assist policy and DTW evaluator as separate processes, lock-step — on the
+   short-hamstring patient without and with the policy, and prints the evaluator's DTW, MSE and
+   MAE of the pathological and the corrected gait side by side.
 """
 from __future__ import annotations
 
@@ -17,6 +21,9 @@ from exo_gait.plots import plot_dof_trajectories
 from exo_gait.sim import observation
 
 DEMO_CONDITIONS = ("healthy", "short_hamstring")
+REPO = Path(__file__).resolve().parents[1]
+DEMO_POLICY = REPO / "params" / "policies" / "gail_gp_short_hamstring.pt"
+REFERENCE_BAG = REPO / "bags" / "healthy"
 
 
 def gait_observations(trace, i: int, start: float, end: float | None = None) -> np.ndarray:
@@ -49,4 +56,25 @@ def run(duration: float = 10.0, out: str | Path = "out/demo") -> int:
     )
     print(f"wrote {path}")
     print(f"simulated {len(DEMO_CONDITIONS)} x {duration:g} s in {wall:.1f} s wall")
+    if DEMO_POLICY.exists():
+        return graph_demo(duration)
+    print(f"no trained policy at {DEMO_POLICY}: skipping the node-graph run")
+    return 0
+
+
+def graph_demo(duration: float, condition: str = "short_hamstring") -> int:
+    """The node graph on `condition`, without and with the committed policy."""
+    from exo_gait.nodes.graph import up
+
+    print(f"\nROS 2 node graph, lock-step, {condition}, {duration:g} s (one process per node):")
+    rows = []
+    for label, policy in (("pathological", "zero"), ("corrected", str(DEMO_POLICY))):
+        r = up(condition, policy, "lockstep", duration, reference_bag=str(REFERENCE_BAG))
+        if not all(code in (0, None) for code in r["exit_codes"].values()):
+            print(f"  {label}: a node failed, exit codes {r['exit_codes']}; logs in {r['logs']}")
+            return 1
+        rows.append((label, r))
+    print(f"  {'gait':<13}{'DTW':>9}{'MSE':>9}{'MAE':>9}{'falls':>7}{'RTF':>7}")
+    for label, r in rows:
+        print(f"  {label:<13}{r['dtw']:>9.3f}{r['mse']:>9.3f}{r['mae']:>9.3f}{r['falls'] or 0:>7}{r['real_time_factor']:>7.2f}")
     return 0

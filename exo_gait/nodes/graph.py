@@ -147,10 +147,11 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         graph.start("simulator", {**common, "mode": mode, "duration": float(duration),
                                   "require_policy": bool(policy) and mode == "lockstep",
                                   "joint_state_subscribers": int(bool(policy)) + 1 + int(bool(record))})
+        reported: set[str] = set()
         while graph.alive("simulator"):
             for name in list(graph.procs):
-                if name != "simulator" and not graph.alive(name) and name not in getattr(graph, "_reported", set()):
-                    graph.__dict__.setdefault("_reported", set()).add(name)
+                if name != "simulator" and not graph.alive(name) and name not in reported:
+                    reported.add(name)
                     print(f"[exo-gait up] node {name} exited with {graph.procs[name].returncode}; "
                           f"see {graph.log_path(name)}", file=sys.stderr)
             time.sleep(0.1)
