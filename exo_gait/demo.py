@@ -74,7 +74,13 @@ def graph_demo(duration: float, condition: str = "short_hamstring") -> int:
             print(f"  {label}: a node failed, exit codes {r['exit_codes']}; logs in {r['logs']}")
             return 1
         rows.append((label, r))
+    def num(x) -> str:
+        return "n/a" if x is None else f"{x:.3f}"
+
     print(f"  {'gait':<13}{'DTW':>9}{'MSE':>9}{'MAE':>9}{'falls':>7}{'RTF':>7}")
     for label, r in rows:
-        print(f"  {label:<13}{r['dtw']:>9.3f}{r['mse']:>9.3f}{r['mae']:>9.3f}{r['falls'] or 0:>7}{r['real_time_factor']:>7.2f}")
+        print(f"  {label:<13}{num(r['dtw']):>9}{num(r['mse']):>9}{num(r['mae']):>9}{r['falls'] or 0:>7}"
+              f"{num(r['real_time_factor']):>7}")
+        if r["evaluation_problem"]:
+            print(f"    evaluator: {r['evaluation_problem']}")
     return 0
