@@ -1,0 +1,16 @@
+# GAIL + gradient penalty (w_gp = 1, kappa = 0), single patient short_hamstring.
+expert_bag: bags/healthy
+out_dir: runs/train
+rollout_steps: 64
+checkpoint_every: 25
+eval_every: 10
+eval_seconds: 5.0
+torch_threads: 1
+name: gail_gp
+seed: 0
+total_steps: 18000000
+algo: gail
+lstm: false
+chunk_k: 1
+env: {conditions: [short_hamstring], nsim: 128, nthread: 2, episode_seconds: 10.0, init_noise: 0.01}
+disc: {spectral_norm: false, grad_penalty: 1.0, kappa: 0.0}
