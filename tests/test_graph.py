@@ -21,7 +21,7 @@ def test_up_records_evaluates_and_replays(tmp_path):
     reference = write_gait_bag(tmp_path / "reference", ref.t, ref.q[0], ref.qd[0])
     bag = tmp_path / "recorded"
     dom = domain_for("test_up")
-    result = up("healthy", "pd", "lockstep", 2.0, str(bag), domain_id=dom, reference_bag=str(reference),
+    result = up("healthy", "zero", "lockstep", 2.0, str(bag), domain_id=dom, reference_bag=str(reference),
                 run_dir=str(tmp_path / "run"))
     assert result["sim_time"] == pytest.approx(2.0)
     assert result["real_time_factor"] > 0
