@@ -35,7 +35,10 @@ def lockstep(duration: float = 10.0, record: bool = False, domain_id: int | None
         if record:
             graph.start("bag_recorder", {"output": str(run_dir / "bag"), "topics": ALL_TOPICS})
         graph.start("reflex_controller")
-        graph.start("assist_policy", {"policy": "pd"})
+        graph.start("assist_policy", {"policy": "zero"})  # the healthy gait walks on with zero torque
+        if record:  # let discovery match the recorder with every publisher before the run starts
+            _wait(lambda: "recording" in graph.log("bag_recorder"), 60)
+            time.sleep(2.0)
         graph.start("simulator", {"duration": duration, "require_policy": True,
                                   "joint_state_subscribers": 1 + int(record)})
         _wait(lambda: not graph.alive("simulator"), 120 + 5 * duration)
@@ -113,7 +116,6 @@ def run(duration: float = 10.0) -> dict:
         "lockstep": lockstep(duration, domain_id=base),
         "policy_latency": policy_latency(domain_id=(base + 1) % 100 + 1),
         "recorder": lockstep(duration, record=True, domain_id=(base + 2) % 100 + 1),
-        "note": "2-core machine shared with a background CMA-ES run: timings are noisy",
     }
 
 
