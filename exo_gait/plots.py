@@ -64,6 +64,11 @@ def plot_dof_trajectories(
             continue
         ax.set_ylabel(f"{dofs[k]} ({_unit(dofs[k])})", fontsize=9)
         ax.grid(alpha=0.3)
+    return _finish_time_panels(fig, axes, title, path)
+
+
+def _finish_time_panels(fig, axes, title: str, path: str | Path) -> Path:
+    """Time axis labels on the bottom row, legend on the first panel, title; save as PNG."""
     for ax in axes[-1]:
         ax.set_xlabel("time (s)")
     axes.flat[0].legend(loc="upper right", fontsize=8)
@@ -106,13 +111,7 @@ def plot_dtw_matching(
         ax.grid(alpha=0.3)
     for k in range(len(dofs), axes.size):
         axes.flat[k].set_visible(False)
-    for ax in axes[-1]:
-        ax.set_xlabel("time (s)")
-    axes.flat[0].legend(loc="upper right", fontsize=8)
-    if title:
-        fig.suptitle(title)
-    fig.tight_layout()
-    return _save(fig, path)
+    return _finish_time_panels(fig, axes, title, path)
 
 
 # Stick figure: named points (x, z) from forward kinematics and the segments joining them.
