@@ -6,6 +6,12 @@ from pathlib import Path
 
 import pytest
 
+from exo_gait.nodes.graph import FASTDDS_TRANSPORTS
+
+# the test process's own ROS participants use the transport the node processes use
+os.environ.setdefault("FASTDDS_BUILTIN_TRANSPORTS", FASTDDS_TRANSPORTS)
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
 REPO = Path(__file__).resolve().parents[1]
 
 

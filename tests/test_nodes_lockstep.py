@@ -2,7 +2,10 @@
 in-process Walker's /joint_states; the recorder keeps every message published."""
 from __future__ import annotations
 
+import time
+
 import numpy as np
+
 import pytest
 
 from exo_gait.bags import BagReader, read_joint_states
@@ -40,6 +43,7 @@ def run_lockstep(tmp_path, name: str, policy: str, duration: float, record: bool
         graph.start("assist_policy", {"policy": policy})
         if record:
             wait_for(lambda: "recording" in graph.log("bag_recorder"), 60, "the recorder to start")
+            time.sleep(2.0)  # discovery: let the recorder match the reflex controller's and policy's publishers
         graph.start("simulator", {"duration": duration, "require_policy": True,
                                   "joint_state_subscribers": 1 + int(record)})
         wait_for(lambda: not graph.alive("simulator"), 120 + 3 * duration, "the simulator to finish")

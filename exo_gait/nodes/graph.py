@@ -31,11 +31,19 @@ def default_domain_id() -> int:
     return 10 + os.getpid() % 90
 
 
+# Fast DDS over UDP loopback only: a node killed with SIGKILL leaves its shared-memory transport
+# ports behind, and a restarted node was then sometimes never matched again (seen in the policy
+# kill/restart test). UDP loopback measured the same here (lock-step RTF 2.8, policy p99 1.0 ms).
+FASTDDS_TRANSPORTS = "UDPv4"
+
+
 def node_env(domain_id: int) -> dict:
-    """Environment of a node process: the domain, localhost discovery, this source tree importable."""
+    """Environment of a node process: the domain, localhost discovery, UDP transport (unless the
+    caller chose FASTDDS_BUILTIN_TRANSPORTS), this source tree importable."""
     env = dict(os.environ)
     env["ROS_DOMAIN_ID"] = str(int(domain_id))
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    env.setdefault("FASTDDS_BUILTIN_TRANSPORTS", FASTDDS_TRANSPORTS)
     env["PYTHONPATH"] = os.pathsep.join([str(REPO_ROOT)] + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
     env["PYTHONUNBUFFERED"] = "1"
     env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
