@@ -2,8 +2,6 @@
 in-process Walker's /joint_states; the recorder keeps every message published."""
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
 import pytest
@@ -42,8 +40,8 @@ def run_lockstep(tmp_path, name: str, policy: str, duration: float, record: bool
         graph.start("reflex_controller")
         graph.start("assist_policy", {"policy": policy})
         if record:
-            wait_for(lambda: "recording" in graph.log("bag_recorder"), 60, "the recorder to start")
-            time.sleep(2.0)  # discovery: let the recorder match the reflex controller's and policy's publishers
+            already = ["/muscle_excitation", "/leg_states", "/exo_effort_controller/commands"]
+            assert graph.wait_recorder_matched(already, 60), "the recorder did not match the running publishers"
         graph.start("simulator", {"duration": duration, "require_policy": True,
                                   "joint_state_subscribers": 1 + int(record)})
         wait_for(lambda: not graph.alive("simulator"), 120 + 3 * duration, "the simulator to finish")

@@ -53,10 +53,20 @@ class BagRecorderNode(Node):
             self.last_message = time.perf_counter()
         return write
 
+    def _log_matches(self, unmatched: set) -> None:
+        """Log `matched <topic>` once a topic has a publisher (supervisors wait for these lines)."""
+        for topic, inbox in zip(self.p["topics"], self.inboxes):
+            if topic in unmatched and inbox.publisher_count() > 0:
+                unmatched.discard(topic)
+                self.get_logger().info(f"matched {topic}")
+
     def loop(self, stop: StopFlag) -> None:
         waitset = waitset_for(self.inboxes)
+        unmatched = set(self.p["topics"])
         while not stop.requested:
             drain(self.inboxes, 0.05, waitset)
+            if unmatched:
+                self._log_matches(unmatched)
         while time.perf_counter() - self.last_message < self.p["drain"]:
             drain(self.inboxes, 0.02, waitset)
 

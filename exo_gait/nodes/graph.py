@@ -115,6 +115,17 @@ class Graph:
         names += [n for n in self.procs if n not in names]
         return {name: self.stop(name) for name in names}
 
+    def wait_recorder_matched(self, topics, timeout: float = 60.0, name: str = "bag_recorder") -> bool:
+        """Wait until the recorder `name` has logged `matched <topic>` for every topic (their
+        publishers run already): recording then misses none of their messages."""
+        t0 = time.perf_counter()
+        while time.perf_counter() - t0 < timeout:
+            log = self.log(name)
+            if all(f"matched {t}" in log for t in topics):
+                return True
+            time.sleep(0.05)
+        return False
+
     def log(self, name: str) -> str:
         path = self.log_path(name)
         return path.read_text(errors="replace") if path.exists() else ""
@@ -152,6 +163,8 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         graph.start("dtw_evaluator", evaluator)
         if record:
             graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
+            running = ["/muscle_excitation", "/leg_states"] + (["/exo_effort_controller/commands"] if policy else [])
+            graph.wait_recorder_matched(running)
         graph.start("simulator", {**common, "mode": mode, "duration": float(duration),
                                   "require_policy": bool(policy) and mode == "lockstep",
                                   "joint_state_subscribers": int(bool(policy)) + 1 + int(bool(record))})
