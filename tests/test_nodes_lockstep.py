@@ -40,8 +40,7 @@ def run_lockstep(tmp_path, name: str, policy: str, duration: float, record: bool
         graph.start("reflex_controller")
         graph.start("assist_policy", {"policy": policy})
         if record:
-            already = ["/muscle_excitation", "/leg_states", "/exo_effort_controller/commands"]
-            assert graph.wait_recorder_matched(already, 60), "the recorder did not match the running publishers"
+            assert graph.wait_recorder_matched(timeout=60), "the recorder did not match the running publishers"
         graph.start("simulator", {"duration": duration, "require_policy": True,
                                   "joint_state_subscribers": 1 + int(record)})
         wait_for(lambda: not graph.alive("simulator"), 120 + 3 * duration, "the simulator to finish")

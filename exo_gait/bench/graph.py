@@ -37,7 +37,7 @@ def lockstep(duration: float = 10.0, record: bool = False, domain_id: int | None
         graph.start("reflex_controller")
         graph.start("assist_policy", {"policy": "zero"})  # the healthy gait walks on with zero torque
         if record:  # the recorder matched with the running publishers before the run starts
-            graph.wait_recorder_matched(["/muscle_excitation", "/leg_states", "/exo_effort_controller/commands"])
+            graph.wait_recorder_matched()
         graph.start("simulator", {"duration": duration, "require_policy": True,
                                   "joint_state_subscribers": 1 + int(record)})
         _wait(lambda: not graph.alive("simulator"), 120 + 5 * duration)

@@ -19,6 +19,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from exo_gait.bags import COMMAND_TOPIC, EXCITATION_TOPIC, LEG_STATES_TOPIC
+
 import yaml
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -48,6 +50,10 @@ def node_env(domain_id: int) -> dict:
     env["PYTHONUNBUFFERED"] = "1"
     env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
     return env
+
+
+PUBLISHED_BY = {"reflex_controller": (EXCITATION_TOPIC, LEG_STATES_TOPIC), "assist_policy": (COMMAND_TOPIC,)}
+"""Topics each node publishes from its start (the simulator's start when it runs)."""
 
 
 class Graph:
@@ -115,9 +121,11 @@ class Graph:
         names += [n for n in self.procs if n not in names]
         return {name: self.stop(name) for name in names}
 
-    def wait_recorder_matched(self, topics, timeout: float = 60.0, name: str = "bag_recorder") -> bool:
-        """Wait until the recorder `name` has logged `matched <topic>` for every topic (their
-        publishers run already): recording then misses none of their messages."""
+    def wait_recorder_matched(self, topics=None, timeout: float = 60.0, name: str = "bag_recorder") -> bool:
+        """Wait until the recorder `name` has logged `matched <topic>` for every topic (default:
+        those of the running nodes, PUBLISHED_BY): recording then misses none of their messages."""
+        if topics is None:
+            topics = [t for node, ts in PUBLISHED_BY.items() if self.alive(node) for t in ts]
         t0 = time.perf_counter()
         while time.perf_counter() - t0 < timeout:
             log = self.log(name)
@@ -163,8 +171,7 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         graph.start("dtw_evaluator", evaluator)
         if record:
             graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
-            running = ["/muscle_excitation", "/leg_states"] + (["/exo_effort_controller/commands"] if policy else [])
-            graph.wait_recorder_matched(running)
+            graph.wait_recorder_matched()
         graph.start("simulator", {**common, "mode": mode, "duration": float(duration),
                                   "require_policy": bool(policy) and mode == "lockstep",
                                   "joint_state_subscribers": int(bool(policy)) + 1 + int(bool(record))})
