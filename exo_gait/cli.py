@@ -51,6 +51,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from exo_gait.bench.reflex import run
 
         result = run()
+    elif args.what == "graph" and args.mode == "realtime":
+        from exo_gait.bench.graph import realtime
+
+        result = realtime(args.runs, args.duration, args.condition, None if args.policy == "none" else args.policy,
+                          args.record)
     elif args.what == "graph":
         from exo_gait.bench.graph import run
 
@@ -74,12 +79,12 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def _exo_policy(spec: str | None):
-    """A policy file (or None) as the callable observation (n, 18) -> exo action (n, 4)."""
+    """A policy file (or None) as the callable observation (n, 18) -> exo torques (n, 4) N·m."""
     if spec is None:
         return None
     from exo_gait.irl.policy import load_policy_file
 
-    return load_policy_file(spec).act
+    return load_policy_file(spec).torque
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -156,6 +161,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         condition=args.condition, init=args.init, out=args.out, generations=args.generations,
         popsize=args.popsize, seed=args.seed, duration=args.duration, variants=args.variants,
         nthread=args.nthread, objective=args.objective, rel_std=args.rel_std, init_noise=args.init_noise,
+        delay_jitter=args.delay_jitter, push=args.push, push_time=args.push_time, aggregate=args.aggregate,
     )
     result = run_optimization(cfg, command=command_line())
     _print(result, args.json)
@@ -167,7 +173,18 @@ def cmd_walk(args: argparse.Namespace) -> int:
 
     result = walk_command(
         condition=args.condition, reflex=args.reflex, duration=args.duration, seed=args.seed,
-        record=args.record, noise=args.noise,
+        record=args.record, noise=args.noise, push=args.push, delay_jitter=args.delay_jitter,
+    )
+    _print(result, args.json)
+    return 0
+
+
+def cmd_robustness(args: argparse.Namespace) -> int:
+    from exo_gait.gait.run import robustness_command
+
+    result = robustness_command(
+        args.condition, args.reflex, args.seeds, args.noise, args.duration, args.delay_jitter, args.push,
+        args.push_time,
     )
     _print(result, args.json)
     return 0
@@ -189,6 +206,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("what", choices=["sim", "dtw", "reflex", "train", "graph"], help="what to measure")
     p.add_argument("--nsim", type=int, nargs="+", default=[1, 64, 256], help="batch sizes (sim)")
     p.add_argument("--seconds", type=float, default=0.3, help="simulated seconds per timing run (sim)")
+    p.add_argument("--mode", choices=["lockstep", "realtime"], default="lockstep",
+                   help="graph: lock-step figures (default) or repeated real-time runs")
+    p.add_argument("--runs", type=int, default=10, help="graph --mode realtime: runs (default 10)")
+    p.add_argument("--duration", type=float, default=15.0, help="graph --mode realtime: s per run (default 15)")
+    p.add_argument("--condition", default="healthy", help="graph --mode realtime: condition (default healthy)")
+    p.add_argument("--policy", default="none", help="graph --mode realtime: policy, 'zero' or a file (default none)")
+    p.add_argument("--record", action="store_true", help="graph --mode realtime: record every run and count losses")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_bench)
 
@@ -203,6 +227,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--nthread", type=int, default=2, help="MuJoCo threads (default 2)")
     p.add_argument("--init-noise", type=float, default=0.01,
                    help="std of the initial-state perturbation of each variant after the first, rad (default 0.01)")
+    p.add_argument("--delay-jitter", type=float, default=0.0, metavar="S",
+                   help="per-step jitter of the sensor and excitation delays in every walk, s (e.g. 0.002; default 0)")
+    p.add_argument("--push", type=float, default=0.0, metavar="NS",
+                   help="horizontal pelvis push of variants 1,2,4,5,...: +NS / -NS N·s (default 0: none)")
+    p.add_argument("--push-time", type=float, default=4.0, metavar="S", help="time of the first push, s (default 4)")
+    p.add_argument("--aggregate", choices=["worst", "q90", "q75", "mean"], default="mean",
+                   help="score of a candidate over its variants (default mean; worst for a robust search)")
     p.add_argument("--objective", choices=["healthy", "patient"], default="healthy",
                    help="healthy: SCONE's measure + healthy-gait targets at 1.2 m/s; patient: walk at all (default healthy)")
     p.add_argument("--rel-std", type=float, default=0.05, help="initial CMA-ES std relative to each parameter (default 0.05)")
@@ -218,9 +249,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=30.0, help="simulated seconds (default 30)")
     p.add_argument("--seed", type=int, default=None, help="seed of small initial-state noise (default: none)")
     p.add_argument("--noise", type=float, default=0.01, help="initial-state noise std with --seed, rad (default 0.01)")
+    p.add_argument("--push", default=None, metavar="NS@T",
+                   help="horizontal push on the pelvis: impulse N·s (forward positive) at time s, e.g. 20@5")
+    p.add_argument("--delay-jitter", type=float, default=0.0, metavar="S",
+                   help="per-step jitter of the reflex sensor and excitation delays, s (e.g. 0.002; default 0)")
     p.add_argument("--record", default=None, metavar="DIR", help="write the walk as a rosbag2 MCAP bag")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_walk)
+
+    p = sub.add_parser("robustness", help="fall count of a gait over many noise seeds (one batch), and pushes survived")
+    p.add_argument("--condition", default="healthy", help="named condition or spec string (default: healthy)")
+    p.add_argument("--reflex", default=None, help="reflex parameter file (default: the set committed for the condition)")
+    p.add_argument("--seeds", default="1-50", help="seeds of initial-state noise, A-B or a comma list (default 1-50)")
+    p.add_argument("--noise", type=float, default=0.03, help="initial-state noise std, rad (default 0.03)")
+    p.add_argument("--duration", type=float, default=30.0, help="simulated seconds per walk (default 30)")
+    p.add_argument("--delay-jitter", type=float, default=0.0, metavar="S", help="reflex delay jitter, s (default 0)")
+    p.add_argument("--push", type=float, nargs="*", default=None, metavar="NS",
+                   help="impulses to try, N·s, each forward and backward at 10 phases of a stride")
+    p.add_argument("--push-time", type=float, default=5.0, help="time of the first push phase, s (default 5)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_robustness)
 
     p = sub.add_parser("train", help="train an exoskeleton policy by inverse RL (GAIL/VAIL on PPO)")
     p.add_argument("--config", required=True, help="training config, e.g. params/train/gail_gp.yaml")

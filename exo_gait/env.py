@@ -27,9 +27,16 @@ from exo_gait.gait.run import reflex_file_for
 from exo_gait.gait.walk import WalkConfig, Walker
 from exo_gait.reflex.params import load_params
 from exo_gait.chunking import ACTION_DIM, TemporalEnsemble
+from exo_gait.model import EXO_TORQUE_LIMIT
 from exo_gait.sim import SimConfig
 
 OBS_DIM = 18
+
+
+def action_to_torque(action: np.ndarray, limit: float = EXO_TORQUE_LIMIT) -> np.ndarray:
+    """The training action space: exoskeleton torques (n, 4) N·m = limit·tanh(action)."""
+    return limit * np.tanh(action)
+
 MAX_OBS = 1e3  # clip of non-finite/runaway final observations (rad, m, rad/s, m/s)
 
 
@@ -107,10 +114,11 @@ class ExoEnv:
         action = np.asarray(action, dtype=np.float64)
         if action.shape != (self.nsim, ACTION_DIM):
             raise ValueError(f"action must have shape (nsim, 4) = ({self.nsim}, 4), got {action.shape}")
+        torque = action_to_torque(action)
         w = self.walker
         active = None
         for _ in range(self.substeps):
-            new = w.step(action, active)
+            new = w.step(torque, active)
             if new.size:
                 active = np.flatnonzero(~w.fallen)
                 if active.size == 0:

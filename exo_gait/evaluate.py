@@ -128,18 +128,18 @@ def checked_policy(policy: Policy, nsim: int) -> Policy:
     naming the policy, instead of reaching the simulator. Observations (nsim, 18) -> (nsim, 4)."""
     if not callable(policy):
         raise ValueError(f"exo_policy: got {type(policy).__name__}, not a callable; expected a "
-                         "function observation (nsim, 18) -> action (nsim, 4) (torque = 50·tanh(action) N·m)")
+                         "function observation (nsim, 18) -> exo torques (nsim, 4) N·m")
     name = getattr(policy, "__name__", type(policy).__name__)
 
     def act(obs: np.ndarray) -> np.ndarray:
         action = np.asarray(policy(obs), dtype=np.float64)
         if action.shape != (nsim, NACTION):
             raise ValueError(f"exo_policy {name}: returned shape {action.shape} for observations of "
-                             f"shape {np.shape(obs)}; expected ({nsim}, {NACTION}), one action per "
+                             f"shape {np.shape(obs)}; expected ({nsim}, {NACTION}), one torque row per "
                              f"simulation in EXO_JOINTS order {EXO_JOINTS}")
         if not np.all(np.isfinite(action)):
-            raise ValueError(f"exo_policy {name}: returned non-finite actions {action.tolist()}; "
-                             "expected finite numbers (torque = 50·tanh(action) N·m)")
+            raise ValueError(f"exo_policy {name}: returned non-finite torques {action.tolist()}; "
+                             "expected finite N·m")
         return np.ascontiguousarray(action)
 
     return act
@@ -293,8 +293,8 @@ def evaluate(condition: str, exo_policy: Policy | None = None, rollouts: int = 1
              noise: float = 0.01, reflex: str | Path | None = None) -> dict:
     """Pathological (and, with `exo_policy`, corrected) gait of `condition` vs the healthy reference.
 
-    exo_policy: callable observation (nsim, 18) -> action (nsim, 4), called every 10 ms
-        (torque = 50·tanh(action) N·m), or None for the pathological gait alone.
+    exo_policy: callable observation (nsim, 18) -> exo torques (nsim, 4) N·m, called every
+        10 ms, or None for the pathological gait alone.
     rollouts: seeds seed .. seed+rollouts-1 of initial-state noise (std `noise`, rad).
     duration: s walked per rollout. reference: healthy gait bag directory (or a loaded Gait).
     reflex: reflex parameter file (default: the set committed for the condition).

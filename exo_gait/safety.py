@@ -22,7 +22,6 @@ from exo_gait.model import EXO_JOINTS, EXO_TORQUE_LIMIT
 
 DEFAULT_TIMEOUT = 0.05  # s: commands older than this give zero torque
 N_EXO = len(EXO_JOINTS)
-_MAX_RATIO = 1.0 - 1e-12  # |torque| / limit kept below 1 so the action stays finite
 
 
 @dataclass(frozen=True)
@@ -119,10 +118,3 @@ class CommandGuard:
     def torques(self, now: float) -> np.ndarray:
         """(4,) N·m to apply at `now`: the latest accepted command, or zeros when it is stale."""
         return self._torques if self.fresh(now) else np.zeros(N_EXO)
-
-
-def torque_to_action(torques, limit: float = EXO_TORQUE_LIMIT) -> np.ndarray:
-    """BatchSim exo action a with limit·tanh(a) = torques (N·m, within ±limit): arctanh of the
-    ratio, kept just inside ±1 so ±limit maps to a finite action (torque error < 1e-9 N·m)."""
-    ratio = np.clip(np.asarray(torques, dtype=np.float64) / limit, -_MAX_RATIO, _MAX_RATIO)
-    return np.arctanh(ratio)

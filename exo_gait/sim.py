@@ -1,10 +1,10 @@
 """BatchSim: `nsim` H0914 simulations on `mujoco.batch.Batch`, with muscles, soft joint limits
 and the exoskeleton, stepped together.
 
-One `step(excitation, exo_action)` advances every simulation by `dt` (1 ms):
+One `step(excitation, exo_torque)` advances every simulation by `dt` (1 ms):
 1. a compiled kernel integrates the 14 MTUs of every simulation from the current tendon lengths
    and velocities (muscles.py), writes their forces and the exoskeleton torques
-   (50·tanh(a) N·m) into `ctrl`, and the soft joint-limit torques into `qfrc_applied`;
+   (N·m, clipped to the motors' ±50 N·m) into `ctrl`, and the soft joint-limit torques into `qfrc_applied`;
 2. MuJoCo steps the batch and brings positions and velocities of the new state up to date.
 
 Sensing (`q`, `qd`, `leg_load`, `foot_x`, `observation`, the muscle sensors) reads the new state.
@@ -69,7 +69,7 @@ def _joint_limit_torques(qpos, qvel, limits, qfrc):
 
 @nb.njit(cache=True)
 def _prepare_step(
-    ten_length, ten_velocity, excitation, exo_action,
+    ten_length, ten_velocity, excitation, exo_torque,
     lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub,
     force, force_norm, lce_norm, vce_norm,
     ctrl, qpos, qvel, limits, qfrc,
@@ -83,24 +83,24 @@ def _prepare_step(
     for i in range(nsim):
         for j in range(nm):
             ctrl[i, j] = force[i, j]
-        for j in range(exo_action.shape[1]):
-            ctrl[i, nm + j] = EXO_TORQUE_LIMIT * math.tanh(exo_action[i, j])
+        for j in range(exo_torque.shape[1]):
+            ctrl[i, nm + j] = min(max(exo_torque[i, j], -EXO_TORQUE_LIMIT), EXO_TORQUE_LIMIT)
     _joint_limit_torques(qpos, qvel, limits, qfrc)
 
 
 @nb.njit(cache=True)
-def _sanitize_inputs(excitation, exo_action, bad):
+def _sanitize_inputs(excitation, exo_torque, bad):
     """Flag simulations with a non-finite input (bad[i] = True) and neutralize their inputs."""
     for i in range(excitation.shape[0]):
         ok = True
         for j in range(excitation.shape[1]):
             ok &= math.isfinite(excitation[i, j])
-        for j in range(exo_action.shape[1]):
-            ok &= math.isfinite(exo_action[i, j])
+        for j in range(exo_torque.shape[1]):
+            ok &= math.isfinite(exo_torque[i, j])
         bad[i] = not ok
         if not ok:
             excitation[i, :] = MIN_ACTIVATION
-            exo_action[i, :] = 0.0
+            exo_torque[i, :] = 0.0
 
 
 @nb.njit(cache=True)
@@ -163,11 +163,15 @@ class BatchSim:
         self._limits = np.ascontiguousarray(self.info.joint_limits)
         self._dof_qpos = self.info.dof_qpos
         self._dof_qvel = self.info.dof_qvel
-        self._action = np.zeros((self.nsim, NEXO))  # exo action of the current step (sanitized copy)
+        self._torque_in = np.zeros((self.nsim, NEXO))  # exo torque input of the current step (sanitized copy)
         self._bad = np.zeros(self.nsim, dtype=np.bool_)
         self._all = np.ones(self.nsim, dtype=np.bool_)
         self.excitation = np.full((self.nsim, NMUSCLE), MIN_ACTIVATION)
         self.exo_torque = np.zeros((self.nsim, NEXO))
+        self.pelvis_push = np.zeros(self.nsim)
+        """(nsim,) N: horizontal force on the pelvis (a push; forward positive) applied in every step
+        until changed; reset() sets it to 0."""
+        self._push_dof = int(self.info.dof_qvel[DOF_NAMES.index("pelvis_tx")])
         self.reset()
 
     def _check_layout(self) -> None:
@@ -243,6 +247,7 @@ class BatchSim:
         self.muscles.equilibrate(self._ten_length, idx)
         self.excitation[idx] = MIN_ACTIVATION
         self.exo_torque[idx] = 0.0
+        self.pelvis_push[idx] = 0.0
 
     def height_for_load(self, qpos: np.ndarray, load: np.ndarray | float, ids=None, iterations: int = 40) -> np.ndarray:
         """Pelvis heights (n,) m at which the pose `qpos` (n, 9) at rest carries `load` body
@@ -276,31 +281,33 @@ class BatchSim:
 
     # ------------------------------------------------------------------------------- step --
     def step(
-        self, excitation: np.ndarray, exo_action: np.ndarray | None = None, active: np.ndarray | None = None
+        self, excitation: np.ndarray, exo_torque: np.ndarray | None = None, active: np.ndarray | None = None
     ) -> np.ndarray:
         """Advance every simulation (or the `active` ones, an index array) by dt.
 
         excitation: (nsim, 14) muscle excitations in MUSCLE_NAMES order (clipped to [0.01, 1]).
-        exo_action: (nsim, 4) in EXO_JOINTS order; torque = 50·tanh(a) N·m. None: no exo torque.
+        exo_torque: (nsim, 4) N·m in EXO_JOINTS order, clipped to the motors' ±EXO_TORQUE_LIMIT
+            (what was applied is `self.exo_torque`). None: no exo torque.
         Returns the indices of simulations that diverged during this step (non-finite or runaway
         state, non-finite input, or reset by MuJoCo); their state is meaningless until reset().
         Inactive simulations keep their physical state (their muscle state still advances).
         """
         self.excitation[:] = self._input("excitation", excitation, NMUSCLE)
-        if exo_action is None:
-            self._action[:] = 0.0
+        if exo_torque is None:
+            self._torque_in[:] = 0.0
         else:
-            self._action[:] = self._input("exo_action", exo_action, NEXO)
+            self._torque_in[:] = self._input("exo_torque", exo_torque, NEXO)
         bad = self._bad
-        _sanitize_inputs(self.excitation, self._action, bad)
+        _sanitize_inputs(self.excitation, self._torque_in, bad)
         m, p = self.muscles, self.muscles.params
         _prepare_step(
-            self._ten_length, self._ten_velocity, self.excitation, self._action,
+            self._ten_length, self._ten_velocity, self.excitation, self._torque_in,
             m.state.lce, m.state.act, p.fmax, p.lopt, p.lslack, m.cos_pennation, p.vmax, m.dt, m.nsub,
             m.force, m.force_norm, m.lce_norm, m.vce_norm,
             self._ctrl, self._qpos, self._qvel, self._limits, self._qfrc,
         )
         self.exo_torque[:] = self._ctrl[:, NMUSCLE:]
+        self._qfrc[:, self._push_dof] = self.pelvis_push
         expected_time = self._time + self.config.dt
         if active is None:
             stepped = self._all

@@ -6,17 +6,21 @@ from typing import Sequence
 import numpy as np
 from sensor_msgs.msg import JointState
 
-from exo_gait.model import DOF_NAMES
+from exo_gait.model import DOF_NAMES, EXO_JOINTS
+
+EXO_DOF = [DOF_NAMES.index(j) for j in EXO_JOINTS]
 
 from ._checks import finite_vector
 from .stamps import time_msg
 
 
-def joint_state_to_msg(q, qd, stamp_s: float, names: Sequence[str] = DOF_NAMES) -> JointState:
+def joint_state_to_msg(q, qd, stamp_s: float, names: Sequence[str] = DOF_NAMES, effort=None) -> JointState:
     """JointState of one simulation.
 
     q: (N,) positions (rad or m) and qd: (N,) velocities (rad/s or m/s) in the order of `names`
-    (default DOF_NAMES, N = 9). stamp_s: header stamp in s. `effort` is left empty.
+    (default DOF_NAMES, N = 9). stamp_s: header stamp in s. effort: optional (N,) N·m (or N) —
+    the simulator sends the applied exoskeleton torque, 0 at joints without a motor, as
+    ros2_control's joint_state_broadcaster does; left empty when None.
     Raises ValueError on wrong lengths or non-finite values.
     """
     names = [str(n) for n in names]
@@ -29,7 +33,29 @@ def joint_state_to_msg(q, qd, stamp_s: float, names: Sequence[str] = DOF_NAMES) 
     msg.name = names
     msg.position = q.tolist()
     msg.velocity = qd.tolist()
+    if effort is not None:
+        msg.effort = finite_vector("joint efforts", effort, len(names)).tolist()
     return msg
+
+
+def exo_effort(exo_torque) -> np.ndarray:
+    """(9,) N·m per DoF of DOF_NAMES: the exoskeleton torques (4,) EXO_JOINTS order at their
+    joints, 0 elsewhere (the `effort` of /joint_states)."""
+    effort = np.zeros(len(DOF_NAMES))
+    effort[EXO_DOF] = np.asarray(exo_torque, dtype=np.float64).reshape(len(EXO_JOINTS))
+    return effort
+
+
+def msg_to_effort(msg: JointState, joints: Sequence[str] = EXO_JOINTS) -> np.ndarray:
+    """The efforts of `joints` (default the exoskeleton's, N·m) from a JointState; zeros when the
+    message carries no effort. Raises ValueError when effort and name differ in length."""
+    if len(msg.effort) == 0:
+        return np.zeros(len(joints))
+    if len(msg.effort) != len(msg.name):
+        raise ValueError(f"JointState has {len(msg.name)} names but {len(msg.effort)} efforts; "
+                         "effort must be empty or one value per named joint")
+    index = {n: i for i, n in enumerate(msg.name)}
+    return np.asarray([msg.effort[index[j]] if j in index else 0.0 for j in joints], dtype=np.float64)
 
 
 def msg_to_joint_state(msg: JointState, names: Sequence[str] = DOF_NAMES) -> tuple[np.ndarray, np.ndarray]:

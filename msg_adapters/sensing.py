@@ -15,7 +15,7 @@ from std_msgs.msg import Float64MultiArray
 from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
 from exo_gait.reflex.controller import ReflexSensors
 
-from .arrays import labelled_array_to_msg, msg_to_labelled_array
+from .arrays import LabelledVectorCodec, labelled_array_to_msg, msg_to_labelled_array
 
 SENSING_FIELDS = (("force", MUSCLE_NAMES), ("length", MUSCLE_NAMES), ("velocity", MUSCLE_NAMES),
                   ("dof_pos", DOF_NAMES), ("dof_vel", DOF_NAMES), ("leg_load", ("r", "l")),
@@ -29,17 +29,38 @@ for _field, _names in SENSING_FIELDS:
 _SLICES = tuple(_SLICES)
 
 
+def sensing_values(sensors: ReflexSensors, step: int, row: int = 0) -> np.ndarray:
+    """(65,) values of simulation `row` of `sensors` at physics step `step`, SENSING_LABELS order."""
+    return np.concatenate([np.asarray(getattr(sensors, f), dtype=np.float64)[row] for f, _ in SENSING_FIELDS]
+                          + [np.array([float(step)])])
+
+
+def values_to_sensing(values: np.ndarray) -> tuple[ReflexSensors, int]:
+    """(ReflexSensors with nsim = 1, step) from (65,) values in SENSING_LABELS order."""
+    parts = {f: values[s][None, :].copy() for f, s in _SLICES}
+    return ReflexSensors(**parts), int(values[-1])
+
+
+class SensingCodec:
+    """/muscle_sensing ⇄ CDR bytes for raw publishing and raw subscriptions (LabelledVectorCodec)."""
+
+    def __init__(self):
+        self.codec = LabelledVectorCodec(SENSING_LABELS)
+
+    def encode(self, sensors: ReflexSensors, step: int, row: int = 0) -> bytes:
+        return self.codec.encode(sensing_values(sensors, step, row))
+
+    def decode(self, data: bytes) -> tuple[ReflexSensors, int]:
+        return values_to_sensing(self.codec.decode(data))
+
+
 def sensing_to_msg(sensors: ReflexSensors, step: int, row: int = 0) -> Float64MultiArray:
     """Labelled Float64MultiArray of simulation `row` of `sensors` at physics step `step`
     (since the episode start). Raises ValueError on non-finite values."""
-    values = np.concatenate([np.asarray(getattr(sensors, f), dtype=np.float64)[row] for f, _ in SENSING_FIELDS]
-                            + [np.array([float(step)])])
-    return labelled_array_to_msg(values, SENSING_LABELS)
+    return labelled_array_to_msg(sensing_values(sensors, step, row), SENSING_LABELS)
 
 
 def msg_to_sensing(msg: Float64MultiArray) -> tuple[ReflexSensors, int]:
     """(ReflexSensors with nsim = 1, step) of a /muscle_sensing message; ValueError when it is
     mislabelled or not finite (see msg_to_labelled_array)."""
-    values = msg_to_labelled_array(msg, SENSING_LABELS)
-    parts = {f: values[s][None, :].copy() for f, s in _SLICES}
-    return ReflexSensors(**parts), int(values[-1])
+    return values_to_sensing(msg_to_labelled_array(msg, SENSING_LABELS))

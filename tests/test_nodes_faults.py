@@ -53,9 +53,39 @@ def test_bad_and_stale_commands(graph_and_listener):
     s = graph.summary("simulator")
     assert s["commands"] == {"accepted": 2, "rejected": 2, "clamped": 1}, s
     log = graph.log("simulator")
-    assert "expected 4 values" in log and "not finite" in log
+    # faults are counted and logged at most once a second: the first at once, the rest at the stop
+    assert "1 exo command(s) rejected and 0 clamped" in log and "expected 4 values" in log
+    assert "1 exo command(s) rejected and 1 clamped" in log
     assert "exceeds ±50.0 N·m" in log and "clamped to [50.0, 0.0, 0.0, -50.0]" in log
     assert "older than 0.05 s: zero exo torque" in log
+
+
+MALFORMED = ([float("nan"), 0.0, 0.0, 0.0], [float("inf"), 0.0, 0.0, 0.0], [0.0, float("-inf"), 0.0, 0.0],
+             [1.0, 2.0, 3.0], [1.0, 2.0, 3.0, 4.0, 5.0], [])
+
+
+def malformed_burst(listener, pub, count: int, rate_hz: float = 250.0) -> None:
+    """Publish `count` malformed commands (NaN, ±inf, 3 or 5 values, empty) at `rate_hz`."""
+    for i in range(count):
+        pub.publish(Float64MultiArray(data=MALFORMED[i % len(MALFORMED)]))
+        listener.spin(1.0 / rate_hz)
+
+
+@pytest.mark.parametrize("count", [250, pytest.param(1000, marks=pytest.mark.benchmark)])
+def test_malformed_command_burst_leaves_the_realtime_walk_unaffected(graph_and_listener, count):
+    graph, listener, clock = graph_and_listener
+    graph.start("reflex_controller")
+    graph.start("simulator", {"mode": "realtime"})
+    pub = listener.publisher(Float64MultiArray, ma.COMMAND_TOPIC)
+    listener.spin_until(lambda: pub.get_subscription_count() > 0 and clock["t"] > 0.5, 60, "the simulator to run")
+    malformed_burst(listener, pub, count)
+    listener.spin(1.0)
+    assert graph.stop("simulator") == 0, graph.log("simulator")
+    s = graph.summary("simulator")
+    assert s["falls"] == [] and s["commands"]["rejected"] == count, (s["commands"], s["received"], s["falls"])
+    assert s["commands"]["accepted"] == 0
+    error_lines = [line for line in graph.log("simulator").splitlines() if "rejected and" in line]
+    assert 1 <= len(error_lines) <= s["sim_time"] + 2  # one line a second, not one per message
 
 
 @pytest.mark.parametrize("kill", [signal.SIGKILL])

@@ -11,7 +11,7 @@ from exo_gait.gait.run import reflex_file_for
 from exo_gait.gait.walk import WalkConfig, Walker, walk
 from exo_gait.policies import load_policy
 from exo_gait.reflex.params import load_params
-from exo_gait.safety import check_command, torque_to_action
+from exo_gait.safety import check_command
 
 from ros_graph import Graph, domain_for, wait_for
 
@@ -26,7 +26,7 @@ def in_process(condition: str, policy_spec: str, duration: float):
     policy = load_policy(policy_spec)
 
     def exo(obs):
-        return torque_to_action(check_command(policy(obs[0])).torques)[None]
+        return check_command(policy(obs[0])).torques[None]  # N·m, as the simulator node applies them
 
     return walk(walker, duration, period=0.01, exo_policy=exo)
 

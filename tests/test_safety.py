@@ -6,7 +6,7 @@ import pytest
 
 from exo_gait.evaluation import GaitEvaluator, Reference
 from exo_gait.policies import PDPolicy, load_policy
-from exo_gait.safety import CommandGuard, check_command, torque_to_action
+from exo_gait.safety import CommandGuard, check_command
 from exo_gait.sim import observation
 
 
@@ -32,13 +32,6 @@ def test_guard_timeout_gives_zero_and_keeps_previous_on_reject():
     assert (g.accepted, g.rejected) == (1, 1)
 
 
-def test_torque_to_action_round_trip():
-    tau = np.array([-50.0, -12.5, 0.0, 50.0])
-    a = torque_to_action(tau)
-    assert np.isfinite(a).all()
-    np.testing.assert_allclose(50 * np.tanh(a), tau, atol=1e-9)
-
-
 def test_builtin_policies():
     obs = np.zeros(18)
     np.testing.assert_array_equal(load_policy("zero")(obs), 0.0)
@@ -62,7 +55,6 @@ def test_assist_policy_loads_a_trained_policy_file_with_its_chunking(tmp_path):
     with torch.no_grad():
         first = agent.actor(torch.zeros(1, 18)).numpy()[0, :4]  # only one chunk so far: its first action
     np.testing.assert_allclose(policy(obs), 50 * np.tanh(first), atol=1e-4)
-    assert np.all(np.abs(policy(obs)) <= 50.0)
 
 
 def test_evaluator_zero_for_the_reference_itself():

@@ -38,13 +38,14 @@ def test_each_simulation_is_its_own_patient():
     assert not np.allclose(sim.q[0], sim.q[1])
 
 
-def test_exoskeleton_torque_is_50_tanh_action_and_moves_the_hip():
+def test_exoskeleton_torque_in_newton_metres_clipped_at_the_motors_and_moves_the_hip():
     sim = BatchSim(2)
     sim.reset(qpos=STAND)
-    action = np.zeros((2, 4))
-    action[1, 0] = 1.0  # hip_flexion_r of simulation 1
-    _run(sim, 50, action=action)
-    np.testing.assert_allclose(sim.exo_torque[1], [50 * np.tanh(1.0), 0, 0, 0])
+    torque = np.zeros((2, 4))
+    torque[1] = [30.0, -80.0, 0.0, 12.5]  # N·m: hip_flexion_r, knee_angle_r (beyond 50), ..., knee_angle_l
+    _run(sim, 50, action=torque)
+    np.testing.assert_allclose(sim.exo_torque[1], [30.0, -50.0, 0.0, 12.5])
+    np.testing.assert_allclose(sim.exo_torque[0], 0.0)
     hip = DOF_NAMES.index("hip_flexion_r")
     assert sim.q[1, hip] > sim.q[0, hip] + 0.01
 

@@ -5,7 +5,9 @@
 - the /joint_states → command latency of the assist_policy node (a probe in this process
   publishes joint states at 100 Hz and times each command's arrival: a full round trip);
 - the recorder's throughput without loss: a lock-step run recorded on every topic, /muscle_sensing
-  included, messages recorded per wall second and the published − recorded difference.
+  included, messages recorded per wall second and the published − recorded difference;
+- with `--mode realtime` instead (`realtime()`): repeated real-time graph runs, the walk count, the
+  real-time factor, step lateness against the wall clock and stale-excitation steps.
 Timings are noisy on a shared 2-core machine; tests never assert on them.
 """
 from __future__ import annotations
@@ -106,6 +108,39 @@ def policy_latency(samples: int = 1000, domain_id: int | None = None) -> dict:
     ms = 1e3 * np.asarray(lat) if lat else np.full(1, np.nan)
     return {"samples": len(lat), "lost": samples - len(lat), "p50_ms": float(np.percentile(ms, 50)),
             "p99_ms": float(np.percentile(ms, 99)), "max_ms": float(ms.max())}
+
+
+def realtime(runs: int = 10, duration: float = 15.0, condition: str = "healthy", policy: str | None = None,
+             record: bool = False) -> dict:
+    """`runs` real-time graph runs (`exo-gait up --mode realtime`): how many walk the whole
+    `duration`, the real-time factor, step lateness (each step's start against its wall-clock
+    slot, µs, p50/p99 per run), steps that held stale excitations, and (with `record`) messages
+    lost by the recorder."""
+    from exo_gait.nodes.graph import up
+
+    per_run = []
+    for i in range(runs):
+        run_dir = Path(tempfile.mkdtemp(prefix="exo_gait_bench_rt_"))
+        r = up(condition, policy, "realtime", duration, str(run_dir / "bag") if record else None,
+               domain_id=(default_domain_id() + 3 + i) % 100 + 1, run_dir=str(run_dir / "run"))
+        item = {"walked": not r["falls"] and (r["sim_time"] or 0) >= duration - 1e-9, "falls": r["falls"],
+                "real_time_factor": r["real_time_factor"], "lateness_us": r["lateness_us"],
+                "stale_excitation_steps": r["stale_excitation_steps"]}
+        if record:
+            published = r["published"] or {}
+            recorded = r["recorded"] or {}
+            item["lost"] = {t: published[t] - recorded.get(t, 0) for t in published if t in recorded}
+        per_run.append(item)
+    rtf = np.array([p["real_time_factor"] or np.nan for p in per_run])
+    late = [p["lateness_us"] or {} for p in per_run]
+    return {
+        "condition": condition, "policy": policy, "duration_s": duration, "runs": runs,
+        "walked": sum(p["walked"] for p in per_run),
+        "real_time_factor": {"mean": float(np.nanmean(rtf)), "min": float(np.nanmin(rtf)), "max": float(np.nanmax(rtf))},
+        "lateness_us_p50": float(np.median([x.get("p50", np.nan) for x in late])),
+        "lateness_us_p99": float(np.median([x.get("p99", np.nan) for x in late])),
+        "per_run": per_run,
+    }
 
 
 def run(duration: float = 10.0) -> dict:

@@ -152,8 +152,8 @@ class ObjectiveWeights:
     hip_range_deg: tuple[float, float] = (32.0, 48.0)
     knee_swing_flexion_deg: tuple[float, float] = (52.0, 68.0)
     ankle_range_deg: tuple[float, float] = (22.0, 38.0)
-    stance_fraction: tuple[float, float] = (0.56, 0.66)
-    stance: float = 100.0  # per unit of stance fraction outside its range
+    stance_fraction: tuple[float, float] = (0.58, 0.62)  # human ≈ 0.60
+    stance: float = 300.0  # per unit of stance fraction outside its range
 
 
 OBJECTIVES = {

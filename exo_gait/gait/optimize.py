@@ -3,9 +3,14 @@
     exo-gait optimize-reflex --condition healthy --init params/reflex/gh2010_scone_hyfydy.yaml \
         --generations 300 --popsize 32 --seed 1 --out params/reflex/healthy.yaml
 
-The whole population — each candidate under `variants` numerical variants (variant 0 the nominal
-initial state, the others seeded initial-state noise) — is simulated as one batch; a candidate's
-score is the mean over its variants of `measure.objective`. Search runs in normalized coordinates
+The whole population — each candidate under `variants` perturbed walks — is simulated as one
+batch. Variant 0 starts from the exact initial state, the others from seeded initial-state noise
+(std `init_noise`); with `push` > 0, variants 1, 4, 7, ... are pushed forward and 2, 5, 8, ...
+backward by `push` N·s at `push_time` + 0.13·v s (so the pushes meet different phases of the
+stride); with `delay_jitter` > 0 every walk has that timing noise on its sensor and excitation
+delays (Walker). Every candidate meets the same perturbations within a generation (the jitter is
+drawn anew each generation). A candidate's score aggregates `measure.objective` over its
+variants: `aggregate` = worst (the default of a robust search), q75 / q90 (that quantile), or mean. Search runs in normalized coordinates
 p = p0 + std·x with std = max(rel_std·|p0|, min_std), candidates clipped to SCONE's bounds.
 A checkpoint is written atomically after every generation; rerunning the same command resumes it.
 """
@@ -43,8 +48,12 @@ class OptimizeConfig:
     seed: int = 1
     duration: float = 10.0  # s simulated per evaluation
     t_start: float = 2.0  # s, start of the analysis window
-    variants: int = 2  # numerical variants per candidate (1 = nominal only)
+    variants: int = 2  # perturbed walks per candidate (1 = nominal only)
     init_noise: float = 0.01  # rad, rad/s: std of the initial-state perturbation of variants > 0
+    delay_jitter: float = 0.0  # s: per-step jitter of the sensor and excitation delays (Walker)
+    push: float = 0.0  # N·s: horizontal push on the pelvis of variants 1, 2, 4, 5, ... (0: none)
+    push_time: float = 4.0  # s: time of the first push
+    aggregate: str = "mean"  # over a candidate's variants: worst, q90, q75 or mean
     rel_std: float = 0.05  # initial search std relative to |p0|
     min_std: float = 0.01  # floor of the initial search std
     nthread: int = 2  # MuJoCo threads
@@ -56,6 +65,16 @@ class OptimizeConfig:
             raise ValueError(f"objective must be one of {sorted(OBJECTIVES)}, got {self.objective!r}")
         if self.weights is None:
             self.weights = OBJECTIVES[self.objective]
+        if self.aggregate not in AGGREGATES:
+            raise ValueError(f"aggregate must be one of {sorted(AGGREGATES)}, got {self.aggregate!r}")
+
+
+AGGREGATES = {
+    "worst": lambda x: x.max(axis=1),
+    "q90": lambda x: np.quantile(x, 0.9, axis=1),
+    "q75": lambda x: np.quantile(x, 0.75, axis=1),
+    "mean": lambda x: x.mean(axis=1),
+}
 
 
 def optimized_names() -> list[str]:
@@ -69,28 +88,41 @@ class Evaluator:
     def __init__(self, cfg: OptimizeConfig):
         self.cfg = cfg
         self.nsim = cfg.popsize * cfg.variants
-        walk_cfg = WalkConfig(init_noise=cfg.init_noise, sim=SimConfig(nthread=cfg.nthread))
+        walk_cfg = WalkConfig(init_noise=cfg.init_noise, delay_jitter=cfg.delay_jitter, sim=SimConfig(nthread=cfg.nthread))
         self.walker = Walker([cfg.condition] * self.nsim, GH2010.defaults(), walk_cfg)
+        self.variant = np.tile(np.arange(cfg.variants), cfg.popsize)
+        self.walker.jitter_groups = self.variant
 
-    def __call__(self, population: np.ndarray) -> tuple[np.ndarray, list[dict]]:
+    def __call__(self, population: np.ndarray, generation: int = 0) -> tuple[np.ndarray, list[dict]]:
+        """Scores (P,) and, per candidate, the objective components of its scoring walk (the
+        worst or the one at the quantile; the mean of the components for `mean`)."""
         cfg = self.cfg
         pop = population.shape[0]
         rows = np.repeat(population, cfg.variants, axis=0)  # candidate-major: c0v0, c0v1, ...
         nsim = rows.shape[0]
         w = self.walker
         w.set_params(rows[:nsim], np.arange(nsim))
-        variant = np.tile(np.arange(cfg.variants), pop)
+        variant = self.variant[:nsim]
+        w.reseed_jitter(cfg.seed * 100_000 + generation)
         w.reset(np.flatnonzero(variant == 0))
         for v in range(1, cfg.variants):  # every candidate meets the same perturbation in variant v
+            ids = np.flatnonzero(variant == v)
             noise = np.random.default_rng(1000 + v).normal(0.0, cfg.init_noise, size=(2, len(DOF_NAMES)))
-            w.reset(np.flatnonzero(variant == v), noise=noise)
+            w.reset(ids, noise=noise)
+            if cfg.push > 0 and v % 3 != 0:
+                w.push(ids, cfg.push_time + 0.13 * v, cfg.push if v % 3 == 1 else -cfg.push)
         trace = walk(w, cfg.duration, period=0.002)
         parts = [objective(s, cfg.weights) for s in gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]), cfg.weights.grf_max)]
-        totals = np.array([p["total"] for p in parts]).reshape(pop, cfg.variants).mean(axis=1)
+        per_walk = np.array([p["total"] for p in parts]).reshape(pop, cfg.variants)
+        totals = AGGREGATES[cfg.aggregate](per_walk)
         per_candidate = []
         for c in range(pop):
             group = parts[c * cfg.variants : (c + 1) * cfg.variants]
-            per_candidate.append({k: float(np.mean([g[k] for g in group])) for k in group[0]})
+            if cfg.aggregate == "mean":
+                per_candidate.append({k: float(np.mean([g[k] for g in group])) for k in group[0]})
+            else:  # the walk whose score is nearest the aggregate, and how many of the walks fell
+                nearest = group[int(np.argmin(np.abs(per_walk[c] - totals[c])))]
+                per_candidate.append(dict(nearest, fell=float(sum(g["fall"] > 0 for g in group))))
         return totals, per_candidate
 
 
@@ -145,7 +177,7 @@ def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: boo
     for gen in range(start_gen, cfg.generations):
         t0 = time.perf_counter()
         xs = np.asarray(es.ask())
-        scores, parts = evaluator(to_params(xs))
+        scores, parts = evaluator(to_params(xs), gen)
         es.tell(list(xs), scores.tolist())
         best = int(np.argmin(scores))
         if scores[best] < state["best"][0]:

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from exo_gait.impairments import impaired_params
-from exo_gait.model import DOF_NAMES
+from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
 from exo_gait.reflex.controller import ReflexController, ReflexSensors, ReflexState
 from exo_gait.reflex.params import GH2010, InitialState, load_init_state
 from exo_gait.sim import BatchSim, SimConfig
@@ -47,6 +47,11 @@ class WalkConfig:
     fall_fraction: float = 0.85  # a fall is the pelvis below this fraction of its initial height
     init_noise: float = 0.0  # rad (or rad/s): std of Gaussian noise on the initial DoF state
     sim: SimConfig = field(default_factory=SimConfig)
+    delay_jitter: float = 0.0  # s: timing noise of a real-time loop, drawn anew every physics step (see Walker)
+    jitter_seed: int = 0  # seed of the delay jitter
+
+
+PUSH_DURATION = 0.1  # s: a push of J N·s is a horizontal force of J / PUSH_DURATION N on the pelvis
 
 
 class Walker:
@@ -55,6 +60,14 @@ class Walker:
     conditions: one condition or spec string per simulation (see impairments.py).
     reflex_params: (nsim, nparam) or (nparam,) in GH2010.names order, including `initial_load`
         and the `<dof>.offset` initial-state offsets.
+
+    Perturbations (robustness tests and robust optimization):
+    - delay jitter (`config.delay_jitter` = J s, j = J/dt steps): every physics step, each sensor
+      delay of the controller changes by a uniform whole number of steps in [−j, j], and the
+      excitations the muscles receive are those of 0..j steps before (uniform): the timing noise
+      of a sensing → controller → muscle loop over a real-time graph. `jitter_groups` (nsim,)
+      makes simulations of one group draw the same jitter (default: each its own).
+    - pushes (`push()`): a horizontal force on the pelvis for PUSH_DURATION s.
     """
 
     def __init__(
@@ -72,7 +85,16 @@ class Walker:
         self.params = np.ascontiguousarray(np.broadcast_to(params, (self.nsim, params.shape[1])))
         self.initial_state = initial_state if initial_state is not None else load_init_state()
         self.sim.reset(qpos=self.initial_state.positions)
-        self.controller = ReflexController(self.params, leg_length=leg_length(self.sim), dt=config.sim.dt)
+        self.jitter_steps = int(round(config.delay_jitter / config.sim.dt))
+        self.controller = ReflexController(
+            self.params, leg_length=leg_length(self.sim), dt=config.sim.dt, max_jitter=self.jitter_steps
+        )
+        self._jitter_rng = np.random.default_rng(config.jitter_seed)
+        self.jitter_groups = np.arange(self.nsim)
+        # excitations of the last jitter_steps + 1 updates, ring (j + 1, nsim, 14)
+        self._recent = np.zeros((self.jitter_steps + 1, self.nsim, len(MUSCLE_NAMES)))
+        self._updates = 0
+        self._push = np.full((self.nsim, 2), np.nan)  # start time s, force N
         self.initial_height = np.zeros(self.nsim)
         self.state: ReflexState | None = None
         self.fallen = np.zeros(self.nsim, dtype=bool)
@@ -116,23 +138,56 @@ class Walker:
         self.initial_height[ids] = qpos[:, PELVIS_TY]
         self.fallen[ids] = False
         self.fall_time[ids] = np.nan
+        self._push[ids] = np.nan
         sensors = reflex_sensors(self.sim)
         if self.state is None:
             self.state = self.controller.init_state(self.nsim, sensors)
         else:
             self.controller.reset(self.state, ids, sensors)
+        self._recent[:, ids] = self.state.excitation[ids]
+
+    def reseed_jitter(self, seed: int) -> None:
+        """Restart the delay-jitter draws from `seed` (reproducible perturbations)."""
+        self._jitter_rng = np.random.default_rng(seed)
+
+    def push(self, ids, time: float | np.ndarray, impulse: float | np.ndarray) -> None:
+        """Push simulations `ids` at `time` s (their simulation time) with `impulse` N·s, forward
+        positive: a horizontal force of impulse / PUSH_DURATION N on the pelvis frame's origin
+        for PUSH_DURATION s. A reset clears it."""
+        ids = np.atleast_1d(np.asarray(ids, dtype=np.int64))
+        self._push[ids, 0] = time
+        self._push[ids, 1] = np.asarray(impulse, dtype=np.float64) / PUSH_DURATION
+
+    def _excitation(self) -> np.ndarray:
+        """This step's excitations from the controller, with the delay jitter when configured."""
+        j = self.jitter_steps
+        if j == 0:
+            return self.controller.step(self.state, reflex_sensors(self.sim))
+        ngroup = int(self.jitter_groups.max()) + 1
+        rng = self._jitter_rng
+        sensing = rng.integers(-j, j + 1, size=ngroup)[self.jitter_groups]
+        late = rng.integers(0, j + 1, size=ngroup)[self.jitter_groups]
+        fresh = self.controller.step(self.state, reflex_sensors(self.sim), sensing)
+        self._updates += 1
+        ring = self._recent
+        ring[self._updates % (j + 1)] = fresh
+        return ring[(self._updates - late) % (j + 1), np.arange(self.nsim)]
 
     @property
     def leg_state(self) -> np.ndarray:
         """Gait state per leg (r, l), (nsim, 2) int, STATE_NAMES index."""
         return self.state.leg_state
 
-    def step(self, exo_action: np.ndarray | None = None, active: np.ndarray | None = None) -> np.ndarray:
+    def step(self, exo_torque: np.ndarray | None = None, active: np.ndarray | None = None) -> np.ndarray:
         """One physics step of every (or every `active`) simulation: excitations from the
-        controller, then physics. Marks falls (pelvis below fall_fraction of its start height,
+        controller, then physics with the exoskeleton torques `exo_torque` (nsim, 4) N·m (None: none). Marks falls (pelvis below fall_fraction of its start height,
         or a diverged state); returns the indices of simulations that fell in this step."""
-        excitation = self.controller.step(self.state, reflex_sensors(self.sim))
-        diverged = self.sim.step(excitation, exo_action, active)
+        excitation = self._excitation()
+        if np.isfinite(self._push[:, 0]).any():
+            t = self.sim._time
+            on = (t >= self._push[:, 0]) & (t < self._push[:, 0] + PUSH_DURATION)
+            self.sim.pelvis_push[:] = np.where(on, self._push[:, 1], 0.0)
+        diverged = self.sim.step(excitation, exo_torque, active)
         height = self.sim._qpos[:, self.sim.info.dof_qpos[PELVIS_TY]]
         fell = ~self.fallen & (height < self.config.fall_fraction * self.initial_height)
         fell[diverged] = True
@@ -192,8 +247,8 @@ def walk(
 ) -> WalkTrace:
     """Run every simulation of `walker` (already reset) for `duration` s, recording every `period`.
 
-    exo_policy: None (no exoskeleton) or a callable observation (nsim, 18) -> action (nsim, 4),
-        called every 10 ms control period with the action held in between.
+    exo_policy: None (no exoskeleton) or a callable observation (nsim, 18) -> exo torques
+        (nsim, 4) N·m, called every control period with the torques held in between.
     stop_fallen: fallen simulations stop stepping (their state stays at the fall).
     progress: optional callable(seconds_simulated) for progress bars.
     """

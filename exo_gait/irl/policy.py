@@ -26,6 +26,7 @@ import numpy as np
 import torch
 
 from exo_gait.chunking import TemporalEnsemble
+from exo_gait.env import action_to_torque
 from exo_gait.irl.lstm import LSTMActorCritic
 from exo_gait.irl.normalization import RunningMeanStd
 from exo_gait.irl.ppo import ActorCritic, PPOConfig
@@ -111,7 +112,7 @@ class PolicyRunner:
 
     @torch.no_grad()
     def act(self, obs: np.ndarray) -> np.ndarray:
-        """Mean action (n, 4), pre-tanh (the simulator's exo_action) for observations (n, 18)."""
+        """Mean action (n, 4), pre-tanh (the env's action space) for observations (n, 18)."""
         obs = np.atleast_2d(np.asarray(obs, dtype=np.float64))
         if obs.shape[1] != self.payload["obs_dim"]:
             raise ValueError(f"observation must be (n, {self.payload['obs_dim']}), got {obs.shape}")
@@ -123,7 +124,7 @@ class PolicyRunner:
 
     def torque(self, obs: np.ndarray) -> np.ndarray:
         """Exoskeleton torques (n, 4) N·m: torque_limit·tanh(act(obs)), hip_r, knee_r, hip_l, knee_l."""
-        return self.torque_limit * np.tanh(self.act(obs))
+        return action_to_torque(self.act(obs), self.torque_limit)
 
 
 def load_policy_file(path: str | Path) -> PolicyRunner:

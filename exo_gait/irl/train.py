@@ -277,7 +277,7 @@ class Trainer:
         w = self.eval_walker
         w.reset()
         runner.reset(w.nsim)
-        trace = walk(w, self.config.eval_seconds, period=self.config.env.control_period, exo_policy=runner.act)
+        trace = walk(w, self.config.eval_seconds, period=self.config.env.control_period, exo_policy=runner.torque)
         out = {}
         for i, cond in enumerate(self.eval_conditions):
             end = trace.q.shape[1]

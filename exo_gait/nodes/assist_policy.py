@@ -15,8 +15,9 @@ import numpy as np
 from rclpy.node import Node
 
 import msg_adapters as ma
-from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, write_summary
-from exo_gait.policies import load_policy
+from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, wait_subscribers, write_summary
+from exo_gait.policies import TrainedPolicy, load_policy
+from exo_gait.reflex.params import load_init_state
 from exo_gait.sim import observation
 
 PARAMETERS = {
@@ -25,6 +26,10 @@ PARAMETERS = {
     "kd": [0.5, 0.5, 0.5, 0.5],  # N·m·s/rad, pd policy
     "q_target": [0.0, 0.0, 0.0, 0.0],  # rad, pd policy
     "control_period": 0.01,  # s of joint-state stamps between commands
+    "torch_threads": 1,  # intra-op threads of a trained policy (1: no contention with the other nodes)
+    "warmup_calls": 50,  # inferences run at start, before the first command is due
+    "command_subscribers": 0,  # before the first command, wait for this many subscribers (simulator, recorder)
+    "start_timeout": 30.0,  # s (wall): longest wait for them
     "qos_depth": 1000,
     "summary_path": "",
 }
@@ -36,6 +41,7 @@ class AssistPolicyNode(Node):
         p = declare(self, PARAMETERS)
         self.p = p
         self.policy = load_policy(p["policy"], kp=p["kp"], kd=p["kd"], q_target=p["q_target"])
+        self.warm_up(p["warmup_calls"], p["torch_threads"])
         qos = stream_qos(p["qos_depth"])
         self.pub = self.create_publisher(ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, qos)
         self.inbox = Inbox(self, ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC, qos,
@@ -45,6 +51,22 @@ class AssistPolicyNode(Node):
         self.published = 0
         self.compute_us: list[float] = []
         self.get_logger().info(f"policy {self.policy.name}, one command per {self.period} s")
+
+    def warm_up(self, calls: int, threads: int) -> None:
+        """Run the policy `calls` times on the initial state, then reset it: the first command
+        then costs what every other does (no lazy initialization while a command is due)."""
+        if isinstance(self.policy, TrainedPolicy):
+            import torch
+
+            torch.set_num_threads(max(1, int(threads)))
+        init = load_init_state()
+        obs = observation(init.positions[None], init.velocities[None])[0]
+        t0 = time.perf_counter()
+        for _ in range(max(0, int(calls))):
+            self.policy(obs)
+        self.policy.reset()
+        if calls:
+            self.get_logger().info(f"warmed up: {calls} inferences in {1e3 * (time.perf_counter() - t0):.1f} ms")
 
     def on_joint_state(self, msg) -> None:
         t0 = time.perf_counter()
@@ -60,6 +82,8 @@ class AssistPolicyNode(Node):
             elif stamp < self.last_stamp + self.period - 1e-6:
                 return  # not yet the next control period
         self.last_stamp = stamp
+        if self.published == 0:
+            wait_subscribers(self, self.pub, self.p["command_subscribers"], self.p["start_timeout"])
         torques = np.asarray(self.policy(observation(q, qd)), dtype=np.float64)
         if torques.shape != (4,) or not np.isfinite(torques).all():
             self.get_logger().error(f"policy {self.policy.name} returned {torques.tolist()}; expected 4 finite "

@@ -65,14 +65,13 @@ class Inbox:
         return True
 
     def wait(self, timeout_s: float) -> bool:
-        """Handle the next message, waiting up to timeout_s (s, wall); False on timeout."""
-        if self.take():
-            return True
+        """Handle the next message, waiting up to timeout_s (s, wall); False on timeout. The wait
+        set comes first: it returns at once when a message is waiting, so an empty take is spared."""
         deadline = time.perf_counter() + timeout_s
         while True:
             left = deadline - time.perf_counter()
             if left <= 0:
-                return False
+                return self.take()
             self._ws.clear_entities()
             self._ws.add_subscription(self.sub.handle)
             self._ws.wait(int(left * 1e9))
@@ -106,6 +105,20 @@ def drain(inboxes: list[Inbox], timeout_s: float, waitset=None) -> int:
 def waitset_for(inboxes: list[Inbox]):
     """A wait set able to hold every subscription of `inboxes`."""
     return _rclpy.WaitSet(len(inboxes), 0, 0, 0, 0, 0, inboxes[0]._ws_context)
+
+
+def wait_subscribers(node: Node, publisher, count: int, timeout_s: float) -> bool:
+    """Wait (s, wall) until `publisher` is matched with `count` subscriptions, so that none of them
+    misses its first messages: a subscriber (a recorder) that has discovered this publisher is not
+    yet known to it, and a reliable writer only delivers to readers it knows. False on timeout."""
+    deadline = time.perf_counter() + timeout_s
+    while publisher.get_subscription_count() < count:
+        if time.perf_counter() > deadline:
+            node.get_logger().warn(f"{publisher.topic_name}: {publisher.get_subscription_count()} of {count} "
+                                   f"subscribers after {timeout_s} s; publishing anyway")
+            return False
+        time.sleep(0.01)
+    return True
 
 
 def declare(node: Node, defaults: dict[str, Any]) -> dict[str, Any]:

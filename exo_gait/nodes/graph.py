@@ -162,9 +162,12 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     wall0 = time.perf_counter()
     interrupted = False
     try:
-        graph.start("reflex_controller", common)
+        # publishers wait for every subscriber before their first message: none is lost to discovery
+        graph.start("reflex_controller", {**common, "excitation_subscribers": 1 + int(bool(record)),
+                                          "leg_state_subscribers": int(bool(record))})
         if policy:
-            graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True})
+            graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True,
+                                          "command_subscribers": 1 + int(bool(record))})
         evaluator = {"use_sim_time": True}
         if reference_bag:
             evaluator["reference_bag"] = str(reference_bag)
@@ -194,6 +197,7 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         "condition": condition, "policy": policy, "mode": mode, "domain_id": graph.domain_id,
         "sim_time": sim.get("sim_time"), "wall_time": sim.get("wall_time"),
         "real_time_factor": sim.get("real_time_factor"), "falls": sim.get("falls"),
+        "lateness_us": sim.get("lateness_us"), "stale_excitation_steps": sim.get("stale_excitation_steps"),
         "dtw": (ev.get("last") or {}).get("dtw"), "mse": (ev.get("last") or {}).get("mse"),
         "mae": (ev.get("last") or {}).get("mae"), "evaluation_problem": ev.get("problem") or None,
         "published": sim.get("published"), "commands": sim.get("commands"),

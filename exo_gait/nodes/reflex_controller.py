@@ -17,8 +17,8 @@ from exo_gait.gait.run import reflex_file_for
 from exo_gait.gait.walk import leg_length
 from exo_gait.impairments import impaired_params
 from exo_gait.model import MUSCLE_NAMES
-from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, write_summary
-from exo_gait.reflex.controller import ReflexController
+from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, wait_subscribers, write_summary
+from exo_gait.reflex.controller import ReflexController, ReflexSensors
 from exo_gait.reflex.params import load_init_state, load_params
 from exo_gait.sim import BatchSim
 
@@ -26,6 +26,9 @@ PARAMETERS = {
     "condition": "healthy",  # the patient, for SCONE's leg length (m) of its model
     "reflex_file": "",  # reflex gains (.yaml or .par); "" = the condition's committed set
     "leg_state_period": 0.01,  # s (in physics steps of 1 ms) between /leg_states messages
+    "excitation_subscribers": 0,  # before the first excitations, wait for this many subscribers (simulator, recorder)
+    "leg_state_subscribers": 0,  # the same for /leg_states (a recorder)
+    "start_timeout": 30.0,  # s (wall): longest wait for them
     "qos_depth": 1000,
     "summary_path": "",
 }
@@ -50,14 +53,26 @@ class ReflexControllerNode(Node):
         qos = stream_qos(p["qos_depth"])
         self.pub_excitation = self.create_publisher(ma.topic_class(ma.EXCITATION_TOPIC), ma.EXCITATION_TOPIC, qos)
         self.pub_legs = self.create_publisher(ma.topic_class(ma.LEG_STATES_TOPIC), ma.LEG_STATES_TOPIC, qos)
-        self.inbox = Inbox(self, ma.topic_class(ma.MUSCLE_SENSING_TOPIC), ma.MUSCLE_SENSING_TOPIC, qos, self.on_sensing)
+        # the 1 kHz streams go as raw CDR through fixed-layout codecs (no message objects per step)
+        self.sensing_codec = ma.SensingCodec()
+        self.excitation_codec = ma.LabelledVectorCodec(MUSCLE_NAMES)
+        self.inbox = Inbox(self, ma.topic_class(ma.MUSCLE_SENSING_TOPIC), ma.MUSCLE_SENSING_TOPIC, qos,
+                           self.on_sensing, raw=True)
+        self.warm_up()
         self.counts = {ma.EXCITATION_TOPIC: 0, ma.LEG_STATES_TOPIC: 0}
         self.updates = 0
         self.get_logger().info(f"GH2010 reflexes from {reflex}, leg length {self.controller.leg_length:.4f} m")
 
-    def on_sensing(self, msg) -> None:
+    def warm_up(self) -> None:
+        """One update on a neutral sample, so the first real one costs no loading or compiling."""
+        zeros = lambda n: np.zeros((1, n))  # noqa: E731
+        sample = ReflexSensors(force=zeros(14), length=np.ones((1, 14)), velocity=zeros(14),
+                               dof_pos=zeros(9), dof_vel=zeros(9), leg_load=zeros(2), foot_x=zeros(2))
+        self.controller.step(self.controller.init_state(1, sample), sample)
+
+    def on_sensing(self, data: bytes) -> None:
         try:
-            sensors, step = ma.msg_to_sensing(msg)
+            sensors, step = self.sensing_codec.decode(data)
         except ValueError as exc:
             self.get_logger().error(f"muscle sensing rejected: {exc}; no excitations for this sample",
                                     throttle_duration_sec=1.0)
@@ -66,8 +81,11 @@ class ReflexControllerNode(Node):
             self.state = self.controller.init_state(1, sensors)
             if step != 0:
                 self.get_logger().warn(f"joined a running walk at step {step}: reflex delays start from this sample")
+        if self.updates == 0:
+            wait_subscribers(self, self.pub_excitation, self.p["excitation_subscribers"], self.p["start_timeout"])
+            wait_subscribers(self, self.pub_legs, self.p["leg_state_subscribers"], self.p["start_timeout"])
         excitation = self.controller.step(self.state, sensors)
-        self.pub_excitation.publish(ma.labelled_array_to_msg(excitation[0], MUSCLE_NAMES))
+        self.pub_excitation.publish(self.excitation_codec.encode(excitation[0]))
         self.counts[ma.EXCITATION_TOPIC] += 1
         self.updates += 1
         if step % self.leg_every == 0:

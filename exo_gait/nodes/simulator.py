@@ -10,8 +10,15 @@ time). /clock carries the sim time every clock_period s.
 mode "lockstep": waits for each step's excitations and, while an assist policy publishes, for
 each period's command; deterministic (same /joint_states as the in-process Walker). A missing
 reflex controller pauses the simulation with a warning; a missing policy means zero exo torque,
-with a warning, until commands return. mode "realtime": paced by the wall clock, zero-order hold
-of the latest excitations and command, as hardware would.
+with a warning, until commands return.
+
+mode "realtime": paced by the wall clock. Step k starts at its slot t0 + k·dt (or at once when
+behind), waits at most `excitation_wait` s for the answer to its own sensing (a soft lock-step:
+the muscles get this step's excitations unless the reflex controller misses the deadline, and
+then the latest ones, zero-order hold), takes the latest command (zero-order hold, as hardware
+would) and steps. The summary reports the real-time factor, how late steps started against their
+slots (p50/p99) and how many steps held stale excitations. Rejected and clamped commands are
+counted and logged once per second, never one line per message.
 """
 from __future__ import annotations
 
@@ -27,7 +34,7 @@ from exo_gait.model import MUSCLE_NAMES
 from exo_gait.muscles import MIN_ACTIVATION
 from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, write_summary
 from exo_gait.reflex.params import load_params
-from exo_gait.safety import DEFAULT_TIMEOUT, CommandGuard, reject, torque_to_action
+from exo_gait.safety import DEFAULT_TIMEOUT, CommandGuard, reject
 
 PARAMETERS = {
     "condition": "healthy",  # impairment condition (exo_gait.impairments)
@@ -39,6 +46,7 @@ PARAMETERS = {
     "command_timeout": DEFAULT_TIMEOUT,  # s of sim time: older commands give zero torque
     "torque_limit": 50.0,  # N·m clamp
     "command_wait": 0.25,  # s (wall, lockstep): longest wait for a period's command before zero torque
+    "excitation_wait": 0.0009,  # s (wall, realtime): longest wait after a step's start for its excitations
     "excitation_warn": 1.0,  # s (wall, lockstep): warn (and re-send the sensing) after waiting this long
     "require_policy": False,  # lockstep: wait at start until an assist policy publishes commands
     "joint_state_subscribers": 0,  # at start, wait until /joint_states has this many subscribers
@@ -70,8 +78,11 @@ class SimulatorNode(Node):
         self.pub_clock = self.create_publisher(ma.topic_class(ma.CLOCK_TOPIC), ma.CLOCK_TOPIC, qos)
         self.pub_joints = self.create_publisher(ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC, qos)
         self.pub_sensing = self.create_publisher(ma.topic_class(ma.MUSCLE_SENSING_TOPIC), ma.MUSCLE_SENSING_TOPIC, qos)
+        # the 1 kHz streams go as raw CDR through fixed-layout codecs (no message objects per step)
+        self.sensing_codec = ma.SensingCodec()
+        self.excitation_codec = ma.LabelledVectorCodec(MUSCLE_NAMES)
         self.excitation_inbox = Inbox(self, ma.topic_class(ma.EXCITATION_TOPIC), ma.EXCITATION_TOPIC, qos,
-                                      self.on_excitation)
+                                      self.on_excitation, raw=True)
         self.command_inbox = Inbox(self, ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, qos, self.on_command)
         self.excitation = np.full((1, len(MUSCLE_NAMES)), MIN_ACTIVATION)
         self.new_excitation = False
@@ -81,6 +92,11 @@ class SimulatorNode(Node):
         self.counts = {ma.CLOCK_TOPIC: 0, ma.JOINT_STATES_TOPIC: 0, ma.MUSCLE_SENSING_TOPIC: 0}
         self.received = {ma.EXCITATION_TOPIC: 0, ma.COMMAND_TOPIC: 0}
         self.policy_lost = False
+        self.sensing_sent = 0
+        self.stale_steps = 0  # realtime: steps that held the previous excitations
+        self.lateness_us: list[float] = []  # realtime: step start minus its wall-clock slot
+        self.command_faults = {"rejected": 0, "clamped": 0, "latest": None}  # since the last log line
+        self.fault_logged = time.perf_counter()
         self.falls: list[float] = []
         self.paused_s = 0.0
         self.wall_start = None
@@ -92,10 +108,10 @@ class SimulatorNode(Node):
     def now_s(self) -> float:
         return self.total_steps * self.dt
 
-    def on_excitation(self, msg) -> None:
+    def on_excitation(self, data: bytes) -> None:
         self.received[ma.EXCITATION_TOPIC] += 1
         try:
-            self.excitation[0] = ma.msg_to_labelled_array(msg, MUSCLE_NAMES)
+            self.excitation[0] = self.excitation_codec.decode(data)
             self.new_excitation = True
         except ValueError as exc:
             self.get_logger().error(f"excitation rejected: {exc}; keeping the previous excitations",
@@ -108,17 +124,36 @@ class SimulatorNode(Node):
         except ValueError as exc:
             verdict = self.guard.offer_verdict(reject(str(exc)), self.now_s)
         if verdict.error is not None:
-            self.get_logger().error(verdict.error)
+            self.note_command_fault(verdict)
         if verdict.accepted:
             self.new_command = True
             if self.policy_lost:
                 self.policy_lost = False
                 self.get_logger().info("exo commands are back; applying the assist policy's torques again")
 
+    def note_command_fault(self, verdict) -> None:
+        """Count a rejected or clamped command; log the counts at most once per second (wall)."""
+        faults = self.command_faults
+        faults["rejected" if not verdict.accepted else "clamped"] += 1
+        faults["latest"] = verdict.error
+        self.log_command_faults()
+
+    def log_command_faults(self, force: bool = False) -> None:
+        faults = self.command_faults
+        now = time.perf_counter()
+        if faults["latest"] is None or (not force and now - self.fault_logged < 1.0):
+            return
+        self.get_logger().error(
+            f"{faults['rejected']} exo command(s) rejected and {faults['clamped']} clamped in the last "
+            f"{now - self.fault_logged:.1f} s; latest: {faults['latest']}")
+        self.command_faults = {"rejected": 0, "clamped": 0, "latest": None}
+        self.fault_logged = now
+
     # -- publishing --------------------------------------------------------------------------
     def publish_sensing(self) -> None:
-        self.pub_sensing.publish(ma.sensing_to_msg(reflex_sensors(self.sim), self.episode_steps))
+        self.pub_sensing.publish(self.sensing_codec.encode(reflex_sensors(self.sim), self.episode_steps))
         self.counts[ma.MUSCLE_SENSING_TOPIC] += 1
+        self.sensing_sent += 1
 
     def publish_period(self) -> None:
         t = self.now_s
@@ -126,7 +161,8 @@ class SimulatorNode(Node):
             self.pub_clock.publish(ma.clock_msg(t))
             self.counts[ma.CLOCK_TOPIC] += 1
         if self.total_steps % self.control_steps == 0:
-            self.pub_joints.publish(ma.joint_state_to_msg(self.sim.q[0], self.sim.qd[0], t))
+            self.pub_joints.publish(ma.joint_state_to_msg(self.sim.q[0], self.sim.qd[0], t,
+                                                          effort=ma.exo_effort(self.sim.exo_torque[0])))
             self.counts[ma.JOINT_STATES_TOPIC] += 1
 
     # -- waiting (lockstep) ------------------------------------------------------------------
@@ -195,7 +231,9 @@ class SimulatorNode(Node):
                 pass
             return
         self.new_command = False
-        deadline = time.perf_counter() + self.p["command_wait"]
+        # the first command may wait for the policy's publisher to match every subscriber (start_timeout)
+        wait = self.p["command_wait"] if self.guard.accepted else max(self.p["command_wait"], self.p["start_timeout"])
+        deadline = time.perf_counter() + wait
         while not self.new_command:
             if not self.command_inbox.wait(deadline - time.perf_counter()):
                 self.policy_lost = True
@@ -207,8 +245,7 @@ class SimulatorNode(Node):
     # -- the loop ----------------------------------------------------------------------------
     def step_physics(self) -> bool:
         """Apply the current excitations and torques for one step; False when the walk ends."""
-        action = torque_to_action(self.guard.torques(self.now_s), self.guard.limit)
-        diverged = self.sim.step(self.excitation, action[None])
+        diverged = self.sim.step(self.excitation, self.guard.torques(self.now_s)[None])
         self.total_steps += 1
         self.episode_steps += 1
         height = self.sim._qpos[0, self.sim.info.dof_qpos[PELVIS_TY]]
@@ -228,8 +265,10 @@ class SimulatorNode(Node):
         end_steps = round(self.p["duration"] / self.dt) if self.p["duration"] > 0 else None
         self.wait_for_peers(stop)  # both modes: a walk needs its reflex controller from the start
         self.wall_start = time.perf_counter()
-        next_tick = self.wall_start
+        slot = self.wall_start  # wall-clock start of the current step (realtime)
         while not stop and (end_steps is None or self.total_steps < end_steps):
+            if not lockstep:
+                slot = self.wait_for_slot(slot)
             self.publish_period()
             self.publish_sensing()
             if lockstep:
@@ -239,26 +278,54 @@ class SimulatorNode(Node):
                 if not self.wait_excitation(stop):
                     break
             else:
-                next_tick += self.dt
-                self.excitation_inbox.wait(max(0.0, next_tick - time.perf_counter()))
-                while self.excitation_inbox.take():
-                    pass
-                while self.command_inbox.take():
-                    pass
-                if self.command_inbox.publisher_count() == 0 and self.guard.accepted and not self.policy_lost:
-                    self.policy_lost = True
-                    self.get_logger().warn("the assist policy is gone: walking with zero exo torque")
-                if not self.guard.fresh(self.now_s):
-                    self.get_logger().warn(f"exo commands older than {self.guard.timeout} s: zero exo torque",
-                                           throttle_duration_sec=5.0)
-                lag = time.perf_counter() - next_tick
-                if lag > 0.1:
-                    self.get_logger().warn(f"real time lost by {lag:.3f} s; resynchronizing", throttle_duration_sec=5.0)
-                    next_tick = time.perf_counter()
+                self.take_realtime_inputs()
+                slot += self.dt
             if not self.step_physics():
                 break
         self.publish_period()
         self.wall_end = time.perf_counter()
+        self.log_command_faults(force=True)
+
+    # -- real time ---------------------------------------------------------------------------
+    def wait_for_slot(self, slot: float) -> float:
+        """Sleep until this step's wall-clock slot; record how late the step starts. Returns the
+        slot (moved to now when more than 0.1 s behind: real time was lost, e.g. the host stalled)."""
+        now = time.perf_counter()
+        if slot - now > 0:
+            time.sleep(slot - now)
+            now = time.perf_counter()
+        late = now - slot
+        if late > 0.1:
+            self.get_logger().warn(f"real time lost by {late:.3f} s; resynchronizing", throttle_duration_sec=5.0)
+            slot = now
+        if len(self.lateness_us) < 1_000_000:
+            self.lateness_us.append(1e6 * max(late, 0.0))
+        return slot
+
+    def take_realtime_inputs(self) -> None:
+        """Wait up to excitation_wait s for the answer to this step's sensing, then take every
+        message waiting (latest excitation and command win)."""
+        inbox = self.excitation_inbox
+        received = ma.EXCITATION_TOPIC
+        # a sample the controller never answered (lost before matching) must not stall every step
+        self.received[received] = max(self.received[received], self.sensing_sent - 2)
+        deadline = time.perf_counter() + self.p["excitation_wait"]
+        while self.received[received] < self.sensing_sent:
+            left = deadline - time.perf_counter()
+            if left <= 0 or not inbox.wait(left):
+                break
+        while inbox.take():
+            pass
+        if self.received[received] < self.sensing_sent:
+            self.stale_steps += 1
+        while self.command_inbox.take():
+            pass
+        if self.command_inbox.publisher_count() == 0 and self.guard.accepted and not self.policy_lost:
+            self.policy_lost = True
+            self.get_logger().warn("the assist policy is gone: walking with zero exo torque")
+        if self.guard.accepted and not self.guard.fresh(self.now_s):
+            self.get_logger().warn(f"exo commands older than {self.guard.timeout} s: zero exo torque",
+                                   throttle_duration_sec=5.0)
 
     def finish(self) -> None:
         for pub in (self.pub_clock, self.pub_joints, self.pub_sensing):
@@ -276,6 +343,11 @@ class SimulatorNode(Node):
             "commands": {"accepted": self.guard.accepted, "rejected": self.guard.rejected,
                          "clamped": self.guard.clamped},
         }
+        if self.lateness_us:
+            late = np.asarray(self.lateness_us)
+            summary["lateness_us"] = {"p50": float(np.percentile(late, 50)), "p99": float(np.percentile(late, 99)),
+                                      "max": float(late.max())}
+            summary["stale_excitation_steps"] = self.stale_steps
         write_summary(self.p["summary_path"], summary)
         self.get_logger().info(f"stopped at t = {self.now_s:.3f} s after {wall:.2f} s wall "
                                f"(real-time factor {summary['real_time_factor'] or 0:.2f})")

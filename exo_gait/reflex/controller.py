@@ -34,6 +34,7 @@ leg_load > stance_load_threshold; "unloaded" = leg_load <= swing_load_threshold)
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -191,10 +192,12 @@ def resolve_gains(params: np.ndarray, table: ReflexTable) -> tuple[np.ndarray, n
 
 
 @njit(cache=True)
-def _update(ids, gains, thresholds, leg_length, ints,
+def _update(ids, gains, thresholds, leg_length, ints, jitter,
             history, leg_state, step_count, excitation,
             force, length, velocity, dof_pos, dof_vel, leg_load, foot_x):
-    """One controller update of simulations `ids`; see the module docstring."""
+    """One controller update of simulations `ids`; see the module docstring. jitter (nsim,)
+    int64: steps added to every sensor delay of a simulation in this update (clipped to the
+    history)."""
     H = history.shape[1]
     nrow = ints.shape[0]
     allow_stance = np.empty(2, dtype=np.bool_)
@@ -281,7 +284,9 @@ def _update(ids, gains, thresholds, leg_length, ints,
             st = leg_state[i, ints[r, 1]]
             if st < 0 or ((ints[r, 2] >> st) & 1) == 0:
                 continue
-            hd = history[i, (k - ints[r, 6] + H) % H]
+            d = ints[r, 6] + jitter[i]
+            d = 0 if d < 0 else (H - 1 if d > H - 1 else d)
+            hd = history[i, (k - d + H) % H]
             kind = ints[r, 0]
             src = ints[r, 4]
             c0 = g[r, 6]
@@ -346,13 +351,19 @@ class ReflexController:
 
     def __init__(self, params: np.ndarray | Mapping[str, float] | None = None,
                  names: Sequence[str] | None = None, *, description: ControllerDescription = GH2010,
-                 dt: float = 0.001, leg_length: float):
+                 dt: float = 0.001, leg_length: float, max_jitter: int = 0):
         if leg_length <= 0:
             raise ValueError(f"leg_length must be positive (m), got {leg_length}")
+        if max_jitter < 0:
+            raise ValueError(f"max_jitter must be >= 0 steps, got {max_jitter}")
         self.description = description
         self.dt = float(dt)
         self.leg_length = float(leg_length)
-        self.table = compile_table(description, self.dt)
+        table = compile_table(description, self.dt)
+        # a delay lengthened by up to max_jitter steps still reads a sample of the history
+        self.table = dataclasses.replace(table, history_len=table.history_len + int(max_jitter))
+        self.max_jitter = int(max_jitter)
+        self._zeros = np.zeros(0, dtype=np.int64)
         self._set(self._matrix(params, names))
 
     def _set(self, params: np.ndarray) -> None:
@@ -422,14 +433,30 @@ class ReflexController:
         state.step_count[ids] = 0
         self._run(state, ids, arrays)
 
-    def step(self, state: ReflexState, sensors: ReflexSensors) -> np.ndarray:
+    def step(self, state: ReflexState, sensors: ReflexSensors, jitter: np.ndarray | None = None) -> np.ndarray:
         """One update of every simulation from this physics step's `sensors`; mutates `state`
-        and returns `state.excitation` (nsim, 14) in [0.01, 1]."""
+        and returns `state.excitation` (nsim, 14) in [0.01, 1].
+
+        jitter: optional (nsim,) int, controller steps added to every sensor delay of each
+        simulation in this update (the timing noise of a real-time loop); |jitter| ≤ max_jitter,
+        a delay never goes below 0."""
         self._check_nsim(state.nsim)
-        self._run(state, np.arange(state.nsim, dtype=np.int64), sensors.arrays())
+        if jitter is not None:
+            jitter = np.ascontiguousarray(jitter, dtype=np.int64)
+            if jitter.shape != (state.nsim,) or np.abs(jitter).max(initial=0) > self.max_jitter:
+                raise ValueError(f"jitter must be (nsim,) = ({state.nsim},) steps within ±{self.max_jitter}, "
+                                 f"got shape {jitter.shape}")
+        self._run(state, np.arange(state.nsim, dtype=np.int64), sensors.arrays(), jitter)
         return state.excitation
 
-    def _run(self, state: ReflexState, ids: np.ndarray, arrays) -> None:
+    def _run(self, state: ReflexState, ids: np.ndarray, arrays, jitter: np.ndarray | None = None) -> None:
         t = self.table
-        _update(ids, self._gains, self._thresholds, self.leg_length, t.ints,
+        if jitter is None:
+            jitter = self._no_jitter(state.nsim)
+        _update(ids, self._gains, self._thresholds, self.leg_length, t.ints, jitter,
                 state.history, state.leg_state, state.step_count, state.excitation, *arrays)
+
+    def _no_jitter(self, nsim: int) -> np.ndarray:
+        if self._zeros.shape[0] != nsim:
+            self._zeros = np.zeros(nsim, dtype=np.int64)
+        return self._zeros

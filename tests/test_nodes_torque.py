@@ -1,0 +1,49 @@
+"""The torque path of a running simulator node, in N·m end to end: a command is clamped to the
+node's `torque_limit` (not to the motors' 50 N·m) and what was applied comes back in the
+`effort` of /joint_states, one value per DoF, as ros2_control's joint_state_broadcaster sends it."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray
+
+import msg_adapters as ma
+from exo_gait.model import DOF_NAMES, EXO_JOINTS
+
+from ros_graph import Graph, Listener, domain_for, wait_for
+
+pytestmark = pytest.mark.ros
+COMMAND = [20.0, -30.0, 45.0, 0.0]  # N·m, EXO_JOINTS order
+
+
+def test_torque_limit_30_clamps_in_newton_metres_and_effort_reports_it(tmp_path):
+    dom = domain_for("torque_limit_30")
+    graph = Graph(dom, tmp_path / "run")
+    listener = Listener(dom)
+    efforts = []
+    try:
+        pub = listener.publisher(Float64MultiArray, ma.COMMAND_TOPIC)
+
+        def answer(msg: JointState) -> None:  # this test is the assist policy: one command per period
+            efforts.append(dict(zip(msg.name, msg.effort)))
+            pub.publish(ma.command_to_msg(COMMAND))
+
+        listener.node.create_subscription(JointState, ma.JOINT_STATES_TOPIC, answer, 100)
+        graph.start("reflex_controller")
+        graph.start("simulator", {"duration": 0.3, "torque_limit": 30.0, "require_policy": True,
+                                  "joint_state_subscribers": 1})
+        listener.spin_until(lambda: pub.get_subscription_count() > 0, 60, "the simulator")
+        listener.spin_until(lambda: not graph.alive("simulator"), 120, "the simulator to finish")
+        assert graph.stop("simulator") == 0, graph.log("simulator")
+    finally:
+        graph.stop_all()
+        listener.close()
+    s = graph.summary("simulator")
+    assert s["commands"]["clamped"] == s["commands"]["accepted"] > 0, s
+    assert len(efforts) == 31 and set(efforts[0]) == set(DOF_NAMES)
+    assert all(v == 0.0 for v in efforts[0].values())  # nothing applied before the first command
+    expected = dict(zip(EXO_JOINTS, np.clip(COMMAND, -30.0, 30.0)))  # [20, -30, 30, 0]
+    for effort in efforts[1:]:
+        for dof in DOF_NAMES:
+            assert effort[dof] == pytest.approx(expected.get(dof, 0.0), abs=1e-12), (dof, effort)
