@@ -9,7 +9,7 @@ import pytest
 from exo_gait.bags import read_gait_bag
 from exo_gait.gait.measure import ObjectiveWeights, gait_stats, objective
 from exo_gait.gait.optimize import OptimizeConfig, run_optimization
-from exo_gait.gait.run import record_bag, walk_command, walk_conditions
+from exo_gait.gait.run import Push, record_bag, walk_command, walk_conditions
 from exo_gait.gait.walk import INITIAL_LOAD, PELVIS_TY, Walker, WalkTrace, walk
 from exo_gait.model import DOF_NAMES
 from exo_gait.reflex.params import GH2010, load_init_state, load_params
@@ -182,3 +182,62 @@ def test_a_recorded_bag_holds_the_walk_exactly(tmp_path):
     np.testing.assert_array_equal(rec.qd, walked.trace.qd[0])
     np.testing.assert_array_equal(rec.excitation, walked.trace.excitation[0])
     np.testing.assert_array_equal(rec.leg_state, walked.trace.leg_state[0])
+
+
+def test_a_push_acts_for_its_duration_from_its_time_and_a_reset_clears_it(healthy_params):
+    from exo_gait.gait.walk import PUSH_DURATION
+
+    w = Walker(["healthy"] * 2, healthy_params)
+    w.reset()
+    w.push([0], 0.05, 12.0)  # N·s at 50 ms
+    forces = []
+    for _ in range(200):
+        w.step()
+        forces.append(w.sim.pelvis_push.copy())
+    forces = np.asarray(forces)
+    on = np.flatnonzero(forces[:, 0] != 0.0)
+    assert on.size == round(PUSH_DURATION / w.sim.config.dt)
+    assert forces[on, 0] == pytest.approx(12.0 / PUSH_DURATION)
+    assert np.all(forces[:, 1] == 0.0)
+    w.push([1], 0.3, 5.0)
+    w.reset([1])
+    for _ in range(300):
+        w.step()
+        assert w.sim.pelvis_push[1] == 0.0
+
+
+def test_push_option_parses_impulse_at_time_and_rejects_nonsense():
+    from exo_gait.gait.run import Push
+
+    assert Push.parse("20@5") == Push(20.0, 5.0)
+    assert Push.parse("-15N·s@4.5") == Push(-15.0, 4.5)
+    for bad in ("20", "@5", "abc@1", "5@-1", "nan@2"):
+        with pytest.raises(ValueError, match="IMPULSE@TIME"):
+            Push.parse(bad)
+
+
+def test_delay_jitter_changes_the_walk_and_zero_jitter_is_the_nominal_walk():
+    nominal = walk_conditions(["healthy"], duration=1.5).trace
+    zero = walk_conditions(["healthy"], duration=1.5, delay_jitter=0.0).trace
+    jittered = walk_conditions(["healthy"], duration=1.5, delay_jitter=0.002).trace
+    np.testing.assert_array_equal(zero.q, nominal.q)
+    assert np.abs(jittered.q - nominal.q).max() > 1e-4
+
+
+def test_a_hard_push_backward_makes_the_gait_fall_and_a_gentle_one_does_not():
+    hard = walk_conditions(["healthy"], duration=4.0, pushes=[Push(-150.0, 1.5)]).trace
+    gentle = walk_conditions(["healthy"], duration=4.0, pushes=[Push(-2.0, 1.5)]).trace
+    assert hard.fell[0] and hard.fall_time[0] > 1.5
+    assert not gentle.fell[0]
+
+
+def test_robustness_counts_falls_per_seed():
+    from exo_gait.gait.run import parse_seeds, robustness_command
+
+    assert parse_seeds("1-3,7") == [1, 2, 3, 7]
+    with pytest.raises(ValueError, match="A-B"):
+        parse_seeds("one")
+    r = robustness_command("healthy", seeds="1-3", noise=0.02, duration=3.0)
+    assert r["walks"] == 3 and r["falls"] == len(r["fall_times"])
+    limp = robustness_command("healthy", reflex=None, seeds="1-2", noise=0.6, duration=3.0)
+    assert limp["falls"] == 2  # 0.6 rad of initial noise topples any gait

@@ -283,6 +283,31 @@ def test_a_sensor_step_reaches_the_excitation_exactly_one_delay_later(muscle, de
     assert out[delay_ms:] == pytest.approx([out[delay_ms]] * 3)
 
 
+def test_a_jitter_of_plus_two_steps_equals_every_delay_two_ms_longer():
+    """The per-step delay jitter of a real-time loop: +2 steps in every update is the controller
+    whose reflex delays are all 2 ms longer (an independent description, not the jitter code)."""
+    import dataclasses
+
+    longer = ControllerDescription("longer", tuple(dataclasses.replace(r, delay=r.delay + 0.002)
+                                                   for r in GH2010.reflexes))
+    rng = np.random.default_rng(3)
+    jittered = ReflexController(GH2010.vector(), leg_length=1.0, max_jitter=2)
+    reference = ReflexController(GH2010.vector(), leg_length=1.0, description=longer)
+    s = sensors(load=(1.0, 0.3), foot=(0.2, -0.2))
+    a, b = jittered.init_state(1, s), reference.init_state(1, s)
+    for _ in range(40):
+        for arr in (s.force, s.length, s.velocity, s.dof_pos, s.dof_vel):
+            arr[...] = rng.uniform(-0.5, 1.5, arr.shape)
+        np.testing.assert_array_equal(jittered.step(a, s, np.array([2])), reference.step(b, s))
+
+
+def test_jitter_beyond_its_bound_is_refused():
+    ctrl = ReflexController(GH2010.vector(), leg_length=1.0, max_jitter=2)
+    state = ctrl.init_state(1, sensors())
+    with pytest.raises(ValueError, match="within ±2"):
+        ctrl.step(state, sensors(), np.array([3]))
+
+
 # ------------------------------------------------------------------ batches and parameters
 def test_per_simulation_parameters_give_different_outputs_in_one_batch():
     p = np.repeat(GH2010.vector()[None], 3, axis=0)

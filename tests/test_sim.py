@@ -157,3 +157,29 @@ def test_non_finite_initial_state_is_rejected():
     q[0] = np.inf
     with pytest.raises(ValueError, match="qpos holds non-finite"):
         sim.reset(qpos=q)
+
+
+def test_a_pelvis_push_changes_the_horizontal_momentum_by_its_impulse():
+    """In the air (no ground force) a horizontal force F on the pelvis for t s changes the whole
+    body's horizontal momentum by F·t (N·s); the unpushed simulation keeps its momentum."""
+    sim = BatchSim(2)
+    air = STAND.copy()
+    air[DOF_NAMES.index("pelvis_ty")] = 3.0
+    sim.reset(qpos=air)
+    masses = sim.model.body_mass
+    rest = np.full((2, 14), 0.01)
+
+    def momentum_x():  # kg·m/s, from one step's change of the mass-weighted positions
+        x0 = sim._xipos[:, :, 0] @ masses
+        sim.step(rest)
+        return (sim._xipos[:, :, 0] @ masses - x0) / sim.config.dt
+
+    before = momentum_x()
+    sim.pelvis_push[:] = [100.0, 0.0]  # N, simulation 0 only
+    for _ in range(50):
+        sim.step(rest)
+    sim.pelvis_push[:] = 0.0
+    sim.step(rest)
+    change = momentum_x() - before
+    assert change[0] == pytest.approx(100.0 * 50 * sim.config.dt, rel=0.02)  # 5 N·s
+    assert abs(change[1]) < 1e-3 * 5.0
