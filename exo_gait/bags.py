@@ -613,11 +613,6 @@ class BagReader:
         """Topic name -> TopicInfo(msgtype, count), from metadata.yaml."""
         return dict(self._topics)
 
-    @property
-    def duration_ns(self) -> int:
-        """Time from the first to the last message, in ns."""
-        return int(self.metadata.get("duration", {}).get("nanoseconds", 0))
-
     def _check_topics(self, topics: Iterable[str] | None) -> list[str] | None:
         if topics is None:
             return None

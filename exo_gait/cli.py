@@ -162,6 +162,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         popsize=args.popsize, seed=args.seed, duration=args.duration, variants=args.variants,
         nthread=args.nthread, objective=args.objective, rel_std=args.rel_std, init_noise=args.init_noise,
         delay_jitter=args.delay_jitter, push=args.push, push_time=args.push_time, aggregate=args.aggregate,
+        resample=args.resample,
     )
     result = run_optimization(cfg, command=command_line())
     _print(result, args.json)
@@ -234,6 +235,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--push-time", type=float, default=4.0, metavar="S", help="time of the first push, s (default 4)")
     p.add_argument("--aggregate", choices=["worst", "q90", "q75", "mean"], default="mean",
                    help="score of a candidate over its variants (default mean; worst for a robust search)")
+    p.add_argument("--resample", action="store_true",
+                   help="draw the variants' initial-state noise anew every generation (default: fixed seeds)")
     p.add_argument("--objective", choices=["healthy", "patient"], default="healthy",
                    help="healthy: SCONE's measure + healthy-gait targets at 1.2 m/s; patient: walk at all (default healthy)")
     p.add_argument("--rel-std", type=float, default=0.05, help="initial CMA-ES std relative to each parameter (default 0.05)")

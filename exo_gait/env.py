@@ -23,9 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from exo_gait.gait.run import reflex_file_for
 from exo_gait.gait.walk import WalkConfig, Walker
-from exo_gait.reflex.params import load_params
+from exo_gait.reflex.params import load_params, reflex_file_for
 from exo_gait.chunking import ACTION_DIM, TemporalEnsemble
 from exo_gait.model import EXO_TORQUE_LIMIT
 from exo_gait.sim import SimConfig

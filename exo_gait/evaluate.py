@@ -210,10 +210,8 @@ def walk_rollouts(condition: str, exo_policy: Policy | None = None, rollouts: in
     tr = walked.trace
     gaits = []
     for i, s in enumerate(seeds):
-        end = tr.q.shape[1]
+        end = tr.walked_samples(i)
         fell = bool(tr.fell[i])
-        if fell:
-            end = max(1, int(np.searchsorted(tr.t, tr.fall_time[i], side="right")))
         finite = np.all(np.isfinite(tr.q[i, :end]) & np.isfinite(tr.qd[i, :end]), axis=1)
         if not finite.all():
             end = max(1, int(np.argmin(finite)))

@@ -20,7 +20,7 @@ from typing import Callable, Mapping, Protocol
 
 import numpy as np
 
-from exo_gait.model import DOF_NAMES, EXO_JOINTS, EXO_TORQUE_LIMIT
+from exo_gait.model import DOF_NAMES, EXO_JOINTS
 
 N_OBS = 2 * len(DOF_NAMES)
 N_EXO = len(EXO_JOINTS)

@@ -172,6 +172,7 @@ class BatchSim:
         """(nsim,) N: horizontal force on the pelvis (a push; forward positive) applied in every step
         until changed; reset() sets it to 0."""
         self._push_dof = int(self.info.dof_qvel[DOF_NAMES.index("pelvis_tx")])
+        self._limited = np.isin(self._dof_qvel, self._limits[:, 5].astype(np.int64)).astype(np.float64)
         self.reset()
 
     def _check_layout(self) -> None:
@@ -217,14 +218,15 @@ class BatchSim:
         return self._xipos[:, self.info.foot_bodies, 0] - self._xipos[:, self.info.pelvis_body, 0][:, None]
 
     @property
-    def pelvis_com(self) -> np.ndarray:
-        """Pelvis centre of mass (x, z) in the world, m, (nsim, 2)."""
-        return self._xipos[:, self.info.pelvis_body][:, [0, 2]]
+    def pelvis_height(self) -> np.ndarray:
+        """pelvis_ty (nsim,), m: the absolute pelvis height."""
+        return self._qpos[:, self._dof_qpos[DOF_NAMES.index("pelvis_ty")]].copy()
 
     @property
-    def muscle_length(self) -> np.ndarray:
-        """MTU lengths (nsim, 14), m."""
-        return self._ten_length.copy()
+    def joint_limit_torque(self) -> np.ndarray:
+        """Soft joint-limit torques (nsim, 9) N·m in DOF_NAMES order of the latest step (0 at
+        the unlimited pelvis DoFs)."""
+        return self._qfrc[:, self._dof_qvel].copy() * self._limited
 
     def reset(self, ids=None, qpos: np.ndarray | None = None, qvel: np.ndarray | None = None) -> None:
         """Restart simulations `ids` (all when None) at DoF positions/velocities (n, 9) in DOF_NAMES

@@ -19,7 +19,7 @@ HEALTHY = "params/reflex/healthy.yaml"
 
 @pytest.fixture(scope="module")
 def healthy_params():
-    from exo_gait.gait.run import HEALTHY_REFLEX
+    from exo_gait.reflex.params import HEALTHY_REFLEX
 
     return load_params(HEALTHY_REFLEX)
 
@@ -207,8 +207,6 @@ def test_a_push_acts_for_its_duration_from_its_time_and_a_reset_clears_it(health
 
 
 def test_push_option_parses_impulse_at_time_and_rejects_nonsense():
-    from exo_gait.gait.run import Push
-
     assert Push.parse("20@5") == Push(20.0, 5.0)
     assert Push.parse("-15N·s@4.5") == Push(-15.0, 4.5)
     for bad in ("20", "@5", "abc@1", "5@-1", "nan@2"):

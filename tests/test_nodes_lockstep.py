@@ -7,10 +7,9 @@ import numpy as np
 import pytest
 
 from exo_gait.bags import BagReader, read_joint_states
-from exo_gait.gait.run import reflex_file_for
 from exo_gait.gait.walk import WalkConfig, Walker, walk
 from exo_gait.policies import load_policy
-from exo_gait.reflex.params import load_params
+from exo_gait.reflex.params import load_params, reflex_file_for
 from exo_gait.safety import check_command
 
 from ros_graph import Graph, domain_for, wait_for

@@ -1,7 +1,7 @@
 """Benchmark of the ROS 2 graph over loopback (`exo-gait bench graph`): `run()` measures
 
 - the lock-step real-time factor at 1 kHz physics with the reflex controller as its own process
-  (simulator + reflex_controller + assist_policy "pd", recording nothing);
+  (simulator + reflex_controller + assist_policy "zero", recording nothing);
 - the /joint_states → command latency of the assist_policy node (a probe in this process
   publishes joint states at 100 Hz and times each command's arrival: a full round trip);
 - the recorder's throughput without loss: a lock-step run recorded on every topic, /muscle_sensing

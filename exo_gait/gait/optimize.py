@@ -9,7 +9,8 @@ batch. Variant 0 starts from the exact initial state, the others from seeded ini
 backward by `push` N·s at `push_time` + 0.13·v s (so the pushes meet different phases of the
 stride); with `delay_jitter` > 0 every walk has that timing noise on its sensor and excitation
 delays (Walker). Every candidate meets the same perturbations within a generation (the jitter is
-drawn anew each generation). A candidate's score aggregates `measure.objective` over its
+drawn anew each generation; with `resample`, the initial-state noise too, so that the search
+cannot fit a fixed set of starts). A candidate's score aggregates `measure.objective` over its
 variants: `aggregate` = worst (the default of a robust search), q75 / q90 (that quantile), or mean. Search runs in normalized coordinates
 p = p0 + std·x with std = max(rel_std·|p0|, min_std), candidates clipped to SCONE's bounds.
 A checkpoint is written atomically after every generation; rerunning the same command resumes it.
@@ -54,6 +55,7 @@ class OptimizeConfig:
     push: float = 0.0  # N·s: horizontal push on the pelvis of variants 1, 2, 4, 5, ... (0: none)
     push_time: float = 4.0  # s: time of the first push
     aggregate: str = "mean"  # over a candidate's variants: worst, q90, q75 or mean
+    resample: bool = False  # draw the initial-state noise anew each generation (same for all candidates)
     rel_std: float = 0.05  # initial search std relative to |p0|
     min_std: float = 0.01  # floor of the initial search std
     nthread: int = 2  # MuJoCo threads
@@ -107,7 +109,8 @@ class Evaluator:
         w.reset(np.flatnonzero(variant == 0))
         for v in range(1, cfg.variants):  # every candidate meets the same perturbation in variant v
             ids = np.flatnonzero(variant == v)
-            noise = np.random.default_rng(1000 + v).normal(0.0, cfg.init_noise, size=(2, len(DOF_NAMES)))
+            seed = (1000 + v) if not cfg.resample else (cfg.seed, generation, v)
+            noise = np.random.default_rng(seed).normal(0.0, cfg.init_noise, size=(2, len(DOF_NAMES)))
             w.reset(ids, noise=noise)
             if cfg.push > 0 and v % 3 != 0:
                 w.push(ids, cfg.push_time + 0.13 * v, cfg.push if v % 3 == 1 else -cfg.push)
@@ -189,6 +192,9 @@ def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: boo
                 f"made by: {command or 'run_optimization()'}"
             )
             write_gains_yaml(out, values, source=f"CMA-ES from {cfg.init}", comment=comment)
+        mean_values = dict(zip(GH2010.names, to_params(np.asarray(es.mean)[None])[0].tolist()))
+        write_gains_yaml(out.with_suffix(".mean.yaml"), mean_values, source=f"CMA-ES from {cfg.init}",
+                         comment=f"CMA-ES distribution mean after generation {gen + 1}\nmade by: {command or 'run_optimization()'}")
         wall = time.perf_counter() - t0
         state["generation"] = gen + 1
         state["wall"] += wall

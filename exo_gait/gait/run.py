@@ -1,8 +1,5 @@
-"""Walking a condition under its committed reflex set: `exo-gait walk`, gait bags, the demo.
-
-The reflex set of a condition is `params/reflex/<condition>.yaml` when that file exists (a patient
-whose healthy gains made it fall, re-optimized from them), else `params/reflex/healthy.yaml`.
-"""
+"""Walking a condition under its committed reflex set (`reflex_file_for`): `exo-gait walk`,
+`exo-gait robustness`, gait bags, the demo."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -13,25 +10,9 @@ import numpy as np
 from exo_gait.bags import write_gait_bag
 from exo_gait.gait.measure import GaitStats, gait_stats
 from exo_gait.gait.walk import WalkConfig, Walker, WalkTrace, walk
-from exo_gait.impairments import parse_condition
-from exo_gait.reflex.params import PARAMS_DIR, load_params
+from exo_gait.reflex.params import PARAMS_DIR, load_params, reflex_file_for
 
-HEALTHY_REFLEX = PARAMS_DIR / "healthy.yaml"
 SPEED_WINDOW_START = 5.0  # s: mean speed is measured from here to the end (gait issue)
-
-
-def reflex_file_for(condition: str) -> Path:
-    """The committed reflex parameter file a condition walks with."""
-    parse_condition(condition)  # clear error for a bad condition
-    own = PARAMS_DIR / f"{condition}.yaml"
-    if own.exists():
-        return own
-    if not HEALTHY_REFLEX.exists():
-        raise FileNotFoundError(
-            f"{HEALTHY_REFLEX} is missing: optimize the healthy gait first "
-            "(exo-gait optimize-reflex --condition healthy --out params/reflex/healthy.yaml)"
-        )
-    return HEALTHY_REFLEX
 
 
 @dataclass
@@ -96,9 +77,7 @@ def walk_conditions(
 def record_bag(walked: Walked, index: int, path: str | Path, overwrite: bool = True) -> Path:
     """Write simulation `index` of a walk as a rosbag2 MCAP gait bag (DESIGN §7)."""
     tr = walked.trace
-    end = tr.q.shape[1]
-    if tr.fell[index]:
-        end = int(np.searchsorted(tr.t, tr.fall_time[index], side="right"))
+    end = tr.walked_samples(index)
     write_gait_bag(
         path, tr.t[:end], tr.q[index, :end], tr.qd[index, :end], tr.excitation[index, :end],
         tr.leg_state[index, :end].astype(np.int64), overwrite=overwrite,
@@ -136,7 +115,8 @@ def robustness_command(
         "condition": condition, "reflex": _shown(walked.reflex_file), "duration": duration, "noise": noise,
         "delay_jitter_s": delay_jitter, "seeds": seeds, "walks": len(seed_list), "falls": int(fell.sum()),
         "fall_times": {str(s): round(float(t), 3) for s, t, f in zip(seed_list, walked.trace.fall_time, fell) if f},
-        "mean_speed": round(float(np.mean([s.mean_speed for s in walked.stats])), 4),
+        "mean_speed_walked": round(float(np.mean([s.mean_speed for s in walked.stats if not s.fell])), 4)
+        if not fell.all() else None,
     }
     if pushes:
         phases = 10

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from exo_gait.impairments import impaired_params
-from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
+from exo_gait.model import DOF_NAMES, MUSCLE_NAMES, leg_length
 from exo_gait.reflex.controller import ReflexController, ReflexSensors, ReflexState
 from exo_gait.reflex.params import GH2010, InitialState, load_init_state
 from exo_gait.sim import BatchSim, SimConfig
@@ -30,14 +30,6 @@ def reflex_sensors(sim: BatchSim) -> ReflexSensors:
         force=m.force_norm, length=m.lce_norm, velocity=m.vce_norm,
         dof_pos=sim.q, dof_vel=sim.qd, leg_load=sim.leg_load, foot_x=sim.foot_x,
     )
-
-
-def leg_length(sim: BatchSim, sim_id: int = 0) -> float:
-    """SCONE's leg length (m): calcn→tibia→femur centre-of-mass distances of the right leg in the
-    current pose of simulation `sim_id`."""
-    x = sim._xipos[sim_id]
-    ids = [sim.model.body(n).id for n in ("calcn_r", "tibia_r", "femur_r")]
-    return float(np.linalg.norm(x[ids[0]] - x[ids[1]]) + np.linalg.norm(x[ids[1]] - x[ids[2]]))
 
 
 @dataclass(frozen=True)
@@ -87,7 +79,8 @@ class Walker:
         self.sim.reset(qpos=self.initial_state.positions)
         self.jitter_steps = int(round(config.delay_jitter / config.sim.dt))
         self.controller = ReflexController(
-            self.params, leg_length=leg_length(self.sim), dt=config.sim.dt, max_jitter=self.jitter_steps
+            self.params, leg_length=leg_length(self.initial_state.positions, self.sim.model), dt=config.sim.dt,
+            max_jitter=self.jitter_steps
         )
         self._jitter_rng = np.random.default_rng(config.jitter_seed)
         self.jitter_groups = np.arange(self.nsim)
@@ -184,12 +177,11 @@ class Walker:
         or a diverged state); returns the indices of simulations that fell in this step."""
         excitation = self._excitation()
         if np.isfinite(self._push[:, 0]).any():
-            t = self.sim._time
+            t = self.sim.time
             on = (t >= self._push[:, 0]) & (t < self._push[:, 0] + PUSH_DURATION)
             self.sim.pelvis_push[:] = np.where(on, self._push[:, 1], 0.0)
         diverged = self.sim.step(excitation, exo_torque, active)
-        height = self.sim._qpos[:, self.sim.info.dof_qpos[PELVIS_TY]]
-        fell = ~self.fallen & (height < self.config.fall_fraction * self.initial_height)
+        fell = ~self.fallen & self.below_fall_height()
         fell[diverged] = True
         if active is not None:
             mask = np.zeros(self.nsim, dtype=bool)
@@ -197,8 +189,12 @@ class Walker:
             fell &= mask
         new = np.flatnonzero(fell & ~self.fallen)
         self.fallen[new] = True
-        self.fall_time[new] = self.sim._time[new]
+        self.fall_time[new] = self.sim.time[new]
         return new
+
+    def below_fall_height(self) -> np.ndarray:
+        """(nsim,) bool: the pelvis is below `fall_fraction` of its initial height (a fall)."""
+        return self.sim.pelvis_height < self.config.fall_fraction * self.initial_height
 
 
 @dataclass
@@ -228,13 +224,12 @@ class WalkTrace:
     def fell(self) -> np.ndarray:
         return np.isfinite(self.fall_time)
 
-    def select(self, i: int) -> "WalkTrace":
-        """The trace of simulation i alone (nsim = 1)."""
-        s = slice(i, i + 1)
-        return WalkTrace(
-            self.t, self.q[s], self.qd[s], self.leg_load[s], self.leg_state[s], self.excitation[s],
-            self.knee_limit_torque[s], self.fall_time[s], self.initial_height[s], [self.conditions[i]], self.period,
-        )
+    def walked_samples(self, i: int) -> int:
+        """Samples of simulation i up to and including its fall (all when it did not fall), ≥ 1:
+        the span every consumer (bags, evaluation, training) cuts a walk to."""
+        if not self.fell[i]:
+            return self.t.size
+        return max(1, int(np.searchsorted(self.t, self.fall_time[i], side="right")))
 
 
 def walk(
@@ -244,11 +239,12 @@ def walk(
     exo_policy=None,
     stop_fallen: bool = True,
     progress=None,
+    control_period: float = 0.01,
 ) -> WalkTrace:
     """Run every simulation of `walker` (already reset) for `duration` s, recording every `period`.
 
     exo_policy: None (no exoskeleton) or a callable observation (nsim, 18) -> exo torques
-        (nsim, 4) N·m, called every control period with the torques held in between.
+        (nsim, 4) N·m, called every `control_period` s with the torques held in between.
     stop_fallen: fallen simulations stop stepping (their state stays at the fall).
     progress: optional callable(seconds_simulated) for progress bars.
     """
@@ -256,9 +252,9 @@ def walk(
     dt = sim.config.dt
     nstep = int(round(duration / dt))
     every = max(1, int(round(period / dt)))
-    control_every = int(round(0.01 / dt))
+    control_every = max(1, int(round(control_period / dt)))
     nrec = nstep // every + 1
-    knee = [int(sim.info.dof_qvel[DOF_NAMES.index(f"knee_angle_{s}")]) for s in "rl"]
+    knee = [DOF_NAMES.index(f"knee_angle_{s}") for s in "rl"]
     shape = (walker.nsim, nrec)
     trace = WalkTrace(
         t=np.arange(nrec) * every * dt,
@@ -274,7 +270,7 @@ def walk(
         trace.leg_load[:, k] = sim.leg_load
         trace.leg_state[:, k] = walker.leg_state
         trace.excitation[:, k] = sim.excitation
-        trace.knee_limit_torque[:, k] = sim._qfrc[:, knee]
+        trace.knee_limit_torque[:, k] = sim.joint_limit_torque[:, knee]
 
     record(0)
     action = None

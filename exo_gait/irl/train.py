@@ -36,7 +36,6 @@ import yaml
 
 from exo_gait.bags import read_gait_bag
 from exo_gait.env import ChunkedEnv, EnvConfig, ExoEnv
-from exo_gait.gait.run import reflex_file_for
 from exo_gait.gait.walk import WalkConfig, Walker, walk
 from exo_gait.irl.gail import Discriminator, DiscriminatorConfig, update_discriminator
 from exo_gait.irl.lstm import LSTMActorCritic
@@ -45,7 +44,7 @@ from exo_gait.irl.policy import PolicyRunner, export_policy
 from exo_gait.irl.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
 from exo_gait.irl.vail import VAILConfig, VAILDiscriminator
 from exo_gait.metrics import dtw
-from exo_gait.reflex.params import load_params
+from exo_gait.reflex.params import load_params, reflex_file_for
 from exo_gait.sim import SimConfig, observation
 
 REPO = Path(__file__).resolve().parents[2]
@@ -277,12 +276,11 @@ class Trainer:
         w = self.eval_walker
         w.reset()
         runner.reset(w.nsim)
-        trace = walk(w, self.config.eval_seconds, period=self.config.env.control_period, exo_policy=runner.torque)
+        trace = walk(w, self.config.eval_seconds, period=self.config.env.control_period, exo_policy=runner.torque,
+                     control_period=self.config.env.control_period)
         out = {}
         for i, cond in enumerate(self.eval_conditions):
-            end = trace.q.shape[1]
-            if trace.fell[i]:
-                end = max(2, int(np.searchsorted(trace.t, trace.fall_time[i], side="right")))
+            end = trace.walked_samples(i)
             obs = observation(trace.q[i, :end], trace.qd[i, :end])
             out[f"eval/dtw/{cond}"] = dtw(obs, self.expert_obs, open_end=True, return_path=False).normalized_distance
             out[f"eval/walk_seconds/{cond}"] = float(trace.t[end - 1])

@@ -109,3 +109,17 @@ class ModelInfo:
     def body_weight(self) -> float:
         """N."""
         return self.total_mass * GRAVITY
+
+
+LEG_BODIES = ("calcn_r", "tibia_r", "femur_r")
+
+
+def leg_length(qpos: np.ndarray, model: mujoco.MjModel | None = None) -> float:
+    """SCONE's leg length (m) in the pose `qpos` (9,) DOF_NAMES order: the centre-of-mass distances
+    calcn → tibia → femur of the right leg (kinematics only; impairments do not change it)."""
+    model = model if model is not None else load_model()
+    data = mujoco.MjData(model)
+    data.qpos[ModelInfo(model).dof_qpos] = np.asarray(qpos, dtype=np.float64)
+    mujoco.mj_kinematics(model, data)
+    x = [data.xipos[model.body(n).id] for n in LEG_BODIES]
+    return float(np.linalg.norm(x[0] - x[1]) + np.linalg.norm(x[1] - x[2]))

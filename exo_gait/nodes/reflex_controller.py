@@ -13,17 +13,13 @@ import numpy as np
 from rclpy.node import Node
 
 import msg_adapters as ma
-from exo_gait.gait.run import reflex_file_for
-from exo_gait.gait.walk import leg_length
-from exo_gait.impairments import impaired_params
-from exo_gait.model import MUSCLE_NAMES
+from exo_gait.model import MUSCLE_NAMES, leg_length
 from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, wait_subscribers, write_summary
 from exo_gait.reflex.controller import ReflexController, ReflexSensors
-from exo_gait.reflex.params import load_init_state, load_params
-from exo_gait.sim import BatchSim
+from exo_gait.reflex.params import load_init_state, load_params, reflex_file_for
 
 PARAMETERS = {
-    "condition": "healthy",  # the patient, for SCONE's leg length (m) of its model
+    "condition": "healthy",  # the patient: its committed reflex set
     "reflex_file": "",  # reflex gains (.yaml or .par); "" = the condition's committed set
     "leg_state_period": 0.01,  # s (in physics steps of 1 ms) between /leg_states messages
     "excitation_subscribers": 0,  # before the first excitations, wait for this many subscribers (simulator, recorder)
@@ -34,20 +30,13 @@ PARAMETERS = {
 }
 
 
-def model_leg_length(condition: str) -> float:
-    """SCONE's leg length (m) in the initial pose, computed as the Walker computes it."""
-    sim = BatchSim(1, impaired_params([condition]))
-    sim.reset(qpos=load_init_state().positions)
-    return leg_length(sim)
-
-
 class ReflexControllerNode(Node):
     def __init__(self):
         super().__init__("reflex_controller")
         p = declare(self, PARAMETERS)
         self.p = p
         reflex = p["reflex_file"] or str(reflex_file_for(p["condition"]))
-        self.controller = ReflexController(load_params(reflex), leg_length=model_leg_length(p["condition"]))
+        self.controller = ReflexController(load_params(reflex), leg_length=leg_length(load_init_state().positions))
         self.state = None
         self.leg_every = max(1, round(p["leg_state_period"] / self.controller.dt))
         qos = stream_qos(p["qos_depth"])

@@ -2,8 +2,8 @@
 
 Per physics step k (t = k·dt, dt = 1 ms): publish the muscle sensing (/muscle_sensing, a
 ReflexSensors sample); take the reflex controller's excitations (/muscle_excitation); apply them
-and the exo torques with `BatchSim.step` — the same step code as `Walker.step`. Every control
-period (10 ms) publish /joint_states and take /exo_effort_controller/commands (N·m, hip_r, knee_r,
+and the exo torques with `BatchSim.step` — the physics step `Walker.step` calls (BatchSim.step), with the reflex controller in its own node. Every control
+period (10 ms) publish /joint_states (effort: the applied exo torque, N·m) and take /exo_effort_controller/commands (N·m, hip_r, knee_r,
 hip_l, knee_l; validated, clamped to ±torque_limit, zero when older than command_timeout s of sim
 time). /clock carries the sim time every clock_period s.
 
@@ -28,12 +28,11 @@ import numpy as np
 from rclpy.node import Node
 
 import msg_adapters as ma
-from exo_gait.gait.run import reflex_file_for
-from exo_gait.gait.walk import PELVIS_TY, WalkConfig, Walker, reflex_sensors
+from exo_gait.gait.walk import WalkConfig, Walker, reflex_sensors
 from exo_gait.model import MUSCLE_NAMES
 from exo_gait.muscles import MIN_ACTIVATION
 from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, write_summary
-from exo_gait.reflex.params import load_params
+from exo_gait.reflex.params import load_params, reflex_file_for
 from exo_gait.safety import DEFAULT_TIMEOUT, CommandGuard, reject
 
 PARAMETERS = {
@@ -248,8 +247,7 @@ class SimulatorNode(Node):
         diverged = self.sim.step(self.excitation, self.guard.torques(self.now_s)[None])
         self.total_steps += 1
         self.episode_steps += 1
-        height = self.sim._qpos[0, self.sim.info.dof_qpos[PELVIS_TY]]
-        if diverged.size or height < self.walker.config.fall_fraction * self.walker.initial_height[0]:
+        if diverged.size or self.walker.below_fall_height()[0]:
             self.falls.append(self.now_s)
             what = "diverged" if diverged.size else "fell"
             self.get_logger().error(f"the model {what} at t = {self.now_s:.3f} s (on_fall: {self.p['on_fall']})")

@@ -36,6 +36,7 @@ from typing import Literal
 import numpy as np
 import yaml
 
+from exo_gait.impairments import parse_condition
 from exo_gait.model import DOF_NAMES, MUSCLE_GROUPS
 
 PARAMS_DIR = Path(__file__).resolve().parents[2] / "params" / "reflex"
@@ -444,3 +445,22 @@ def load_init_state(path: str | Path = PARAMS_DIR / "init_state_gait10.yaml") ->
             raise ValueError(f"{path}: {key} lacks {missing} / has unknown {extra}; expected {DOF_NAMES}")
         arrays.append(np.array([float(table[d]) for d in DOF_NAMES]))
     return InitialState(*arrays)
+
+
+HEALTHY_REFLEX = PARAMS_DIR / "healthy.yaml"
+
+
+def reflex_file_for(condition: str) -> Path:
+    """The committed reflex parameter file a condition walks with: `params/reflex/<condition>.yaml`
+    when that file exists (a patient whose healthy gains made it fall, re-optimized from them),
+    else `params/reflex/healthy.yaml`."""
+    parse_condition(condition)  # a clear error for a bad condition
+    own = PARAMS_DIR / f"{condition}.yaml"
+    if own.exists():
+        return own
+    if not HEALTHY_REFLEX.exists():
+        raise FileNotFoundError(
+            f"{HEALTHY_REFLEX} is missing: optimize the healthy gait first "
+            "(exo-gait optimize-reflex --condition healthy --out params/reflex/healthy.yaml)"
+        )
+    return HEALTHY_REFLEX
