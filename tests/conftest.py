@@ -15,15 +15,12 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 REPO = Path(__file__).resolve().parents[1]
 
 
-def shared_reference() -> Path:
-    """`../shared/reference` beside the checkout (CI lays shared/ there), or $EXO_GAIT_SHARED."""
-    root = Path(os.environ.get("EXO_GAIT_SHARED", REPO.parent / "shared"))
-    return root / "reference"
+SCONE_FILES = REPO / "third_party" / "scone-h0914"
+"""SCONE's H0914 files shipped with the project (Apache-2.0, see NOTICE): a clone tests itself."""
 
 
 @pytest.fixture(scope="session")
 def hfd_path() -> Path:
-    path = shared_reference() / "scone-h0914" / "H0914.hfd"
-    if not path.exists():
-        pytest.skip(f"SCONE reference model not found at {path} (set EXO_GAIT_SHARED)")
+    path = SCONE_FILES / "H0914.hfd"
+    assert path.exists(), f"{path} is part of the repository; restore it (git checkout third_party)"
     return path

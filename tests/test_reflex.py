@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import shared_reference
+from conftest import SCONE_FILES
 
 from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
 from exo_gait.reflex.controller import ReflexController, ReflexSensors
@@ -25,9 +25,8 @@ from exo_gait.reflex.params import (
     states_of_mask_name,
 )
 
-REFERENCE = shared_reference() / "scone-h0914"
+REFERENCE = SCONE_FILES
 PAR_FILES = ("ResultH0914Gait10.par", "Result.H0914.GH2010v8.S10W-572.par", "Benchmark_230119.H0914.GH2010.D30.par")
-needs_reference = pytest.mark.skipif(not REFERENCE.is_dir(), reason=f"SCONE reference files not at {REFERENCE}")
 
 ES, LS, LO, SW, LA = range(5)
 M = {name: i for i, name in enumerate(MUSCLE_NAMES)}
@@ -367,7 +366,6 @@ def test_unknown_parameter_names_are_rejected_with_the_valid_names():
 
 
 # ------------------------------------------------------------------ files
-@needs_reference
 @pytest.mark.parametrize("name", PAR_FILES)
 def test_read_par_reads_the_best_column_of_scones_result_files(name):
     values = read_par(REFERENCE / name)
@@ -390,12 +388,10 @@ def test_read_par_tolerates_comments_and_blank_lines_and_names_the_bad_line(tmp_
         read_par(bad)
 
 
-@needs_reference
 def test_shipped_yaml_holds_the_hyfydy_result_par_values():
     assert load_gains_yaml(PARAMS_DIR / "gh2010_scone_hyfydy.yaml") == read_par(REFERENCE / "ResultH0914Gait10.par")
 
 
-@needs_reference
 def test_init_state_yaml_holds_init_state_gait10_zml():
     text = (REFERENCE / "InitStateGait10.zml").read_text()
     init = load_init_state(PARAMS_DIR / "init_state_gait10.yaml")

@@ -1,6 +1,6 @@
 """Write the H0914 MJCF (`h0914.xml`) from SCONE's `H0914.hfd`.
 
-    python -m exo_gait.model.build ../shared/reference/scone-h0914/H0914.hfd exo_gait/model/h0914.xml
+    python -m exo_gait.model.build third_party/scone-h0914/H0914.hfd exo_gait/model/h0914.xml
 
 Conventions (DESIGN §2):
 - hfd frames are x forward, y up, z right; MuJoCo is z up: (x, y, z)_hfd -> (x, -z, y)_mj, so the
