@@ -53,7 +53,9 @@ def test_ensemble_weights_are_normalized_and_favour_the_eldest():
     w = ensemble_weights(4, 0.5)
     assert w.sum() == pytest.approx(1.0)
     assert np.all(np.diff(w) < 0)  # i = 0 (eldest) weighs most for m > 0
-    assert np.allclose(w, np.exp(-0.5 * np.arange(4)) / np.exp(-0.5 * np.arange(4)).sum())
+    # m = ln 2 halves each younger weight: 8/15, 4/15, 2/15, 1/15; m = 0 is the plain mean
+    np.testing.assert_allclose(ensemble_weights(4, np.log(2.0)), np.array([8, 4, 2, 1]) / 15)
+    np.testing.assert_allclose(ensemble_weights(4, 0.0), 0.25)
 
 
 def test_ensemble_of_constant_chunks_is_that_constant():

@@ -145,7 +145,8 @@ def test_objective_rewards_walking_longer_and_at_the_target_speed():
     assert objective(good, w)["fall"] == 0.0 and objective(good, w)["speed"] == 0.0
     assert objective(slow, w)["speed"] == pytest.approx(w.speed * (0.4 - w.speed_tolerance))
     assert objective(fell, w)["fall"] == pytest.approx(w.fall * 0.5)
-    assert objective(good, w)["total"] < objective(slow, w)["total"] < objective(fell, w)["total"] + 40
+    # surviving pays most: falling halfway costs more than walking 0.4 m/s too slowly
+    assert objective(good, w)["total"] < objective(slow, w)["total"] < objective(fell, w)["total"]
 
 
 def test_optimization_resumes_where_it_stopped(tmp_path):

@@ -2,7 +2,6 @@
 and DTW; the recorded bag replays through bag_player."""
 from __future__ import annotations
 
-import math
 
 import pytest
 from sensor_msgs.msg import JointState
@@ -24,9 +23,9 @@ def test_up_records_evaluates_and_replays(tmp_path):
     result = up("healthy", "zero", "lockstep", 2.0, str(bag), domain_id=dom, reference_bag=str(reference),
                 run_dir=str(tmp_path / "run"))
     assert result["sim_time"] == pytest.approx(2.0)
-    assert result["real_time_factor"] > 0
     assert all(c == 0 for c in result["exit_codes"].values()), (result, (tmp_path / "run").iterdir())
-    assert math.isfinite(result["dtw"]) and result["dtw"] >= 0
+    # the evaluator compares the walk with the same walk recorded in process: DTW about 0
+    assert result["dtw"] == pytest.approx(0.0, abs=1e-6)
     topics = BagReader(bag).topics
     assert topics["/joint_states"].count == result["published"]["/joint_states"] == 201
     assert topics["/gait_evaluation/dtw"].count >= 1

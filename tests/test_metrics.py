@@ -153,11 +153,12 @@ def test_one_dimensional_input_is_one_feature():
     np.testing.assert_array_equal(flat.path, column.path)
 
 
-def test_result_is_frozen_dataclass():
-    got = dtw([0.0, 1.0], [0.0, 1.0])
+def test_a_series_against_itself_costs_nothing_along_the_diagonal():
+    query, _ = _random_pair(40, 40, 3, seed=4)
+    got = dtw(query, query)
     assert isinstance(got, DTWResult)
-    with pytest.raises(AttributeError):
-        got.distance = 1.0
+    assert got.distance == 0.0
+    np.testing.assert_array_equal(got.path, np.column_stack([np.arange(40), np.arange(40)]))
 
 
 # ---------------------------------------------------------------------------------------------

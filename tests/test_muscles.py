@@ -123,9 +123,27 @@ def test_activation_rises_with_10ms_time_constant():
     np.testing.assert_allclose(m.state.act, expected, rtol=1e-9)
 
 
-def test_h0914_parameters_from_the_hfd():
+def _hfd_muscles(path) -> dict[str, dict[str, float]]:
+    """Every point_path_muscle's scalar fields, read from the hfd text by a regex of its own."""
+    import re
+
+    text = path.read_text()
+    out = {}
+    for block in re.findall(r"point_path_muscle\s*\{(.*?)path\s*\[", text, flags=re.S):
+        fields = dict(re.findall(r"(\w+)\s*=\s*([^\s]+)", block))
+        name = fields.pop("name")
+        out[name] = {k: float(v) for k, v in fields.items()}
+    return out
+
+
+def test_h0914_parameters_from_the_hfd(hfd_path):
+    hfd = _hfd_muscles(hfd_path)
+    assert set(hfd) == set(MUSCLE_NAMES)
     p = MuscleParams.h0914(2)
     assert p.fmax.shape == (2, 14)
-    i = MUSCLE_NAMES.index("vasti_l")
-    assert p.fmax[1, i] == 4530 and p.lopt[1, i] == 0.087 and p.lslack[1, i] == 0.136
+    for i, name in enumerate(MUSCLE_NAMES):
+        assert p.fmax[1, i] == hfd[name]["max_isometric_force"], name
+        assert p.lopt[1, i] == hfd[name]["optimal_fiber_length"], name
+        assert p.lslack[1, i] == hfd[name]["tendon_slack_length"], name
+    # v_max is Geyer & Herr 2010's, not the hfd's: 12 l_opt/s, soleus 6 (slow fibres)
     assert p.vmax[0, MUSCLE_NAMES.index("soleus_r")] == 6.0 and p.vmax[0, 0] == 12.0

@@ -2,8 +2,8 @@
 killed and restarted assist policy, a missing reflex controller in lock-step."""
 from __future__ import annotations
 
+import re
 import signal
-import time
 
 import pytest
 from rosgraph_msgs.msg import Clock
@@ -47,7 +47,8 @@ def test_bad_and_stale_commands(graph_and_listener):
     for data in ([1.0, 2.0, 3.0], [float("nan"), 0.0, 0.0, 0.0], [80.0, 0.0, 0.0, -80.0], [1.0, 1.0, 1.0, 1.0]):
         pub.publish(Float64MultiArray(data=data))
         listener.spin(0.02)
-    listener.spin(0.5)  # the last command goes stale after 50 ms
+    sent = clock["t"]  # the last command goes stale 50 ms of sim time after it arrived
+    listener.spin_until(lambda: clock["t"] > sent + 0.2, 30, "sim time to pass the command timeout")
     assert graph.alive("simulator")
     assert graph.stop("simulator") == 0
     s = graph.summary("simulator")
@@ -100,7 +101,6 @@ def test_policy_killed_then_restarted(graph_and_listener, kill):
     assert advancing(listener, clock, 10.0), "the simulator stopped walking without its policy"
     graph.start("assist_policy", {"policy": "zero"})
     wait_for(lambda: "commands are back" in graph.log("simulator"), 60, "the restarted policy to take over")
-    accepted = graph.summary  # noqa: F841 - summary is written at exit
     assert advancing(listener, clock, 10.0)
     assert graph.alive("simulator") and graph.alive("reflex_controller")
     assert graph.stop("simulator") == 0
@@ -114,9 +114,10 @@ def test_missing_reflex_controller_pauses_lockstep(graph_and_listener):
     graph.start("simulator", {"excitation_warn": 0.3})
     listener.spin_until(lambda: clock["t"] > 0.3, 90, "the lock-step graph to walk")
     graph.stop("reflex_controller")
-    wait_for(lambda: "lockstep paused" in graph.log("simulator"), 20, "the pause warning")
-    listener.spin(0.3)
-    assert not advancing(listener, clock, 1.0), "lock-step went on without excitations"
+    paused = wait_for(lambda: re.search(r"lockstep paused at t = ([0-9.]+) s", graph.log("simulator")), 20,
+                      "the pause warning")
+    listener.spin(0.3)  # every /clock published before the pause has arrived by now
+    assert clock["t"] <= float(paused.group(1)), "lock-step went on without excitations"
     assert graph.alive("simulator")
     graph.start("reflex_controller")
     wait_for(lambda: "lockstep resumed" in graph.log("simulator"), 60, "lock-step to resume")

@@ -58,7 +58,12 @@ def test_every_subcommand_has_help():
         out = subprocess.run([str(BIN / "exo-gait"), name, "--help"], capture_output=True, text=True)
         assert out.returncode == 0, out.stderr
         assert out.stdout.startswith(f"usage: exo-gait {name}")
-        assert "--" in out.stdout  # documents its options
+        help_text = " ".join(out.stdout.split())
+        for action in sub.choices[name]._actions:  # every option is listed with a help text of its own
+            for flag in action.option_strings:
+                assert flag in out.stdout, (name, flag)
+            if action.option_strings and action.dest != "help":
+                assert action.help and " ".join(action.help.split()[:3]) in help_text, (name, action.dest)
 
 
 def test_info_json_lists_the_model():
