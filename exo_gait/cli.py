@@ -73,7 +73,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 def cmd_train(args: argparse.Namespace) -> int:
     from exo_gait.irl.train import train
 
-    result = train(args.config, resume=args.resume)
+    result = train(args.config, resume=args.resume, overrides=args.set)
     _print(result, args.json)
     return 0
 
@@ -276,6 +276,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("train", help="train an exoskeleton policy by inverse RL (GAIL/VAIL on PPO)")
     p.add_argument("--config", required=True, help="training config, e.g. params/train/gail_gp.yaml")
     p.add_argument("--resume", action="store_true", help="continue the run from its checkpoint")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config value, nested with dots (env.nsim=64, ppo.lr=1e-4); repeatable")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_train)
 

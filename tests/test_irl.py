@@ -12,7 +12,7 @@ from exo_gait.irl.gail import Discriminator, DiscriminatorConfig, gradient_penal
 from exo_gait.irl.normalization import RunningMeanStd
 from exo_gait.irl.policy import export_policy, load_policy_file
 from exo_gait.irl.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
-from exo_gait.irl.train import TrainConfig, train_config
+from exo_gait.irl.train import REPO, TrainConfig, train_config
 from exo_gait.irl.vail import VAILConfig, VAILDiscriminator, dual_ascent
 
 
@@ -225,3 +225,19 @@ def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
     runner = load_policy_file(resumed["policy_file"])
     assert runner.act(np.zeros((2, 18))).shape == (2, 4)
     assert np.isfinite(straight["last"]["eval/dtw"])
+
+
+def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_path, expert_bag):
+    from exo_gait.irl.train import load_config
+
+    cfg = load_config(REPO / "params/train/gail_gp.yaml", ["env.nsim=4", "ppo.hidden=[16, 16]", "ppo.learning_rate=1e-4",
+                                                          "seed=7", f"expert_bag={expert_bag}", "total_steps=64",
+                                                          "rollout_steps=8", "disc.hidden=[8, 8]", "eval_every=0",
+                                                          "eval_seconds=0.1", "env.nthread=1"])
+    assert (cfg.env.nsim, cfg.ppo.hidden, cfg.ppo.learning_rate, cfg.seed) == (4, (16, 16), 1e-4, 7)
+    for bad, message in (("env.nsimm=4", "nsimm"), ("env.nsim=four", "env.nsim"), ("seed", "KEY=VALUE")):
+        with pytest.raises(ValueError, match=message):
+            load_config(REPO / "params/train/gail_gp.yaml", [bad])
+    result = train_config(cfg, run_dir=tmp_path / "run", progress=False)
+    saved = load_config(tmp_path / "run" / "config.yaml")
+    assert saved == cfg and result["updates"] == 2

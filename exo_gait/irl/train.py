@@ -26,10 +26,10 @@ from __future__ import annotations
 import dataclasses
 import os
 import time
-import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import dacite
 import numpy as np
 import torch
 import yaml
@@ -75,38 +75,72 @@ class TrainConfig:
     vail: VAILConfig = field(default_factory=VAILConfig)
 
 
-_SECTIONS = {"env": EnvConfig, "ppo": PPOConfig, "disc": DiscriminatorConfig, "vail": VAILConfig}
+def apply_overrides(data: dict, overrides: list[str] | tuple[str, ...] = ()) -> dict:
+    """`data` (a config mapping) with `KEY=VALUE` overrides applied; nested keys with dots
+    (`env.nsim=64`, `ppo.hidden=[256, 256]`), values read as YAML (numbers, booleans, lists)."""
+    data = {k: (dict(v) if isinstance(v, dict) else v) for k, v in data.items()}
+    for item in overrides:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise ValueError(f"--set {item!r}: expected KEY=VALUE, e.g. env.nsim=64")
+        *parents, leaf = key.strip().split(".")
+        node = data
+        for part in parents:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise ValueError(f"--set {item!r}: {part!r} is not a section")
+        node[leaf] = _value(text)
+    return data
 
 
-def _build(cls, values: dict, where: str):
-    names = {f.name: f for f in dataclasses.fields(cls)}
-    unknown = set(values) - set(names)
-    if unknown:
-        raise ValueError(f"{where}: unknown keys {sorted(unknown)}; expected some of {sorted(names)}")
-    hints = typing.get_type_hints(cls)
-    kw = {}
-    for k, v in values.items():
-        if k in _SECTIONS and cls is TrainConfig:
-            kw[k] = _build(_SECTIONS[k], v or {}, f"{where}.{k}")
-        elif isinstance(v, list) or "tuple" in str(hints[k]):
-            kw[k] = tuple(v) if isinstance(v, (list, tuple)) else (v,)
-        else:
-            kw[k] = v
-    return cls(**kw)
+def _value(text: str):
+    """A `--set` value: YAML (numbers, booleans, lists), and 1e-4-style floats YAML 1.1 reads as text."""
+    value = yaml.safe_load(text)
+    if isinstance(value, str):
+        try:
+            return float(value)
+        except ValueError:
+            return value
+    return value
 
 
-def load_config(path: str | Path) -> TrainConfig:
-    """TrainConfig from a YAML file (sections env, ppo, disc, vail)."""
+def config_from_dict(data: dict, where: str = "config") -> TrainConfig:
+    """TrainConfig from a mapping (sections env, ppo, disc, vail), strictly: unknown keys and
+    wrong types are errors naming the key."""
+    try:
+        cfg = dacite.from_dict(TrainConfig, data, config=dacite.Config(strict=True, cast=[tuple], type_hooks={float: float}))
+    except (dacite.DaciteError, TypeError) as exc:
+        raise ValueError(f"{where}: {exc}; see the fields of exo_gait.irl.train.TrainConfig") from None
+    if cfg.algo not in ("gail", "vail"):
+        raise ValueError(f"{where}: algo {cfg.algo!r}; expected 'gail' or 'vail'")
+    if cfg.algo == "vail" and cfg.lstm:
+        raise ValueError(f"{where}: VAIL with an LSTM is not a thesis variant; choose algo gail with lstm, or vail")
+    return cfg
+
+
+def load_config(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> TrainConfig:
+    """TrainConfig from a YAML file (sections env, ppo, disc, vail) and `--set` overrides."""
     path = Path(path)
     data = yaml.safe_load(path.read_text()) or {}
     if not isinstance(data, dict):
         raise ValueError(f"{path}: expected a mapping of TrainConfig fields")
-    cfg = _build(TrainConfig, data, str(path))
-    if cfg.algo not in ("gail", "vail"):
-        raise ValueError(f"{path}: algo {cfg.algo!r}; expected 'gail' or 'vail'")
-    if cfg.algo == "vail" and cfg.lstm:
-        raise ValueError(f"{path}: VAIL with an LSTM is not a thesis variant; choose algo gail with lstm, or vail")
-    return cfg
+    return config_from_dict(apply_overrides(data, overrides), str(path))
+
+
+def save_config(config: TrainConfig, path: Path) -> Path:
+    """The effective config as YAML (what `exo-gait train --config` reads back)."""
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(yaml.safe_dump(_plain_config(dataclasses.asdict(config)), sort_keys=False))
+    os.replace(tmp, path)
+    return path
+
+
+def _plain_config(x):
+    if isinstance(x, dict):
+        return {k: _plain_config(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain_config(v) for v in x]
+    return x
 
 
 def _resolve(p: str | Path) -> Path:
@@ -338,6 +372,7 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
         trainer.restore(ck_path)
     elif ck_path.exists():
         raise FileExistsError(f"{ck_path} exists: resume it (--resume) or choose another name/out_dir")
+    save_config(config, run_dir / "config.yaml")
     steps_per_update = config.rollout_steps * trainer.env.nsim
     total_updates = max(1, config.total_steps // steps_per_update)
     if max_updates is not None:
@@ -380,7 +415,8 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
     }
 
 
-def train(config_path: str | Path, resume: bool = False) -> dict:
-    """Train the variant of a YAML config (params/train/*.yaml); resume continues its checkpoint.
+def train(config_path: str | Path, resume: bool = False, overrides: list[str] | tuple[str, ...] = ()) -> dict:
+    """Train the variant of a YAML config (params/train/*.yaml) with `KEY=VALUE` overrides; resume
+    continues its checkpoint. The effective config is saved as <run_dir>/config.yaml.
     Returns a summary: run_dir, policy_file, updates, steps, steps_per_s, timing_s, last scalars."""
-    return train_config(load_config(config_path), resume=resume)
+    return train_config(load_config(config_path, overrides), resume=resume)
