@@ -162,7 +162,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         popsize=args.popsize, seed=args.seed, duration=args.duration, variants=args.variants,
         nthread=args.nthread, objective=args.objective, rel_std=args.rel_std, init_noise=args.init_noise,
         delay_jitter=args.delay_jitter, push=args.push, push_time=args.push_time, aggregate=args.aggregate,
-        resample=args.resample,
+        resample=args.resample, proximity=args.proximity, proximity_to=args.proximity_to,
     )
     result = run_optimization(cfg, command=command_line())
     _print(result, args.json)
@@ -237,6 +237,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="score of a candidate over its variants (default mean; worst for a robust search)")
     p.add_argument("--resample", action="store_true",
                    help="draw the variants' initial-state noise anew every generation (default: fixed seeds)")
+    p.add_argument("--proximity", type=float, default=0.0, metavar="W",
+                   help="add W × mean squared relative gain change from --proximity-to (default 0)")
+    p.add_argument("--proximity-to", default="", metavar="FILE",
+                   help="reference gains of --proximity (default: --init), e.g. params/reflex/healthy.yaml")
     p.add_argument("--objective", choices=["healthy", "patient"], default="healthy",
                    help="healthy: SCONE's measure + healthy-gait targets at 1.2 m/s; patient: walk at all (default healthy)")
     p.add_argument("--rel-std", type=float, default=0.05, help="initial CMA-ES std relative to each parameter (default 0.05)")

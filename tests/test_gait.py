@@ -240,3 +240,22 @@ def test_robustness_counts_falls_per_seed():
     assert r["walks"] == 3 and r["falls"] == len(r["fall_times"])
     limp = robustness_command("healthy", reflex=None, seeds="1-2", noise=0.6, duration=3.0)
     assert limp["falls"] == 2  # 0.6 rad of initial noise topples any gait
+
+
+def test_proximity_term_picks_the_candidate_nearest_the_reference(tmp_path):
+    common = dict(popsize=6, duration=0.3, t_start=0.1, variants=1, nthread=1, init=HEALTHY, generations=1,
+                  rel_std=0.3, seed=4)
+    free = run_optimization(OptimizeConfig(out=str(tmp_path / "free.yaml"), **common), quiet=True)
+    near = run_optimization(OptimizeConfig(out=str(tmp_path / "near.yaml"), proximity=1e6, **common), quiet=True)
+    from exo_gait.gait.optimize import optimized_names
+
+    idx = [GH2010.index(n) for n in optimized_names()]
+    ref = load_params(HEALTHY)[idx]
+
+    def relative_change(path):
+        p = load_params(path)[idx]
+        return float(np.mean(((p - ref) / np.maximum(np.abs(ref), 0.05)) ** 2))
+
+    # the same population (same seed); the proximity term chose the candidate nearest the healthy gains
+    assert relative_change(tmp_path / "near.yaml") < relative_change(tmp_path / "free.yaml")
+    assert near["components"]["proximity"] > 0 and "proximity" not in free["components"]

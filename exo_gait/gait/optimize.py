@@ -11,7 +11,10 @@ stride); with `delay_jitter` > 0 every walk has that timing noise on its sensor 
 delays (Walker). Every candidate meets the same perturbations within a generation (the jitter is
 drawn anew each generation; with `resample`, the initial-state noise too, so that the search
 cannot fit a fixed set of starts). A candidate's score aggregates `measure.objective` over its
-variants: `aggregate` = worst (the default of a robust search), q75 / q90 (that quantile), or mean. Search runs in normalized coordinates
+variants: `aggregate` = worst (the default of a robust search), q75 / q90 (that quantile), or mean.
+With `proximity` > 0 the score adds proximity × mean over the optimized parameters of
+((p − p_ref) / max(|p_ref|, 0.05))², p_ref from `proximity_to` (default the start point): a
+patient's gains stay close to the healthy ones, so its gait keeps the impairment's shape. Search runs in normalized coordinates
 p = p0 + std·x with std = max(rel_std·|p0|, min_std), candidates clipped to SCONE's bounds.
 A checkpoint is written atomically after every generation; rerunning the same command resumes it.
 """
@@ -56,6 +59,8 @@ class OptimizeConfig:
     push_time: float = 4.0  # s: time of the first push
     aggregate: str = "mean"  # over a candidate's variants: worst, q90, q75 or mean
     resample: bool = False  # draw the initial-state noise anew each generation (same for all candidates)
+    proximity: float = 0.0  # × mean squared relative change of the gains from `proximity_to` (a patient adapts little)
+    proximity_to: str = ""  # reference parameters of the proximity term ("" = init)
     rel_std: float = 0.05  # initial search std relative to |p0|
     min_std: float = 0.01  # floor of the initial search std
     nthread: int = 2  # MuJoCo threads
@@ -160,6 +165,12 @@ def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: boo
         full[:, idx] = np.clip(p0 + std * x, lo, hi)
         return full
 
+    ref = load_params(cfg.proximity_to or cfg.init)[idx]
+
+    def proximity(params: np.ndarray) -> np.ndarray:
+        rel = (params[:, idx] - ref) / np.maximum(np.abs(ref), 0.05)
+        return cfg.proximity * np.mean(rel**2, axis=1)
+
     state = None
     if ckpt_path.exists():
         state = pickle.loads(ckpt_path.read_bytes())
@@ -180,7 +191,13 @@ def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: boo
     for gen in range(start_gen, cfg.generations):
         t0 = time.perf_counter()
         xs = np.asarray(es.ask())
-        scores, parts = evaluator(to_params(xs), gen)
+        params = to_params(xs)
+        scores, parts = evaluator(params, gen)
+        if cfg.proximity > 0:
+            near = proximity(params)
+            scores = scores + near
+            for part, value in zip(parts, near):
+                part["proximity"] = float(value)
         es.tell(list(xs), scores.tolist())
         best = int(np.argmin(scores))
         if scores[best] < state["best"][0]:
