@@ -244,7 +244,7 @@ def test_robustness_counts_falls_per_seed():
 
 def test_proximity_term_picks_the_candidate_nearest_the_reference(tmp_path):
     common = dict(popsize=6, duration=0.3, t_start=0.1, variants=1, nthread=1, init=HEALTHY, generations=1,
-                  rel_std=0.3, seed=4)
+                  rel_std=0.3, seed=1)
     free = run_optimization(OptimizeConfig(out=str(tmp_path / "free.yaml"), **common), quiet=True)
     near = run_optimization(OptimizeConfig(out=str(tmp_path / "near.yaml"), proximity=1e6, **common), quiet=True)
     from exo_gait.gait.optimize import optimized_names
