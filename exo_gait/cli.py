@@ -148,8 +148,11 @@ def _weights(preset: str, overrides: list[str]):
     for item in overrides:
         key, sep, value = item.partition("=")
         if not sep or key not in names:
-            raise SystemExit(f"--weight {item!r}: expected KEY=VALUE with KEY one of {sorted(names)}")
-        changes[key] = float(value)
+            raise ValueError(f"--weight {item!r}: expected KEY=VALUE with KEY one of {sorted(names)}")
+        try:
+            changes[key] = float(value)
+        except ValueError:
+            raise ValueError(f"--weight {item!r}: {value!r} is not a number") from None
     return dataclasses.replace(base, **changes)
 
 
@@ -197,6 +200,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Exoskeleton assistance for pathological gait, learned by inverse RL on the "
         "H0914 musculoskeletal model in MuJoCo.",
     )
+    parser.add_argument("--debug", action="store_true", help="show the full traceback of an error")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("info", help="model summary: DoF, muscles, exo actuators, mass, timestep")
@@ -323,9 +327,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+USER_ERRORS = (ValueError, FileNotFoundError, FileExistsError, IsADirectoryError, NotADirectoryError,
+               PermissionError)
+"""What bad input raises in exo_gait (the message says what was wrong and what to do): reported in
+one line, as argparse reports a bad option. Any other exception is a bug and keeps its traceback."""
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
-    return int(args.func(args) or 0)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except USER_ERRORS as exc:
+        if args.debug:
+            raise
+        message = " ".join(str(exc).split()) or type(exc).__name__
+        print(f"exo-gait {args.command}: error: {message}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

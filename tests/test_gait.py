@@ -153,7 +153,7 @@ def test_optimization_resumes_where_it_stopped(tmp_path):
     common = dict(popsize=4, duration=0.6, t_start=0.2, variants=2, nthread=1, init=HEALTHY)
     straight = run_optimization(OptimizeConfig(out=str(tmp_path / "a.yaml"), generations=3, **common), quiet=True)
     run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=2, **common), quiet=True)
-    with pytest.raises(SystemExit, match="another configuration"):
+    with pytest.raises(ValueError, match="another configuration"):
         run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=3, seed=9, **common), quiet=True)
     resumed = run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=3, **common), quiet=True)
     assert resumed["generations"] == 3

@@ -44,3 +44,27 @@ def test_up_records_evaluates_and_replays(tmp_path):
     finally:
         graph.stop_all()
         listener.close()
+
+
+def test_up_honours_ros_domain_id_from_the_environment(tmp_path):
+    """A plain subscriber on $ROS_DOMAIN_ID hears a graph started with that variable set (no --domain-id)."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    dom = domain_for("test_up_env_domain")
+    listener = Listener(dom)
+    try:
+        listener.subscribe(JointState, "/joint_states")
+        env = dict(os.environ, ROS_DOMAIN_ID=str(dom), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+        exe = Path(sys.executable).parent / "exo-gait"
+        proc = subprocess.Popen([str(exe), "up", "--policy", "none", "--duration", "2", "--json"], env=env,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        listener.spin_until(lambda: len(listener.messages["/joint_states"]) > 0 or proc.poll() is not None, 120,
+                            "joint states from the graph")
+        out, err = proc.communicate(timeout=120)
+    finally:
+        listener.close()
+    assert f"ROS_DOMAIN_ID {dom}" in err
+    assert len(listener.messages["/joint_states"]) > 0, err[-2000:]

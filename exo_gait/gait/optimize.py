@@ -175,7 +175,7 @@ def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: boo
     if ckpt_path.exists():
         state = pickle.loads(ckpt_path.read_bytes())
         if _resumable(state["config"]) != _resumable(asdict(cfg)):
-            raise SystemExit(
+            raise ValueError(
                 f"{ckpt_path} belongs to another configuration; delete it or rerun with the same options"
             )
     if state is None:

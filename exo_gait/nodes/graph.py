@@ -29,8 +29,22 @@ NODE_NAMES = ("simulator", "reflex_controller", "assist_policy", "dtw_evaluator"
 
 
 def default_domain_id() -> int:
-    """A ROS_DOMAIN_ID for this run (10..99, from the process id) so parallel runs do not meet."""
+    """A private ROS_DOMAIN_ID (10..99, from the process id) for benchmarks that must not meet."""
     return 10 + os.getpid() % 90
+
+
+def environment_domain_id() -> int:
+    """The domain every ROS tool uses: $ROS_DOMAIN_ID, or ROS's default 0 when it is unset."""
+    text = os.environ.get("ROS_DOMAIN_ID", "").strip()
+    if not text:
+        return 0
+    try:
+        domain = int(text)
+    except ValueError:
+        raise ValueError(f"ROS_DOMAIN_ID is {text!r}; expected an integer 0..232 (or unset it)") from None
+    if not 0 <= domain <= 232:
+        raise ValueError(f"ROS_DOMAIN_ID is {domain}; expected 0..232")
+    return domain
 
 
 # Fast DDS over UDP loopback only: a node killed with SIGKILL leaves its shared-memory transport
@@ -61,7 +75,7 @@ class Graph:
 
     def __init__(self, domain_id: int | None = None, run_dir: str | Path | None = None,
                  params_file: Path | None = NODES_YAML):
-        self.domain_id = default_domain_id() if domain_id is None else int(domain_id)
+        self.domain_id = environment_domain_id() if domain_id is None else int(domain_id)
         self.run_dir = Path(run_dir) if run_dir else Path(tempfile.mkdtemp(prefix="exo_gait_up_"))
         self.run_dir.mkdir(parents=True, exist_ok=True)
         self.params_file = params_file if params_file and Path(params_file).exists() else None
@@ -218,7 +232,7 @@ def build_parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentP
     p.add_argument("--duration", type=float, default=10.0, help="s of sim time; 0 = until Ctrl-C (default 10)")
     p.add_argument("--record", default=None, metavar="DIR", help="record the graph's topics into this bag")
     p.add_argument("--reference-bag", default=None, help="healthy reference gait bag for the DTW evaluator")
-    p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID (default: from the process id)")
+    p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the graph (default: $ROS_DOMAIN_ID, else 0)")
     p.add_argument("--json", action="store_true", help="print JSON")
     return p
 
@@ -228,6 +242,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def run_from_args(args: argparse.Namespace) -> int:
+    domain = environment_domain_id() if args.domain_id is None else args.domain_id
+    print(f"[exo-gait up] ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True)
     result = up(args.condition, None if args.policy == "none" else args.policy, args.mode, args.duration,
                 args.record, args.domain_id, args.reference_bag)
     if args.json:

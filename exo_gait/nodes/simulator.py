@@ -95,7 +95,7 @@ class SimulatorNode(Node):
         self.stale_steps = 0  # realtime: steps that held the previous excitations
         self.lateness_us: list[float] = []  # realtime: step start minus its wall-clock slot
         self.command_faults = {"rejected": 0, "clamped": 0, "latest": None}  # since the last log line
-        self.fault_logged = time.perf_counter()
+        self.fault_logged = -float("inf")  # the first fault is logged at once
         self.falls: list[float] = []
         self.paused_s = 0.0
         self.wall_start = None
@@ -142,9 +142,10 @@ class SimulatorNode(Node):
         now = time.perf_counter()
         if faults["latest"] is None or (not force and now - self.fault_logged < 1.0):
             return
+        since = "" if self.fault_logged == -float("inf") else f" in the last {now - self.fault_logged:.1f} s"
         self.get_logger().error(
-            f"{faults['rejected']} exo command(s) rejected and {faults['clamped']} clamped in the last "
-            f"{now - self.fault_logged:.1f} s; latest: {faults['latest']}")
+            f"{faults['rejected']} exo command(s) rejected and {faults['clamped']} clamped{since}; "
+            f"latest: {faults['latest']}")
         self.command_faults = {"rejected": 0, "clamped": 0, "latest": None}
         self.fault_logged = now
 

@@ -1,0 +1,73 @@
+"""Bad input on the command line reads like a CLI's error: one line `exo-gait <command>: error:
+<message>` on stderr and exit code 2, as argparse does; `--debug` shows the traceback."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+BIN = Path(sys.executable).parent
+REPO = Path(__file__).resolve().parents[1]
+
+
+def exo_gait(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess:
+    return subprocess.run([str(BIN / "exo-gait"), *args], capture_output=True, text=True, cwd=cwd, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def truncated_bag(tmp_path_factory) -> Path:
+    import shutil
+
+    bag = tmp_path_factory.mktemp("bags") / "truncated"
+    shutil.copytree(REPO / "bags" / "healthy", bag)
+    mcap = next(bag.glob("*.mcap"))
+    mcap.write_bytes(mcap.read_bytes()[: mcap.stat().st_size // 3])
+    return bag
+
+
+@pytest.fixture(scope="module")
+def bad_metadata_bag(tmp_path_factory) -> Path:
+    import shutil
+
+    bag = tmp_path_factory.mktemp("bags") / "bad_metadata"
+    shutil.copytree(REPO / "bags" / "healthy", bag)
+    (bag / "metadata.yaml").write_text("rosbag2_bagfile_information: [not, a, mapping\n")
+    return bag
+
+
+CASES = {
+    "unknown condition": (["walk", "--condition", "foo", "--duration", "0.1"], "walk", "foo"),
+    "bad spec value": (["walk", "--condition", "hamstrings.fmax=abc", "--duration", "0.1"], "walk", "abc"),
+    "bad push": (["walk", "--push", "twenty", "--duration", "0.1"], "walk", "IMPULSE@TIME"),
+    "bad weight": (["optimize-reflex", "--weight", "grf=abc", "--out", "x.yaml"], "optimize-reflex", "not a number"),
+    "bad seeds": (["robustness", "--seeds", "one-two", "--duration", "0.1"], "robustness", "A-B"),
+    "missing policy file": (["evaluate", "--condition", "healthy", "--policy", "no/such.pt", "--rollouts", "1",
+                             "--duration", "0.1"], "evaluate", "no/such.pt"),
+    "bad --set": (["train", "--config", "params/train/gail_gp.yaml", "--set", "env.nsimm=4"], "train", "nsimm"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_known_bad_input_gives_one_line_and_exit_code_2(case):
+    args, command, needle = CASES[case]
+    out = exo_gait(*args)
+    assert out.returncode == 2, (out.returncode, out.stderr[-2000:])
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"exo-gait {command}: error: "), out.stderr[-2000:]
+    assert needle in lines[0] and "Traceback" not in out.stderr
+
+
+@pytest.mark.parametrize("bag", ["truncated_bag", "bad_metadata_bag"])
+def test_a_broken_reference_bag_is_named_in_one_line(bag, request):
+    path = request.getfixturevalue(bag)
+    out = exo_gait("evaluate", "--condition", "healthy", "--rollouts", "1", "--duration", "0.1", "--reference", str(path))
+    assert out.returncode == 2, out.stderr[-2000:]
+    line, = out.stderr.strip().splitlines()
+    assert line.startswith("exo-gait evaluate: error: ") and str(path) in line
+
+
+def test_debug_shows_the_traceback():
+    out = exo_gait("--debug", "walk", "--condition", "foo", "--duration", "0.1")
+    assert out.returncode == 1 and "Traceback" in out.stderr and "foo" in out.stderr
