@@ -5,8 +5,8 @@ committed reflex set `reflex_file_for(condition)`), stepped together in the styl
 Playground / Brax: `reset()` and `step(action)` over the whole batch, arrays (nsim, ...).
 
 One `step` is one control period (10 ms): the exoskeleton action (nsim, 4) is held while the
-reflex controller and the physics run 10 steps of 1 ms underneath; the simulator applies
-50·tanh(a) N·m at hip_r, knee_r, hip_l, knee_l. An episode lasts up to `episode_seconds` (10 s,
+reflex controller and the physics run 10 steps of 1 ms underneath; the exoskeleton applies
+`action_to_torque(a)` = 50·tanh(a) N·m at hip_r, knee_r, hip_l, knee_l. An episode lasts up to `episode_seconds` (10 s,
 truncation) and ends earlier when the pelvis falls below `fall_fraction` (0.85) of its initial
 height or the state turns non-finite (termination). Ended simulations restart at once (auto-reset);
 `EnvStep.final_obs` holds the observation they ended with, `EnvStep.obs` the first one of the new
@@ -35,6 +35,7 @@ OBS_DIM = 18
 def action_to_torque(action: np.ndarray, limit: float = EXO_TORQUE_LIMIT) -> np.ndarray:
     """The training action space: exoskeleton torques (n, 4) N·m = limit·tanh(action)."""
     return limit * np.tanh(action)
+
 
 MAX_OBS = 1e3  # clip of non-finite/runaway final observations (rad, m, rad/s, m/s)
 

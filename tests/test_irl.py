@@ -241,3 +241,20 @@ def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_pa
     result = train_config(cfg, run_dir=tmp_path / "run", progress=False)
     saved = load_config(tmp_path / "run" / "config.yaml")
     assert saved == cfg and result["updates"] == 2
+
+
+def test_discriminator_reward_outside_training_equals_the_trainers(tmp_path, expert_bag):
+    from exo_gait.irl.reward import DiscriminatorReward
+    from exo_gait.irl.train import Trainer
+
+    cfg = _tiny(expert_bag)
+    train_config(cfg, run_dir=tmp_path / "run", progress=False)
+    reward = DiscriminatorReward.from_checkpoint(tmp_path / "run" / "checkpoint.pt")
+    trainer = Trainer(cfg, tmp_path / "again")
+    trainer.restore(tmp_path / "run" / "checkpoint.pt")
+    obs = np.random.default_rng(0).normal(0.0, 1.0, (7, 18))
+    expected = trainer.disc.reward(trainer._disc_features_mlp(obs)).numpy()
+    np.testing.assert_allclose(reward(obs), expected, rtol=1e-6)
+    assert np.all(reward(obs) > 0)  # −log(1 − D) > 0
+    with pytest.raises(FileNotFoundError, match="checkpoint"):
+        DiscriminatorReward.from_checkpoint(tmp_path / "none.pt")
