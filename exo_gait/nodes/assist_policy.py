@@ -6,13 +6,20 @@ builds the 18-d observation (`sim.observation`), runs the policy (`exo_gait.poli
 policy has them) and publishes 4 torques (N·m; hip_r, knee_r, hip_l, knee_l) on
 /exo_effort_controller/commands — what a ros2_control JointGroupEffortController (a real
 exoskeleton driver) takes. No joint states, no commands: the driver's timeout then gives zero torque.
+
+A managed (lifecycle) node, as ROS 2 drivers and controllers are: *configure* loads and warms up
+the policy; only while *active* does it publish commands; *deactivate* stops them (the driver's
+50 ms timeout then brings the torque to zero) and *activate* resumes them with the next joint
+state, without restarting the process. With `autostart` (the default; `exo-gait up --inactive`
+turns it off) the node configures and activates itself; otherwise an operator drives it:
+`ros2 lifecycle set /assist_policy configure`, `... activate`, `... deactivate`.
 """
 from __future__ import annotations
 
 import time
 
 import numpy as np
-from rclpy.node import Node
+from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 
 import msg_adapters as ma
 from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, wait_subscribers, write_summary
@@ -30,27 +37,59 @@ PARAMETERS = {
     "warmup_calls": 50,  # inferences run at start, before the first command is due
     "command_subscribers": 0,  # before the first command, wait for this many subscribers (simulator, recorder)
     "start_timeout": 30.0,  # s (wall): longest wait for them
+    "autostart": True,  # configure and activate at start (False: wait for the lifecycle services)
     "qos_depth": 1000,
     "summary_path": "",
 }
 
 
-class AssistPolicyNode(Node):
+class AssistPolicyNode(LifecycleNode):
     def __init__(self):
         super().__init__("assist_policy")
         p = declare(self, PARAMETERS)
         self.p = p
-        self.policy = load_policy(p["policy"], kp=p["kp"], kd=p["kd"], q_target=p["q_target"])
-        self.warm_up(p["warmup_calls"], p["torch_threads"])
+        self.policy = None
+        self.active = False
         qos = stream_qos(p["qos_depth"])
-        self.pub = self.create_publisher(ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, qos)
+        # created at start, so discovery is done before the first command; silent unless active
+        self.pub = self.create_lifecycle_publisher(ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, qos)
         self.inbox = Inbox(self, ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC, qos,
                            self.on_joint_state)
         self.period = float(p["control_period"])
         self.last_stamp = None
         self.published = 0
         self.compute_us: list[float] = []
-        self.get_logger().info(f"policy {self.policy.name}, one command per {self.period} s")
+        if p["autostart"]:
+            self.trigger_configure()
+            self.trigger_activate()
+
+    # -- lifecycle ---------------------------------------------------------------------------
+    def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
+        p = self.p
+        try:
+            self.policy = load_policy(p["policy"], kp=p["kp"], kd=p["kd"], q_target=p["q_target"])
+        except (ValueError, OSError) as exc:
+            self.get_logger().error(f"configure failed: {exc}")
+            return TransitionCallbackReturn.FAILURE
+        self.warm_up(p["warmup_calls"], p["torch_threads"])
+        self.get_logger().info(f"configured: policy {self.policy.name}, one command per {self.period} s")
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.last_stamp = None  # the next joint state gets a command
+        self.policy.reset()
+        self.active = True
+        self.get_logger().info("active: publishing exo commands")
+        return super().on_activate(state)
+
+    def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.active = False
+        self.get_logger().info("inactive: no exo commands (the driver's timeout brings the torque to zero)")
+        return super().on_deactivate(state)
+
+    def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.policy = None
+        return TransitionCallbackReturn.SUCCESS
 
     def warm_up(self, calls: int, threads: int) -> None:
         """Run the policy `calls` times on the initial state, then reset it: the first command
@@ -69,6 +108,8 @@ class AssistPolicyNode(Node):
             self.get_logger().info(f"warmed up: {calls} inferences in {1e3 * (time.perf_counter() - t0):.1f} ms")
 
     def on_joint_state(self, msg) -> None:
+        if not self.active:
+            return
         t0 = time.perf_counter()
         try:
             q, qd = ma.msg_to_joint_state(msg)
@@ -102,14 +143,14 @@ class AssistPolicyNode(Node):
         executor = SingleThreadedExecutor(context=self.context)
         executor.add_node(self)
         while not stop:
-            if not self.inbox.wait(0.02):
-                executor.spin_once(timeout_sec=0)
+            self.inbox.wait(0.02)
+            executor.spin_once(timeout_sec=0)  # lifecycle services, parameters, clock
         executor.remove_node(self)
 
     def finish(self) -> None:
         c = np.asarray(self.compute_us) if self.compute_us else np.full(1, np.nan)
         write_summary(self.p["summary_path"], {
-            "node": "assist_policy", "policy": self.policy.name, "published": {ma.COMMAND_TOPIC: self.published},
+            "node": "assist_policy", "policy": self.p["policy"], "published": {ma.COMMAND_TOPIC: self.published},
             "callback_us_p50": float(np.percentile(c, 50)), "callback_us_p99": float(np.percentile(c, 99))})
 
 

@@ -162,12 +162,13 @@ class Graph:
 
 def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "lockstep", duration: float = 10.0,
        record: str | None = None, domain_id: int | None = None, reference_bag: str | None = None,
-       run_dir: str | None = None, overwrite: bool = False) -> dict:
+       run_dir: str | None = None, overwrite: bool = False, inactive: bool = False) -> dict:
     """Run the graph for `duration` s of sim time (0: until Ctrl-C); returns the summary dict.
 
     condition: patient condition. policy: "zero", "pd", a policy file, or None (no assist_policy
     node: zero torque). mode: "lockstep" or "realtime". record: bag directory to record into.
     reference_bag: healthy reference for the DTW evaluator (default: params/nodes.yaml's).
+    inactive: leave the assist_policy node unconfigured for an operator to activate (lifecycle).
     """
     if mode not in ("lockstep", "realtime"):
         raise ValueError(f"mode {mode!r}: expected 'lockstep' or 'realtime'")
@@ -180,7 +181,7 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         graph.start("reflex_controller", {**common, "excitation_subscribers": 1 + int(bool(record)),
                                           "leg_state_subscribers": int(bool(record))})
         if policy:
-            graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True,
+            graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True, "autostart": not inactive,
                                           "command_subscribers": 1 + int(bool(record))})
         evaluator = {"use_sim_time": True}
         if reference_bag:
@@ -190,7 +191,7 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
             graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
             graph.wait_recorder_matched()
         graph.start("simulator", {**common, "mode": mode, "duration": float(duration),
-                                  "require_policy": bool(policy) and mode == "lockstep",
+                                  "require_policy": bool(policy) and mode == "lockstep" and not inactive,
                                   "joint_state_subscribers": int(bool(policy)) + 1 + int(bool(record))})
         reported: set[str] = set()
         while graph.alive("simulator"):
@@ -233,6 +234,8 @@ def build_parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentP
     p.add_argument("--record", default=None, metavar="DIR", help="record the graph's topics into this bag")
     p.add_argument("--reference-bag", default=None, help="healthy reference gait bag for the DTW evaluator")
     p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the graph (default: $ROS_DOMAIN_ID, else 0)")
+    p.add_argument("--inactive", action="store_true",
+                   help="leave the assist_policy (lifecycle) node unconfigured: an operator activates it")
     p.add_argument("--json", action="store_true", help="print JSON")
     return p
 
@@ -245,7 +248,7 @@ def run_from_args(args: argparse.Namespace) -> int:
     domain = environment_domain_id() if args.domain_id is None else args.domain_id
     print(f"[exo-gait up] ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True)
     result = up(args.condition, None if args.policy == "none" else args.policy, args.mode, args.duration,
-                args.record, args.domain_id, args.reference_bag)
+                args.record, args.domain_id, args.reference_bag, inactive=args.inactive)
     if args.json:
         print(json.dumps(result, indent=2, default=str))
     else:

@@ -232,7 +232,8 @@ class SimulatorNode(Node):
             return
         self.new_command = False
         # the first command may wait for the policy's publisher to match every subscriber (start_timeout)
-        wait = self.p["command_wait"] if self.guard.accepted else max(self.p["command_wait"], self.p["start_timeout"])
+        first = not self.guard.accepted and self.p["require_policy"]
+        wait = max(self.p["command_wait"], self.p["start_timeout"]) if first else self.p["command_wait"]
         deadline = time.perf_counter() + wait
         while not self.new_command:
             if not self.command_inbox.wait(deadline - time.perf_counter()):

@@ -1,0 +1,68 @@
+"""The assist_policy node is a managed (lifecycle) node: an operator switches assistance off and on
+through the lifecycle services, without killing a process. Driven from a separate rclpy client."""
+from __future__ import annotations
+
+import pytest
+from lifecycle_msgs.msg import Transition
+from lifecycle_msgs.srv import ChangeState, GetState
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray
+
+import msg_adapters as ma
+
+from ros_graph import Graph, Listener, domain_for
+
+pytestmark = pytest.mark.ros
+
+
+def call(listener, client, request, what: str):
+    assert client.wait_for_service(timeout_sec=30.0), f"no {client.srv_name} service"
+    future = client.call_async(request)
+    listener.spin_until(future.done, 30, what)
+    return future.result()
+
+
+def change(listener, client, transition: int) -> bool:
+    return call(listener, client, ChangeState.Request(transition=Transition(id=transition)), f"transition {transition}").success
+
+
+def test_no_commands_while_inactive_and_commands_within_a_period_of_activation(tmp_path):
+    dom = domain_for("lifecycle")
+    graph = Graph(dom, tmp_path / "run")
+    listener = Listener(dom)
+    clock = {"t": -1.0}
+    commands = []  # (sim time at arrival, torques)
+    try:
+        listener.node.create_subscription(Clock, ma.CLOCK_TOPIC, lambda m: clock.__setitem__("t", ma.clock_to_seconds(m)), 10)
+        listener.node.create_subscription(Float64MultiArray, ma.COMMAND_TOPIC,
+                                          lambda m: commands.append((clock["t"], list(m.data))), 100)
+        joint_states = listener.subscribe(JointState, ma.JOINT_STATES_TOPIC)  # noqa: F841 - keeps the walk going
+        change_state = listener.node.create_client(ChangeState, "/assist_policy/change_state")
+        get_state = listener.node.create_client(GetState, "/assist_policy/get_state")
+        graph.start("reflex_controller")
+        graph.start("assist_policy", {"policy": "pd", "autostart": False, "use_sim_time": True})
+        graph.start("simulator", {"mode": "realtime"})
+        assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "unconfigured"
+        listener.spin_until(lambda: clock["t"] > 0.5, 60, "the walk to run")
+        assert commands == []  # unconfigured: silent
+        assert change(listener, change_state, Transition.TRANSITION_CONFIGURE)
+        listener.spin_until(lambda: clock["t"] > 1.0, 30, "more walking")
+        assert commands == []  # configured but inactive: silent
+        assert change(listener, change_state, Transition.TRANSITION_ACTIVATE)
+        activated = clock["t"]
+        listener.spin_until(lambda: len(commands) >= 20, 30, "commands after activation")
+        assert commands[0][0] - activated <= 0.01 + 0.01  # within one period (and one /clock period)
+        assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "active"
+        assert change(listener, change_state, Transition.TRANSITION_DEACTIVATE)
+        deactivated = clock["t"]
+        n = len(commands)
+        listener.spin_until(lambda: clock["t"] > deactivated + 0.5, 30, "walking after deactivation")
+        assert len(commands) - n <= 2  # at most what was in flight
+        assert graph.alive("assist_policy") and graph.alive("simulator")
+        assert graph.stop("simulator") == 0
+    finally:
+        graph.stop_all(["simulator", "assist_policy", "reflex_controller"])
+        listener.close()
+    log = graph.log("simulator")
+    assert "older than 0.05 s: zero exo torque" in log  # the driver's timeout took over after deactivation
