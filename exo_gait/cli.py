@@ -128,6 +128,14 @@ def cmd_up(args: argparse.Namespace) -> int:
     return run_from_args(args)
 
 
+def cmd_replay(args: argparse.Namespace) -> int:
+    from exo_gait.nodes.graph import replay
+
+    result = replay(args.bag, args.rate, args.topics, args.loop, args.domain_id, args.wait_for_subscribers)
+    _print(result, args.json)
+    return 0
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     from exo_gait.demo import run
 
@@ -319,6 +327,17 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("up", help="start the ROS 2 node graph, one process per node, and summarize the run")
     graph_arguments(p)
     p.set_defaults(func=cmd_up)
+
+    p = sub.add_parser("replay", help="play a recorded bag onto the ROS 2 graph, /clock included")
+    p.add_argument("bag", help="rosbag2 bag directory (metadata.yaml + .mcap)")
+    p.add_argument("--rate", type=float, default=1.0, help="timing scale: 1 as recorded, 2 twice as fast, 0 as fast as possible")
+    p.add_argument("--topics", nargs="+", default=None, metavar="T", help="topics to play (default: all)")
+    p.add_argument("--loop", action="store_true", help="play the bag again and again until Ctrl-C")
+    p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID (default: $ROS_DOMAIN_ID, else 0)")
+    p.add_argument("--wait-for-subscribers", type=int, default=0, metavar="N",
+                   help="wait (up to 10 s) until every topic has N subscribers before playing (default 0)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_replay)
 
     p = sub.add_parser("demo", help="the main job on embedded defaults (what `make demo` runs)")
     p.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default 10)")

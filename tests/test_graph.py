@@ -68,3 +68,42 @@ def test_up_honours_ros_domain_id_from_the_environment(tmp_path):
         listener.close()
     assert f"ROS_DOMAIN_ID {dom}" in err
     assert len(listener.messages["/joint_states"]) > 0, err[-2000:]
+
+
+def test_replay_command_plays_a_bag_that_a_separate_subscriber_hears(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from rosgraph_msgs.msg import Clock
+
+    dom = domain_for("test_replay_cli")
+    bag = Path(__file__).resolve().parents[1] / "bags" / "healthy"
+    expected = BagReader(bag).topics["/joint_states"].count
+    listener = Listener(dom)
+    try:
+        listener.subscribe(JointState, "/joint_states")
+        listener.subscribe(Clock, "/clock")
+        exe = Path(sys.executable).parent / "exo-gait"
+        proc = subprocess.Popen([str(exe), "replay", str(bag), "--rate", "0", "--domain-id", str(dom),
+                                 "--wait-for-subscribers", "1", "--json"], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        listener.spin_until(lambda: len(listener.messages["/joint_states"]) >= expected or proc.poll() is not None,
+                            120, "the replayed joint states")
+        listener.spin(0.5)
+        out, err = proc.communicate(timeout=60)
+    finally:
+        listener.close()
+    assert proc.returncode == 0, err[-2000:]
+    assert len(listener.messages["/joint_states"]) == expected
+    assert len(listener.messages["/clock"]) > 0  # the bag has no /clock: the player makes it from bag times
+
+
+def test_replay_of_a_missing_bag_is_a_one_line_error(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    exe = Path(sys.executable).parent / "exo-gait"
+    out = subprocess.run([str(exe), "replay", str(tmp_path / "nothing")], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2 and out.stderr.strip().startswith("exo-gait replay: error:")

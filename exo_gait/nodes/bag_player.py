@@ -2,7 +2,8 @@
 
 Publishes each message's stored CDR bytes unchanged on its topic (reliable, keep-all). `rate`
 scales the bag's timing (1.0: as recorded; 0: as fast as possible). When the bag has no /clock,
-/clock is published from the bag times (publish_clock). Exits when the bag has been played.
+/clock is published from the bag times (publish_clock). Exits when the bag has been played, or
+plays it again and again with `loop` (sim time then restarts with each pass).
 """
 from __future__ import annotations
 
@@ -21,6 +22,7 @@ PARAMETERS = {
     "publish_clock": True,  # /clock from bag times when the bag has none
     "wait_for_subscribers": 0,  # wait (up to 10 s) until a topic has this many subscribers
     "start_delay": 0.2,  # s before the first message (discovery)
+    "loop": False,  # play the bag again and again until stopped
     "summary_path": "",
 }
 
@@ -53,6 +55,18 @@ class BagPlayerNode(Node):
                 break
             time.sleep(0.02)
         time.sleep(self.p["start_delay"])
+        self.passes = 0
+        while not stop:
+            self.play_once(stop)
+            self.passes += 1
+            if not self.p["loop"]:
+                break
+        from rclpy.duration import Duration
+
+        for pub in self.pubs.values():
+            pub.wait_for_all_acked(Duration(seconds=2.0))
+
+    def play_once(self, stop: StopFlag) -> None:
         rate = float(self.p["rate"])
         start_wall, start_ns = time.perf_counter(), None
         for topic, ns, data in self.reader.raw_messages(self.topics):
@@ -68,13 +82,10 @@ class BagPlayerNode(Node):
                 self.clock_pub.publish(ma.clock_msg(ns / 1e9))
             self.pubs[topic].publish(bytes(data))
             self.counts[topic] += 1
-        from rclpy.duration import Duration
-
-        for pub in self.pubs.values():
-            pub.wait_for_all_acked(Duration(seconds=2.0))
 
     def finish(self) -> None:
-        write_summary(self.p["summary_path"], {"node": "bag_player", "bag": self.p["bag"], "published": self.counts})
+        write_summary(self.p["summary_path"], {"node": "bag_player", "bag": self.p["bag"], "published": self.counts,
+                                               "passes": getattr(self, "passes", 0)})
         self.get_logger().info(f"played {sum(self.counts.values())} messages from {self.p['bag']}")
 
 

@@ -223,6 +223,32 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     return result
 
 
+def replay(bag: str, rate: float = 1.0, topics: list[str] | None = None, loop: bool = False,
+           domain_id: int | None = None, wait_for_subscribers: int = 0) -> dict:
+    """`exo-gait replay`: play a rosbag2 bag onto the graph (its own process, the graph's
+    transport settings), /clock included; returns the player's summary. Ctrl-C stops it."""
+    from exo_gait.bags import BagReader
+
+    BagReader(bag)  # a missing or broken bag is a clear error here, before any process starts
+    graph = Graph(domain_id)
+    print(f"[exo-gait replay] {bag} on ROS_DOMAIN_ID {graph.domain_id}", file=sys.stderr, flush=True)
+    params = {"bag": str(Path(bag).resolve()), "rate": float(rate), "loop": bool(loop),
+              "wait_for_subscribers": int(wait_for_subscribers), "topics": list(topics) if topics else [""]}
+    try:
+        graph.start("bag_player", params)
+        while graph.alive("bag_player"):
+            time.sleep(0.1)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        codes = graph.stop_all()
+    summary = graph.summary("bag_player") or {}
+    if codes.get("bag_player") not in (0, None):
+        raise RuntimeError(f"bag_player exited with {codes['bag_player']}: {graph.log('bag_player')[-2000:]}")
+    return {"bag": bag, "domain_id": graph.domain_id, "published": summary.get("published"),
+            "passes": summary.get("passes"), "logs": str(graph.run_dir)}
+
+
 def build_parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
     """The `exo-gait up` arguments, on `p` (a sub-command parser) or a new parser."""
     if p is None:
