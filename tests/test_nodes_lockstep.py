@@ -12,6 +12,7 @@ from exo_gait.policies import load_policy
 from exo_gait.reflex.params import load_params, reflex_file_for
 from exo_gait.safety import check_command
 
+from exo_gait.nodes.graph import publisher_waits
 from ros_graph import Graph, domain_for, wait_for
 
 pytestmark = pytest.mark.ros
@@ -33,15 +34,13 @@ def in_process(condition: str, policy_spec: str, duration: float):
 def run_lockstep(tmp_path, name: str, policy: str, duration: float, record: bool = True):
     graph = Graph(domain_for(name), tmp_path / "run")
     bag = tmp_path / "bag"
+    waits = publisher_waits(True, False, RECORD_TOPICS if record else ())
     try:
         if record:
             graph.start("bag_recorder", {"output": str(bag), "topics": RECORD_TOPICS})
-        graph.start("reflex_controller")
-        graph.start("assist_policy", {"policy": policy})
-        if record:
-            assert graph.wait_recorder_matched(timeout=60), "the recorder did not match the running publishers"
-        graph.start("simulator", {"duration": duration, "require_policy": True,
-                                  "joint_state_subscribers": 1 + int(record)})
+        graph.start("reflex_controller", waits["reflex_controller"])
+        graph.start("assist_policy", {"policy": policy, **waits["assist_policy"]})
+        graph.start("simulator", {"duration": duration, "require_policy": True, **waits["simulator"]})
         wait_for(lambda: not graph.alive("simulator"), 120 + 3 * duration, "the simulator to finish")
     finally:
         codes = graph.stop_all(["simulator", "assist_policy", "reflex_controller", "bag_recorder"])

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from exo_gait.nodes.graph import Graph, default_domain_id
+from exo_gait.nodes.graph import Graph, default_domain_id, publisher_waits
 
 ALL_TOPICS = ["/clock", "/joint_states", "/exo_effort_controller/commands", "/muscle_excitation",
               "/leg_states", "/muscle_sensing"]
@@ -34,14 +34,12 @@ def lockstep(duration: float = 10.0, record: bool = False, domain_id: int | None
     run_dir = Path(tempfile.mkdtemp(prefix="exo_gait_bench_"))
     graph = Graph(domain_id or default_domain_id(), run_dir)
     try:
+        waits = publisher_waits(True, False, ALL_TOPICS if record else ())
         if record:
             graph.start("bag_recorder", {"output": str(run_dir / "bag"), "topics": ALL_TOPICS})
-        graph.start("reflex_controller")
-        graph.start("assist_policy", {"policy": "zero"})  # the healthy gait walks on with zero torque
-        if record:  # the recorder matched with the running publishers before the run starts
-            graph.wait_recorder_matched()
-        graph.start("simulator", {"duration": duration, "require_policy": True,
-                                  "joint_state_subscribers": 1 + int(record)})
+        graph.start("reflex_controller", waits["reflex_controller"])
+        graph.start("assist_policy", {"policy": "zero", **waits["assist_policy"]})  # the healthy gait walks on
+        graph.start("simulator", {"duration": duration, "require_policy": True, **waits["simulator"]})
         _wait(lambda: not graph.alive("simulator"), 120 + 5 * duration)
     finally:
         graph.stop_all(["simulator", "assist_policy", "reflex_controller", "bag_recorder"])

@@ -14,10 +14,10 @@ from rclpy.node import Node
 
 import msg_adapters as ma
 from exo_gait.bags import BagWriter
+from exo_gait.nodes.graph import RECORDED_BY_DEFAULT
 from exo_gait.nodes.common import Inbox, StopFlag, declare, drain, record_qos, run, waitset_for, write_summary
 
-DEFAULT_TOPICS = [ma.CLOCK_TOPIC, ma.JOINT_STATES_TOPIC, ma.COMMAND_TOPIC, ma.EXCITATION_TOPIC,
-                  ma.LEG_STATES_TOPIC, ma.EVALUATION_TOPIC, ma.DTW_TOPIC]
+DEFAULT_TOPICS = list(RECORDED_BY_DEFAULT)
 PARAMETERS = {
     "output": "bags/recording",  # bag directory to create
     "topics": DEFAULT_TOPICS,  # topics of this project (msg_adapters.TOPIC_TYPES) to record
@@ -53,20 +53,10 @@ class BagRecorderNode(Node):
             self.last_message = time.perf_counter()
         return write
 
-    def _log_matches(self, unmatched: set) -> None:
-        """Log `matched <topic>` once a topic has a publisher (supervisors wait for these lines)."""
-        for topic, inbox in zip(self.p["topics"], self.inboxes):
-            if topic in unmatched and inbox.publisher_count() > 0:
-                unmatched.discard(topic)
-                self.get_logger().info(f"matched {topic}")
-
     def loop(self, stop: StopFlag) -> None:
         waitset = waitset_for(self.inboxes)
-        unmatched = set(self.p["topics"])
         while not stop.requested:
             drain(self.inboxes, 0.05, waitset)
-            if unmatched:
-                self._log_matches(unmatched)
         while time.perf_counter() - self.last_message < self.p["drain"]:
             drain(self.inboxes, 0.02, waitset)
 

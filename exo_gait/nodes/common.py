@@ -44,6 +44,23 @@ class StopFlag:
         return self.requested or not rclpy.ok()
 
 
+# --- the two private rclpy calls of this package, each behind one function -------------------
+# rclpy (Jazzy) has no public API to take one message from a subscription without an executor, nor
+# a public wait set. The recorder taking messages straight from its subscriptions kept all of
+# 60,000 messages of a 60 s lock-step run at 4,730 msg/s under load; through an executor's
+# spin_once per message it managed 3,300 msg/s and lost 39 of 60,000 (first session's
+# `exo-gait bench graph`). The 1 kHz simulator ⇄ reflex_controller exchange uses the same path.
+def _take(sub):
+    """The next message waiting on subscription `sub` (rclpy message, or bytes when raw), or None."""
+    got = sub.handle.take_message(sub.msg_type, sub.raw)
+    return None if got is None else got[0]
+
+
+def _wait_set(context, subscriptions: int):
+    """A wait set for `subscriptions` subscriptions (no timers, clients, services, events)."""
+    return _rclpy.WaitSet(subscriptions, 0, 0, 0, 0, 0, context.handle)
+
+
 class Inbox:
     """A subscription read directly (no executor): `take()` the next message without waiting,
     `wait(timeout_s)` for one. Both pass every message through `handle(msg)` — the callback the
@@ -53,15 +70,15 @@ class Inbox:
                  raw: bool = False):
         self.handle = handle
         self.sub = node.create_subscription(msg_type, topic, handle, qos, raw=raw)
-        self._ws_context = node.context.handle
-        self._ws = _rclpy.WaitSet(1, 0, 0, 0, 0, 0, self._ws_context)
+        self.context = node.context
+        self._ws = _wait_set(self.context, 1)
 
     def take(self) -> bool:
         """Handle one waiting message; False when none was waiting."""
-        got = self.sub.handle.take_message(self.sub.msg_type, self.sub.raw)
-        if got is None:
+        msg = _take(self.sub)
+        if msg is None:
             return False
-        self.handle(got[0])
+        self.handle(msg)
         return True
 
     def wait(self, timeout_s: float) -> bool:
@@ -104,7 +121,7 @@ def drain(inboxes: list[Inbox], timeout_s: float, waitset=None) -> int:
 
 def waitset_for(inboxes: list[Inbox]):
     """A wait set able to hold every subscription of `inboxes`."""
-    return _rclpy.WaitSet(len(inboxes), 0, 0, 0, 0, 0, inboxes[0]._ws_context)
+    return _wait_set(inboxes[0].context, len(inboxes))
 
 
 def wait_subscribers(node: Node, publisher, count: int, timeout_s: float) -> bool:

@@ -19,8 +19,6 @@ import tempfile
 import time
 from pathlib import Path
 
-from exo_gait.bags import COMMAND_TOPIC, EXCITATION_TOPIC, LEG_STATES_TOPIC
-
 import yaml
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -66,8 +64,24 @@ def node_env(domain_id: int) -> dict:
     return env
 
 
-PUBLISHED_BY = {"reflex_controller": (EXCITATION_TOPIC, LEG_STATES_TOPIC), "assist_policy": (COMMAND_TOPIC,)}
-"""Topics each node publishes from its start (the simulator's start when it runs)."""
+RECORDED_BY_DEFAULT = ("/clock", "/joint_states", "/exo_effort_controller/commands", "/muscle_excitation",
+                       "/leg_states", "/gait_evaluation", "/gait_evaluation/dtw")
+"""The bag_recorder node's default topics."""
+
+
+def publisher_waits(policy: bool, evaluator: bool, record_topics=()) -> dict[str, dict]:
+    """Per node, the subscriber counts each of its publishers waits for before its first message
+    (node parameters): a reliable publisher only delivers to subscriptions it has matched, so
+    nothing is lost to discovery — the recorder's included."""
+    rec = set(record_topics)
+    return {
+        "reflex_controller": {"excitation_subscribers": 1 + ("/muscle_excitation" in rec),
+                              "leg_state_subscribers": int("/leg_states" in rec)},
+        "assist_policy": {"command_subscribers": 1 + ("/exo_effort_controller/commands" in rec)},
+        "simulator": {"joint_state_subscribers": int(policy) + int(evaluator) + ("/joint_states" in rec),
+                      "clock_subscribers": int("/clock" in rec),
+                      "sensing_subscribers": 1 + ("/muscle_sensing" in rec)},
+    }
 
 
 class Graph:
@@ -135,19 +149,6 @@ class Graph:
         names += [n for n in self.procs if n not in names]
         return {name: self.stop(name) for name in names}
 
-    def wait_recorder_matched(self, topics=None, timeout: float = 60.0, name: str = "bag_recorder") -> bool:
-        """Wait until the recorder `name` has logged `matched <topic>` for every topic (default:
-        those of the running nodes, PUBLISHED_BY): recording then misses none of their messages."""
-        if topics is None:
-            topics = [t for node, ts in PUBLISHED_BY.items() if self.alive(node) for t in ts]
-        t0 = time.perf_counter()
-        while time.perf_counter() - t0 < timeout:
-            log = self.log(name)
-            if all(f"matched {t}" in log for t in topics):
-                return True
-            time.sleep(0.05)
-        return False
-
     def log(self, name: str) -> str:
         path = self.log_path(name)
         return path.read_text(errors="replace") if path.exists() else ""
@@ -177,22 +178,20 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     wall0 = time.perf_counter()
     interrupted = False
     try:
-        # publishers wait for every subscriber before their first message: none is lost to discovery
-        graph.start("reflex_controller", {**common, "excitation_subscribers": 1 + int(bool(record)),
-                                          "leg_state_subscribers": int(bool(record))})
+        waits = publisher_waits(bool(policy), True, RECORDED_BY_DEFAULT if record else ())
+        graph.start("reflex_controller", {**common, **waits["reflex_controller"]})
         if policy:
             graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True, "autostart": not inactive,
-                                          "command_subscribers": 1 + int(bool(record))})
+                                          **waits["assist_policy"]})
         evaluator = {"use_sim_time": True}
         if reference_bag:
             evaluator["reference_bag"] = str(reference_bag)
         graph.start("dtw_evaluator", evaluator)
         if record:
             graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
-            graph.wait_recorder_matched()
         graph.start("simulator", {**common, "mode": mode, "duration": float(duration),
                                   "require_policy": bool(policy) and mode == "lockstep" and not inactive,
-                                  "joint_state_subscribers": int(bool(policy)) + 1 + int(bool(record))})
+                                  **waits["simulator"]})
         reported: set[str] = set()
         while graph.alive("simulator"):
             for name in list(graph.procs):

@@ -49,6 +49,8 @@ PARAMETERS = {
     "excitation_warn": 1.0,  # s (wall, lockstep): warn (and re-send the sensing) after waiting this long
     "require_policy": False,  # lockstep: wait at start until an assist policy publishes commands
     "joint_state_subscribers": 0,  # at start, wait until /joint_states has this many subscribers
+    "clock_subscribers": 0,  # ... /clock (a recorder: 1)
+    "sensing_subscribers": 1,  # ... /muscle_sensing (the reflex controller, and a recorder of it)
     "start_timeout": 30.0,  # s (wall): longest wait for the reflex controller (and policy) at start
     "on_fall": "stop",  # "stop" (exit), "reset" (restart the walk) or "continue"
     "qos_depth": 1000,
@@ -174,7 +176,9 @@ class SimulatorNode(Node):
             ctrl = self.excitation_inbox.publisher_count() > 0 and self.pub_sensing.get_subscription_count() > 0
             pol = not self.p["require_policy"] or self.p["mode"] != "lockstep" or (self.command_inbox.publisher_count() > 0
                                                    and self.pub_joints.get_subscription_count() > 0)
-            subs = self.pub_joints.get_subscription_count() >= self.p["joint_state_subscribers"]
+            subs = (self.pub_joints.get_subscription_count() >= self.p["joint_state_subscribers"]
+                    and self.pub_clock.get_subscription_count() >= self.p["clock_subscribers"]
+                    and self.pub_sensing.get_subscription_count() >= self.p["sensing_subscribers"])
             if ctrl and pol and subs:
                 break
             now = time.perf_counter()
@@ -185,14 +189,17 @@ class SimulatorNode(Node):
                     "with the same ROS_DOMAIN_ID, or raise start_timeout")
             if now - last_warn > 2.0:
                 last_warn = now
-                self.get_logger().warn(f"waiting to start: reflex controller {'up' if ctrl else 'missing'}, "
-                                       f"assist policy {'up' if pol else 'missing'}, /joint_states subscribers "
-                                       f"{self.pub_joints.get_subscription_count()} of {self.p['joint_state_subscribers']}")
+                self.get_logger().warn(
+                    f"waiting to start: reflex controller {'up' if ctrl else 'missing'}, assist policy "
+                    f"{'up' if pol else 'missing'}, subscribers of /joint_states "
+                    f"{self.pub_joints.get_subscription_count()}/{self.p['joint_state_subscribers']}, /clock "
+                    f"{self.pub_clock.get_subscription_count()}/{self.p['clock_subscribers']}, /muscle_sensing "
+                    f"{self.pub_sensing.get_subscription_count()}/{self.p['sensing_subscribers']}")
             if now - t0 > self.p["start_timeout"] and not subs:
                 self.get_logger().warn("starting without every expected /joint_states subscriber")
                 break
             time.sleep(0.02)
-        time.sleep(0.2)  # let late matches settle so the first messages are not lost
+        time.sleep(0.05)
 
     def wait_excitation(self, stop: StopFlag) -> bool:
         """Lockstep: wait for this step's excitations; pause (with warnings) while no reflex
