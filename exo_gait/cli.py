@@ -136,6 +136,14 @@ def cmd_replay(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_animate(args: argparse.Namespace) -> int:
+    from exo_gait.animate import animate
+
+    result = animate(args.condition, args.out, args.policy, args.duration, args.fps, args.renderer)
+    _print(result, args.json)
+    return 0
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     from exo_gait.demo import run
 
@@ -338,6 +346,17 @@ def build_parser() -> argparse.ArgumentParser:
                    help="wait (up to 10 s) until every topic has N subscribers before playing (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_replay)
+
+    p = sub.add_parser("animate", help="video of the healthy, pathological and corrected gaits side by side")
+    p.add_argument("--condition", required=True, help="named condition or spec string")
+    p.add_argument("--policy", default=None, help="policy file for the corrected gait (omit: healthy and pathological only)")
+    p.add_argument("--duration", type=float, default=6.0, help="simulated seconds (default 6)")
+    p.add_argument("--fps", type=int, default=25, help="frames per second (default 25)")
+    p.add_argument("--renderer", choices=["auto", "mujoco", "sticks"], default="auto",
+                   help="MuJoCo's renderer where OpenGL opens (auto), or stick figures")
+    p.add_argument("--out", required=True, help="output file, .mp4 or .gif")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_animate)
 
     p = sub.add_parser("demo", help="the main job on embedded defaults (what `make demo` runs)")
     p.add_argument("--duration", type=float, default=10.0, help="simulated seconds (default 10)")

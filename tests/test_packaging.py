@@ -71,3 +71,32 @@ def test_info_json_lists_the_model():
     info = json.loads(out.stdout)
     assert len(info["dof"]) == 9 and len(info["muscles"]) == 14 and len(info["exo_actuators"]) == 4
     assert info["timestep"] == 0.001
+
+
+def test_foxglove_layout_reads_only_topics_and_fields_an_exo_gait_bag_has():
+    """docs/foxglove/exo_gait.json: every panel's message path names a topic of this project and a
+    field (with an index inside the message) that exists in its message type."""
+    import re
+
+    from exo_gait.model import DOF_NAMES, EXO_JOINTS
+    from exo_gait.nodes.graph import RECORDED_BY_DEFAULT
+
+    layout = json.loads((REPO / "docs" / "foxglove" / "exo_gait.json").read_text())
+    fields = {"/joint_states": {"position": len(DOF_NAMES), "velocity": len(DOF_NAMES), "effort": len(DOF_NAMES)},
+              "/exo_effort_controller/commands": {"data": len(EXO_JOINTS)}, "/leg_states": {"data": 2},
+              "/gait_evaluation/dtw": {"data": None}}
+    paths = [s["value"] for panel in layout["configById"].values() for s in panel.get("paths", [])]
+    paths += [panel["topicPath"] for panel in layout["configById"].values() if "topicPath" in panel]
+    assert len(paths) >= 15
+    for path in paths:
+        topic, _, rest = path.partition(".")
+        assert topic in RECORDED_BY_DEFAULT, path
+        if not rest:
+            continue
+        field, index = re.fullmatch(r"(\w+)(?:\[(\d+)\])?", rest).groups()
+        assert field in fields[topic], path
+        if index is not None:
+            assert int(index) < fields[topic][field], path
+    # the layout's panels are all placed
+    placed = re.findall(r'"(\w+![\w]+)"', json.dumps(layout["layout"]))
+    assert set(placed) == set(layout["configById"])
