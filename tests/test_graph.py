@@ -107,3 +107,24 @@ def test_replay_of_a_missing_bag_is_a_one_line_error(tmp_path):
     exe = Path(sys.executable).parent / "exo-gait"
     out = subprocess.run([str(exe), "replay", str(tmp_path / "nothing")], capture_output=True, text=True, timeout=60)
     assert out.returncode == 2 and out.stderr.strip().startswith("exo-gait replay: error:")
+
+
+def test_a_recorded_run_replayed_into_the_evaluator_gives_the_live_dtw(tmp_path):
+    """The README's walk-through: record a graph run, replay its /clock and /joint_states into a
+    fresh dtw_evaluator, get the DTW the live evaluator reported."""
+    from exo_gait.nodes.graph import replay
+
+    dom = domain_for("test_replay_dtw")
+    live = up("short_hamstring", None, "lockstep", 3.0, str(tmp_path / "run1"), domain_id=dom,
+              run_dir=str(tmp_path / "live"))
+    assert live["dtw"] is not None and live["falls"] == []
+    graph = Graph(dom, tmp_path / "again")
+    try:
+        graph.start("dtw_evaluator", {"use_sim_time": True})
+        replay(str(tmp_path / "run1"), rate=1.0, topics=["/clock", "/joint_states"], domain_id=dom,
+               wait_for_subscribers=1)
+        assert graph.stop("dtw_evaluator") == 0
+    finally:
+        graph.stop_all()
+    again = graph.summary("dtw_evaluator")["last"]["dtw"]
+    assert again == pytest.approx(live["dtw"], rel=1e-9)

@@ -1,7 +1,8 @@
 """dtw_evaluator node: rolling DTW, MSE and MAE of /joint_states against the healthy reference.
 
-Keeps the last `window` s of joint states and, once per `period` s (sim time with use_sim_time),
-publishes /gait_evaluation (diagnostic_msgs/DiagnosticArray, status "gait_vs_reference" with keys
+Keeps the last `window` s of joint states and, once per `period` s of their stamps (the first
+joint state stamped at or after each multiple of `period` closes an evaluation: the same messages
+give the same evaluations, live or replayed from a bag), publishes /gait_evaluation (diagnostic_msgs/DiagnosticArray, status "gait_vs_reference" with keys
 dtw, mse, mae, samples, window_start, window_end; rad² / rad) and /gait_evaluation/dtw
 (std_msgs/Float64, the normalized DTW distance). The metrics are `exo_gait.evaluation`'s.
 """
@@ -45,7 +46,9 @@ class DtwEvaluatorNode(Node):
         self.pub_dtw = self.create_publisher(ma.topic_class(ma.DTW_TOPIC), ma.DTW_TOPIC, qos)
         self.sub = self.create_subscription(ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC,
                                             self.on_joint_state, qos)
-        self.timer = self.create_timer(float(p["period"]), self.on_timer)
+        # without a reference there is nothing to evaluate: report the problem once per period
+        self.timer = self.create_timer(float(p["period"]), self.evaluate) if self.evaluator is None else None
+        self.next_evaluation = float(p["period"])
         self.last_stamp = 0.0
         self.last = {}
         self.evaluations = 0
@@ -56,11 +59,18 @@ class DtwEvaluatorNode(Node):
         except ValueError as exc:
             self.get_logger().error(f"joint state ignored: {exc}", throttle_duration_sec=1.0)
             return
-        self.last_stamp = ma.time_to_seconds(msg.header.stamp)
-        if self.evaluator is not None:
-            self.evaluator.add(self.last_stamp, q, qd)
+        stamp = ma.time_to_seconds(msg.header.stamp)
+        if stamp < self.last_stamp:  # a new walk (or a replay from its start)
+            self.next_evaluation = float(self.p["period"])
+        self.last_stamp = stamp
+        if self.evaluator is None:
+            return
+        if stamp >= self.next_evaluation - 1e-9:
+            self.evaluate()
+            self.next_evaluation = (np.floor(stamp / self.p["period"] + 1e-9) + 1) * self.p["period"]
+        self.evaluator.add(stamp, q, qd)
 
-    def on_timer(self) -> None:
+    def evaluate(self) -> None:
         if self.evaluator is None:
             metrics, level, text = {"dtw": float("nan")}, "ERROR", self.problem
         else:
