@@ -1,9 +1,11 @@
-"""rosbag2 bags (MCAP storage) written and read without ROS running and without rclpy.
+"""Gait bags: rosbag2 (MCAP storage) written and read with `rosbags` and its Jazzy typestore,
+without ROS running and without rclpy.
 
-A bag is a directory holding `metadata.yaml` (rosbag2 format version 9, as ROS 2 Jazzy writes it)
-and one `<name>_0.mcap` file (profile `ros2`, schema encoding `ros2msg` with the full concatenated
-definition of each type, message encoding `cdr`). `ros2 bag info/play`, `rosbags` and Foxglove read
-these bags as they read bags recorded by `ros2 bag record`.
+A bag is a directory holding `metadata.yaml` (rosbag2 format version 9) and one `.mcap` file
+(profile `ros2`, `ros2msg` schemas, CDR messages) — what `rosbags`' rosbag2 Writer makes, and
+what `ros2 bag info/play`, the mcap tools and Foxglove read. What is this project's own: the
+gait topics and their layouts (below), writing a bag atomically (it appears only when complete),
+reading the complete messages of a truncated recording, and the gait arrays ⇄ bag conversions.
 
 Times: bag timestamps are integer nanoseconds; times in seconds are floats and are stored rounded
 to the nearest nanosecond (so `t` round-trips to 1 ns, every other float value exactly).
@@ -23,22 +25,21 @@ from rclpy message objects):
 """
 from __future__ import annotations
 
-import copy
-import importlib.util
 import math
 import os
 import re
 import shutil
-import sys
 import tempfile
 import warnings
 from dataclasses import dataclass
-from heapq import merge
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Mapping, NamedTuple, Sequence
 
 import numpy as np
 import yaml
+from rosbags.rosbag2 import Reader, Writer
+from rosbags.rosbag2 import StoragePlugin
+from rosbags.typesys import Stores, get_typestore
 
 from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
 
@@ -110,10 +111,11 @@ def decode_labels(text: str) -> tuple[str, ...]:
     return tuple(text.split(LABEL_SEPARATOR)) if text else ()
 
 
-def labelled_layout(labels: Sequence[str]) -> dict:
-    """The std_msgs/MultiArrayLayout (as a dict) of a labelled vector with these element names."""
+def labelled_layout(labels: Sequence[str]):
+    """The std_msgs/MultiArrayLayout (a typestore message) of a labelled vector with these names."""
     n = len(tuple(labels))
-    return {"dim": [{"label": encode_labels(labels), "size": n, "stride": n}], "data_offset": 0}
+    return T.MultiArrayLayout(dim=[T.MultiArrayDimension(label=encode_labels(labels), size=n, stride=n)],
+                              data_offset=0)
 
 
 def seconds_to_ns(t_s: float) -> int:
@@ -130,10 +132,10 @@ def ns_to_seconds(ns: int) -> float:
     return int(ns) / 1e9
 
 
-def stamp_from_ns(ns: int) -> dict:
-    """builtin_interfaces/Time (as a dict {sec, nanosec}) of a time in integer ns."""
+def stamp_from_ns(ns: int):
+    """builtin_interfaces/Time (a typestore message) of a time in integer ns."""
     sec, nanosec = divmod(int(ns), 1_000_000_000)
-    return {"sec": sec, "nanosec": nanosec}
+    return T.Time(sec=sec, nanosec=nanosec)
 
 
 def stamp_to_ns(stamp: Any) -> int:
@@ -141,37 +143,6 @@ def stamp_to_ns(stamp: Any) -> int:
     if isinstance(stamp, Mapping):
         return int(stamp["sec"]) * 1_000_000_000 + int(stamp["nanosec"])
     return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
-
-
-# ---------------------------------------------------------------------------------------------
-# Message definitions (ros2msg concatenated format)
-# ---------------------------------------------------------------------------------------------
-
-_DEFINITION_SEPARATOR = "=" * 80
-_PRIMITIVES = frozenset(
-    "bool byte char float32 float64 int8 uint8 int16 uint16 int32 uint32 int64 uint64 string wstring".split()
-)
-
-# Used only when no installed .msg file is found (comments stripped; same fields as Jazzy).
-_FALLBACK_MSG_TEXT = {
-    "builtin_interfaces/msg/Time": "int32 sec\nuint32 nanosec\n",
-    "std_msgs/msg/Header": "builtin_interfaces/Time stamp\nstring frame_id\n",
-    "std_msgs/msg/Float64": "float64 data\n",
-    "std_msgs/msg/MultiArrayDimension": "string label\nuint32 size\nuint32 stride\n",
-    "std_msgs/msg/MultiArrayLayout": "MultiArrayDimension[] dim\nuint32 data_offset\n",
-    "std_msgs/msg/Float64MultiArray": "MultiArrayLayout  layout\nfloat64[]         data\n",
-    "std_msgs/msg/Int32MultiArray": "MultiArrayLayout  layout\nint32[]           data\n",
-    "sensor_msgs/msg/JointState": (
-        "std_msgs/Header header\n\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
-    ),
-    "rosgraph_msgs/msg/Clock": "builtin_interfaces/Time clock\n",
-    "diagnostic_msgs/msg/KeyValue": "string key\nstring value\n",
-    "diagnostic_msgs/msg/DiagnosticStatus": (
-        "byte OK=0\nbyte WARN=1\nbyte ERROR=2\nbyte STALE=3\n\nbyte level\nstring name\n"
-        "string message\nstring hardware_id\nKeyValue[] values\n"
-    ),
-    "diagnostic_msgs/msg/DiagnosticArray": "std_msgs/Header header\nDiagnosticStatus[] status\n",
-}
 
 
 def normalize_msgtype(msgtype: str) -> str:
@@ -186,163 +157,55 @@ def normalize_msgtype(msgtype: str) -> str:
     return "/".join(parts)
 
 
-def _share_dirs(package: str) -> list[Path]:
-    """Candidate `share/<package>` directories: ament index, this interpreter's prefix, the
-    prefix the package's Python module is installed under. Found without importing the package."""
-    dirs: list[Path] = []
-    for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
-        if prefix:
-            dirs.append(Path(prefix) / "share" / package)
-    dirs.append(Path(sys.prefix) / "share" / package)
-    try:
-        spec = importlib.util.find_spec(package)
-    except (ImportError, ValueError):
-        spec = None
-    if spec is not None and spec.origin:
-        # <prefix>/lib/pythonX.Y/site-packages/<package>/__init__.py -> <prefix>/share/<package>
-        dirs.append(Path(spec.origin).resolve().parents[4] / "share" / package)
-    return dirs
-
-
-def _msg_text(msgtype: str) -> str:
-    pkg, _, name = msgtype.split("/")
-    for share in _share_dirs(pkg):
-        candidate = share / "msg" / f"{name}.msg"
-        if candidate.is_file():
-            return candidate.read_text(encoding="utf-8")
-    if msgtype in _FALLBACK_MSG_TEXT:
-        return _FALLBACK_MSG_TEXT[msgtype]
-    searched = ", ".join(str(d / "msg") for d in _share_dirs(pkg))
-    raise BagError(
-        f"no definition of {msgtype}: {name}.msg not found in {searched}; install the ROS package "
-        f"'{pkg}' (or source its setup so AMENT_PREFIX_PATH names it)"
-    )
-
-
-def _dependencies(pkg: str, text: str) -> list[str]:
-    """Complex field types of one .msg text, as "pkg/msg/Type" (constants and primitives skipped)."""
-    deps: list[str] = []
-    for line in text.splitlines():
-        line = line.split("#", 1)[0].strip()
-        if not line:
-            continue
-        ftype = line.split()[0]
-        ftype = re.sub(r"\[.*?\]$", "", ftype)  # arrays: T[], T[3], T[<=3]
-        ftype = re.sub(r"<=\d+$", "", ftype)  # bounded strings
-        if ftype in _PRIMITIVES:
-            continue
-        dep = normalize_msgtype(ftype if "/" in ftype else f"{pkg}/{ftype}")
-        if dep not in deps:
-            deps.append(dep)
-    return deps
-
-
-def message_definition(msgtype: str) -> str:
-    """Full ros2msg definition of a type: its .msg text, then each dependent type's text after a
-    line of 80 '=' and a line 'MSG: pkg/Type' (the format rosbag2 writes into MCAP schemas)."""
-    msgtype = normalize_msgtype(msgtype)
-    parts = [_msg_text(msgtype).rstrip("\n")]
-    seen = {msgtype}
-    pending = _dependencies(msgtype.split("/")[0], parts[0])
-    while pending:
-        dep = pending.pop(0)
-        if dep in seen:
-            continue
-        seen.add(dep)
-        text = _msg_text(dep).rstrip("\n")
-        pkg, _, name = dep.split("/")
-        parts.append(f"{_DEFINITION_SEPARATOR}\nMSG: {pkg}/{name}\n{text}")
-        pending.extend(d for d in _dependencies(pkg, text) if d not in seen)
-    return "\n".join(parts) + "\n"
-
-
-def type_description_hash(msgtype: str) -> str:
-    """The RIHS01 type hash of a type from its installed `.json` description, or "" if unknown."""
-    import json
-
-    msgtype = normalize_msgtype(msgtype)
-    pkg, _, name = msgtype.split("/")
-    for share in _share_dirs(pkg):
-        candidate = share / "msg" / f"{name}.json"
-        if candidate.is_file():
-            try:
-                hashes = json.loads(candidate.read_text(encoding="utf-8")).get("type_hashes", [])
-            except (OSError, ValueError):
-                return ""
-            for entry in hashes:
-                if entry.get("type_name") == msgtype:
-                    return str(entry.get("hash_string", ""))
-    return ""
-
-
 # ---------------------------------------------------------------------------------------------
 # Writing
 # ---------------------------------------------------------------------------------------------
 
-_INFINITE = {"sec": 9223372036, "nsec": 854775807}  # rosbag2's "infinite" duration
-DEFAULT_QOS = {
-    "history": "keep_last",
-    "depth": 10,
-    "reliability": "reliable",
-    "durability": "volatile",
-    "deadline": dict(_INFINITE),
-    "lifespan": dict(_INFINITE),
-    "liveliness": "automatic",
-    "liveliness_lease_duration": dict(_INFINITE),
-    "avoid_ros_namespace_conventions": False,
-}
+TYPESTORE = get_typestore(Stores.ROS2_JAZZY)
+"""The ROS 2 Jazzy message definitions (rosbags): schemas, RIHS01 hashes and CDR of every type."""
 
 
-@dataclass
-class _WriterTopic:
-    msgtype: str
-    channel_id: int
-    schema_id: int
-    qos: dict
-    type_hash: str
-    count: int = 0
+class _Types:
+    """Typestore message classes by short name (T.JointState, T.Header, ...)."""
+
+    _NAMES = {"Time": "builtin_interfaces/msg/Time", "Header": "std_msgs/msg/Header",
+              "JointState": JOINT_STATES_TYPE, "Clock": CLOCK_TYPE, "Float64": DTW_TYPE,
+              "Float64MultiArray": "std_msgs/msg/Float64MultiArray", "Int32MultiArray": LEG_STATES_TYPE,
+              "MultiArrayLayout": "std_msgs/msg/MultiArrayLayout",
+              "MultiArrayDimension": "std_msgs/msg/MultiArrayDimension"}
+
+    def __getattr__(self, name: str):
+        return TYPESTORE.types[self._NAMES[name]]
+
+
+T = _Types()
 
 
 class BagWriter:
-    """Writes a rosbag2 bag (MCAP storage, CDR messages) at `path`, a directory.
+    """Writes a rosbag2 bag (MCAP storage, CDR messages) at `path`, a directory, with rosbags.
 
     Use as a context manager; the bag appears at `path` only when `close()` succeeds (it is built
     under a hidden `.<name>.*.partial` directory beside it and renamed), so an interrupted write
     never leaves a bag that looks complete. Leaving the `with` block by an exception discards it.
 
     path: the bag directory to create. overwrite: replace an existing bag there.
-    chunk_size: MCAP chunk size in bytes. compression: "zstd", "lz4" or "none".
     """
 
-    def __init__(self, path: str | os.PathLike, overwrite: bool = False, *,
-                 chunk_size: int = 1 << 20, compression: str = "zstd"):
-        from mcap.writer import CompressionType, Writer
-
+    def __init__(self, path: str | os.PathLike, overwrite: bool = False):
         self.path = Path(path)
         self._overwrite = overwrite
         if self.path.exists() and not overwrite:
             raise BagError(f"{self.path}: already exists; pass overwrite=True to replace it or choose another path")
         try:
-            ctype = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}[compression]
-        except KeyError:
-            raise BagError(f"compression {compression!r} is not one of 'zstd', 'lz4', 'none'") from None
-        try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             self._tmp = Path(tempfile.mkdtemp(prefix=f".{self.path.name}.", suffix=".partial", dir=self.path.parent))
         except OSError as exc:
             raise BagError(f"{self.path}: cannot create the bag directory ({exc}); check the path and permissions") from None
-        self._file_name = f"{self.path.name}_0.mcap"
-        self._stream = open(self._tmp / self._file_name, "wb")
-        self._mcap = Writer(self._stream, chunk_size=chunk_size, compression=ctype)
-        self._mcap.start(profile="ros2", library="exo_gait.bags")
-        self._topics: dict[str, _WriterTopic] = {}
-        self._schemas: dict[str, int] = {}
-        self._encoders: dict[str, Any] = {}
-        self._min_ns: int | None = None
-        self._max_ns: int | None = None
+        self._writer = Writer(self._tmp / self.path.name, version=9, storage_plugin=StoragePlugin.MCAP)
+        self._writer.open()
+        self._connections: dict[str, Any] = {}
         self._state = "open"
 
-    # -- context manager ------------------------------------------------------------------------
     def __enter__(self) -> "BagWriter":
         return self
 
@@ -352,73 +215,43 @@ class BagWriter:
         else:
             self.abort()
 
-    # -- topics ---------------------------------------------------------------------------------
     @property
     def topics(self) -> dict[str, str]:
         """Topic name -> message type of every added topic."""
-        return {name: t.msgtype for name, t in self._topics.items()}
+        return {name: c.msgtype for name, c in self._connections.items()}
 
-    def add_topic(self, name: str, msgtype: str, qos: Mapping | None = None) -> None:
-        """Declare a topic before writing to it.
-
-        name: absolute topic name ("/joint_states"). msgtype: "pkg/msg/Type".
-        qos: offered QoS profile recorded in the metadata (keys of DEFAULT_QOS; missing keys default).
-        Adding a topic again with the same type is a no-op; with another type it raises BagError.
-        """
+    def add_topic(self, name: str, msgtype: str) -> None:
+        """Declare a topic before writing to it. name: absolute ("/joint_states"); msgtype:
+        "pkg/msg/Type" of the Jazzy typestore. Adding it again with the same type is a no-op;
+        with another type it raises BagError."""
         self._check_open()
         if not isinstance(name, str) or not re.fullmatch(r"(/[A-Za-z_~{][A-Za-z0-9_{}]*)+", name):
             raise BagError(f"{self.path}: topic name {name!r} is not an absolute ROS name like '/joint_states'")
         msgtype = normalize_msgtype(msgtype)
-        if name in self._topics:
-            if self._topics[name].msgtype != msgtype:
-                raise BagError(
-                    f"{self.path}: topic {name} was added as {self._topics[name].msgtype}, not {msgtype}; "
-                    "one topic carries one type"
-                )
+        if name in self._connections:
+            if self._connections[name].msgtype != msgtype:
+                raise BagError(f"{self.path}: topic {name} was added as {self._connections[name].msgtype}, not "
+                               f"{msgtype}; one topic carries one type")
             return
-        if msgtype not in self._schemas:
-            definition = message_definition(msgtype)
-            try:
-                from mcap_ros2._dynamic import serialize_dynamic
+        if msgtype not in TYPESTORE.types:
+            raise BagError(f"{self.path}: message type {msgtype} is not a ROS 2 Jazzy type known to rosbags")
+        self._connections[name] = self._writer.add_connection(name, msgtype, typestore=TYPESTORE)
 
-                self._encoders[msgtype] = serialize_dynamic(msgtype, definition)[msgtype]
-            except Exception as exc:  # the vendored parser raises assorted errors
-                raise BagError(f"{self.path}: the definition of {msgtype} does not parse ({exc})") from None
-            self._schemas[msgtype] = self._mcap.register_schema(msgtype, "ros2msg", definition.encode())
-        profile = copy.deepcopy({**DEFAULT_QOS, **(dict(qos) if qos else {})})
-        unknown = set(profile) - set(DEFAULT_QOS)
-        if unknown:
-            raise BagError(f"{self.path}: unknown QoS keys {sorted(unknown)}; expected keys of {sorted(DEFAULT_QOS)}")
-        type_hash = type_description_hash(msgtype)
-        channel_id = self._mcap.register_channel(
-            topic=name,
-            message_encoding="cdr",
-            schema_id=self._schemas[msgtype],
-            metadata={
-                "offered_qos_profiles": yaml.safe_dump([profile], sort_keys=False).strip(),
-                "topic_type_hash": type_hash,
-            },
-        )
-        self._topics[name] = _WriterTopic(msgtype, channel_id, self._schemas[msgtype], profile, type_hash)
-
-    # -- messages -------------------------------------------------------------------------------
     def write(self, topic: str, timestamp_ns: int, message: Any) -> None:
-        """Encode `message` (a dict or object with the type's fields; missing fields default) to CDR
-        and write it at `timestamp_ns` (integer ns, >= 0) on an added topic."""
-        entry = self._topic(topic)
+        """Serialize `message` (a typestore message of the topic's type, e.g. `T.JointState(...)`)
+        to CDR and write it at `timestamp_ns` (integer ns, >= 0)."""
+        conn = self._connection(topic)
         try:
-            data = self._encoders[entry.msgtype](message)
-        except Exception as exc:
-            raise BagError(
-                f"{self.path}: message for {topic} does not match {entry.msgtype} ({type(exc).__name__}: {exc}); "
-                "pass a dict or object with that type's fields"
-            ) from None
-        self._add(topic, entry, timestamp_ns, data)
+            data = TYPESTORE.serialize_cdr(message, conn.msgtype)
+        except Exception as exc:  # rosbags raises assorted errors for a wrong object
+            raise BagError(f"{self.path}: message for {topic} is not a {conn.msgtype} ({type(exc).__name__}: {exc}); "
+                           "build it from exo_gait.bags.T / TYPESTORE.types") from None
+        self._add(topic, conn, timestamp_ns, data)
 
     def write_serialized(self, topic: str, timestamp_ns: int, data: bytes) -> None:
         """Write an already CDR-serialized message (with its 4-byte encapsulation header, as
         `rclpy.serialization.serialize_message` or a raw subscription gives it) unchanged."""
-        entry = self._topic(topic)
+        conn = self._connection(topic)
         if not isinstance(data, (bytes, bytearray, memoryview)):
             raise BagError(f"{self.path}: serialized message for {topic} is {type(data).__name__}, expected bytes")
         data = bytes(data)
@@ -427,89 +260,36 @@ class BagWriter:
                 f"{self.path}: serialized message for {topic} does not start with a CDR encapsulation "
                 "header (00 00/00 01 ...); pass the bytes of rclpy.serialization.serialize_message"
             )
-        self._add(topic, entry, timestamp_ns, data)
+        self._add(topic, conn, timestamp_ns, data)
 
-    def _topic(self, topic: str) -> _WriterTopic:
+    def _connection(self, topic: str):
         self._check_open()
         try:
-            return self._topics[topic]
+            return self._connections[topic]
         except KeyError:
             raise BagError(
                 f"{self.path}: topic {topic!r} was not added; call add_topic({topic!r}, msgtype) first "
-                f"(added: {sorted(self._topics) or 'none'})"
+                f"(added: {sorted(self._connections) or 'none'})"
             ) from None
 
-    def _add(self, topic: str, entry: _WriterTopic, timestamp_ns: int, data: bytes) -> None:
+    def _add(self, topic: str, conn, timestamp_ns: int, data: bytes) -> None:
         if isinstance(timestamp_ns, (bool, float)) or not isinstance(timestamp_ns, (int, np.integer)) or timestamp_ns < 0:
             raise BagError(
                 f"{self.path}: timestamp {timestamp_ns!r} on {topic} is not a non-negative integer of ns; "
                 "convert seconds with seconds_to_ns"
             )
-        ns = int(timestamp_ns)
-        self._mcap.add_message(channel_id=entry.channel_id, log_time=ns, publish_time=ns,
-                               sequence=entry.count, data=data)
-        entry.count += 1
-        self._min_ns = ns if self._min_ns is None else min(self._min_ns, ns)
-        self._max_ns = ns if self._max_ns is None else max(self._max_ns, ns)
+        self._writer.write(conn, int(timestamp_ns), data)
 
     def _check_open(self) -> None:
         if self._state != "open":
             raise BagError(f"{self.path}: the writer is {self._state}; open a new BagWriter to write more")
 
-    # -- finishing ------------------------------------------------------------------------------
-    def metadata(self) -> dict:
-        """The `metadata.yaml` content (rosbag2 version 9) describing what was written so far."""
-        start = self._min_ns or 0
-        duration = 0 if self._min_ns is None else self._max_ns - self._min_ns
-        count = sum(t.count for t in self._topics.values())
-        return {
-            "rosbag2_bagfile_information": {
-                "version": 9,
-                "storage_identifier": "mcap",
-                "duration": {"nanoseconds": duration},
-                "starting_time": {"nanoseconds_since_epoch": start},
-                "message_count": count,
-                "topics_with_message_count": [
-                    {
-                        "topic_metadata": {
-                            "name": name,
-                            "type": t.msgtype,
-                            "serialization_format": "cdr",
-                            "offered_qos_profiles": [t.qos],
-                            "type_description_hash": t.type_hash,
-                        },
-                        "message_count": t.count,
-                    }
-                    for name, t in self._topics.items()
-                ],
-                "compression_format": "",
-                "compression_mode": "",
-                "relative_file_paths": [self._file_name],
-                "files": [
-                    {
-                        "path": self._file_name,
-                        "starting_time": {"nanoseconds_since_epoch": start},
-                        "duration": {"nanoseconds": duration},
-                        "message_count": count,
-                    }
-                ],
-                "custom_data": None,
-                "ros_distro": "jazzy",
-            }
-        }
-
     def close(self) -> Path:
-        """Finish the MCAP file, write metadata.yaml and move the bag into place. Returns the path."""
+        """Finish the bag (MCAP summary, metadata.yaml) and move it into place. Returns the path."""
         if self._state == "closed":
             return self.path
         self._check_open()
-        metadata = self.metadata()
-        text = yaml.safe_dump(metadata, sort_keys=False, default_flow_style=False)
-        self._mcap.add_metadata("rosbag2", {"serialized_metadata": yaml.safe_dump(
-            metadata["rosbag2_bagfile_information"], sort_keys=False)})
-        self._mcap.finish()
-        self._stream.close()
-        (self._tmp / "metadata.yaml").write_text(text, encoding="utf-8")
+        self._writer.close()
         old = None
         try:
             if self.path.exists() or self.path.is_symlink():
@@ -517,7 +297,8 @@ class BagWriter:
                     raise BagError(f"{self.path}: appeared while writing; the new bag is kept at {self._tmp}")
                 old = self.path.with_name(self._tmp.name + ".old")
                 os.replace(self.path, old)
-            os.replace(self._tmp, self.path)
+            os.replace(self._tmp / self.path.name, self.path)
+            self._tmp.rmdir()
         except OSError as exc:
             raise BagError(f"{self.path}: cannot move the finished bag from {self._tmp} into place ({exc})") from None
         finally:
@@ -532,9 +313,10 @@ class BagWriter:
             return
         self._state = "aborted"
         try:
-            self._stream.close()
-        finally:
-            shutil.rmtree(self._tmp, ignore_errors=True)
+            self._writer.close()
+        except Exception:  # noqa: BLE001 - discarding anyway
+            pass
+        shutil.rmtree(self._tmp, ignore_errors=True)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -556,7 +338,8 @@ class BagTruncatedWarning(UserWarning):
 
 
 class BagReader:
-    """Reads a rosbag2 bag directory with MCAP storage (as written by BagWriter or `ros2 bag record`).
+    """Reads a rosbag2 bag directory with MCAP storage (as written by BagWriter or `ros2 bag record`)
+    with rosbags' Reader, after checks that name what is wrong with a bag that is not one.
 
     path: the bag directory. allow_truncated: when an MCAP file was cut short (recorder killed,
     copy interrupted), read the complete messages before the cut with a BagTruncatedWarning
@@ -607,6 +390,13 @@ class BagReader:
                 raise BagError(
                     f"{self.path}: metadata.yaml lists {f.name} but the file is missing; copy the whole bag directory"
                 )
+        self.truncated = [f for f in self.files if not _complete(f)]
+        if self.truncated and not allow_truncated:
+            raise BagError(
+                f"{self.truncated[0]}: the MCAP file is truncated (it does not end with the MCAP footer). "
+                "Re-record or re-copy the bag, or open it with BagReader(path, allow_truncated=True) to read "
+                "the complete messages before the cut"
+            )
 
     @property
     def topics(self) -> dict[str, TopicInfo]:
@@ -624,77 +414,72 @@ class BagReader:
 
     def raw_messages(self, topics: Iterable[str] | None = None) -> Iterator[tuple[str, int, bytes]]:
         """(topic, timestamp_ns, CDR bytes) of every message on `topics` (default all), in time order."""
-        for topic, ns, _schema, message in self._iter(self._check_topics(topics)):
-            yield topic, ns, message.data
+        topics = self._check_topics(topics)
+        if self.truncated:
+            yield from self._recovered(topics)
+            return
+        try:
+            with Reader(self.path) as reader:
+                conns = [c for c in reader.connections if topics is None or c.topic in topics]
+                for conn, ns, data in reader.messages(connections=conns):
+                    yield conn.topic, ns, bytes(data)
+        except BagError:
+            raise
+        except Exception as exc:  # rosbags' ReaderError and the MCAP parser's errors
+            raise BagError(f"{self.path}: the bag is damaged ({type(exc).__name__}: {exc}); re-record or re-copy it") from None
 
     def messages(self, topics: Iterable[str] | None = None) -> Iterator[tuple[str, int, Any]]:
-        """(topic, timestamp_ns, decoded message) on `topics` (default all), in time order.
-
-        Decoded messages are objects with the type's fields as attributes (`msg.header.stamp.sec`,
-        `msg.position` as a list of floats)."""
-        from mcap_ros2.decoder import DecoderFactory
-
-        factory = DecoderFactory()
-        for topic, ns, schema, message in self._iter(self._check_topics(topics)):
+        """(topic, timestamp_ns, decoded message) on `topics` (default all), in time order; the
+        messages are the Jazzy typestore's (`msg.header.stamp.sec`, `msg.position` a numpy array)."""
+        for topic, ns, data in self.raw_messages(topics):
+            msgtype = self._topics[topic].msgtype
             try:
-                decoder = factory.decoder_for("cdr", schema)
-                if decoder is None:
-                    raise ValueError(f"schema encoding {schema.encoding if schema else None!r} is not ros2msg")
-                yield topic, ns, decoder(message.data)
+                yield topic, ns, _deserialize(data, msgtype)
             except Exception as exc:
                 raise BagError(
-                    f"{self.path}: message on {topic} at {ns} ns does not decode as "
-                    f"{schema.name if schema else '?'} ({type(exc).__name__}: {exc}); the bag is damaged "
-                    "or its schema does not match the data"
+                    f"{self.path}: message on {topic} at {ns} ns does not decode as {msgtype} "
+                    f"({type(exc).__name__}: {exc}); the bag is damaged or its type does not match the data"
                 ) from None
 
-    def _iter(self, topics: list[str] | None):
-        streams = [self._iter_file(f, topics) for f in self.files]
-        yield from streams[0] if len(streams) == 1 else merge(*streams, key=lambda item: item[1])
-
-    def _iter_file(self, file: Path, topics: list[str] | None):
-        from mcap.reader import make_reader
-
-        with open(file, "rb") as stream:
-            size = stream.seek(0, os.SEEK_END)
-            stream.seek(max(0, size - len(_MCAP_MAGIC)))
-            complete = stream.read() == _MCAP_MAGIC and size > 2 * len(_MCAP_MAGIC)
-            stream.seek(0)
-            if complete:
-                try:
-                    reader = make_reader(stream)
-                    for schema, channel, message in reader.iter_messages(topics=topics, log_time_order=True):
-                        yield channel.topic, message.log_time, schema, message
-                except Exception as exc:
-                    raise BagError(
-                        f"{file}: the MCAP file is damaged ({type(exc).__name__}: {exc}); re-record or re-copy the bag"
-                    ) from None
-                return
-            recovered = self._recover(stream, topics)
-        if not self.allow_truncated:
-            raise BagError(
-                f"{file}: the MCAP file is truncated (it does not end with the MCAP footer); {len(recovered)} "
-                "complete messages precede the cut. Re-record or re-copy the bag, or open it with "
-                "BagReader(path, allow_truncated=True) to read those messages"
-            )
-        warnings.warn(f"{file}: truncated MCAP file; reading the {len(recovered)} complete messages before the cut",
-                      BagTruncatedWarning, stacklevel=3)
-        yield from recovered
-
-    @staticmethod
-    def _recover(stream, topics: list[str] | None) -> list:
-        """Every complete message before the cut of a truncated MCAP stream, sorted by log time."""
+    def _recovered(self, topics: list[str] | None) -> Iterator[tuple[str, int, bytes]]:
+        """Every complete message of every file, truncated ones up to their cut, in time order."""
         from mcap.reader import NonSeekingReader
 
         found = []
-        try:
-            for schema, channel, message in NonSeekingReader(stream, validate_crcs=True).iter_messages(
-                    topics=topics, log_time_order=False):
-                found.append((channel.topic, message.log_time, schema, message))
-        except Exception:  # noqa: BLE001 - the cut ends the readable data wherever it falls
-            pass
-        found.sort(key=lambda item: item[1])
-        return found
+        for file in self.files:
+            with open(file, "rb") as stream:
+                try:
+                    for _schema, channel, message in NonSeekingReader(stream, validate_crcs=True).iter_messages(
+                            topics=topics, log_time_order=False):
+                        found.append((channel.topic, message.log_time, bytes(message.data)))
+                except Exception:  # noqa: BLE001 - the cut ends the readable data wherever it falls
+                    pass
+        warnings.warn(f"{self.path}: truncated MCAP file; reading the {len(found)} complete messages before the cut",
+                      BagTruncatedWarning, stacklevel=3)
+        yield from sorted(found, key=lambda item: item[1])
+
+
+def _deserialize(data: bytes, msgtype: str):
+    """CDR -> typestore message. rclpy's serialize_message (and a DDS writer) may end a message
+    with up to 7 bytes of alignment padding, which rosbags' exact-length check refuses; the
+    padding is dropped then, as ROS 2's own deserializer ignores it."""
+    try:
+        return TYPESTORE.deserialize_cdr(data, msgtype)
+    except Exception:
+        for pad in range(1, 8):
+            try:
+                return TYPESTORE.deserialize_cdr(data[:-pad], msgtype)
+            except Exception:  # noqa: BLE001 - try the next padding length
+                continue
+        raise
+
+
+def _complete(file: Path) -> bool:
+    """Whether an MCAP file ends with its footer magic (a file cut short does not)."""
+    with open(file, "rb") as stream:
+        size = stream.seek(0, os.SEEK_END)
+        stream.seek(max(0, size - len(_MCAP_MAGIC)))
+        return size > 2 * len(_MCAP_MAGIC) and stream.read() == _MCAP_MAGIC
 
 
 # ---------------------------------------------------------------------------------------------
@@ -814,7 +599,7 @@ def write_gait_bag(path: str | os.PathLike, t, q, qd, excitation=None, leg_state
 
     t: (T,) s, non-negative. q, qd: (T, 9) in DOF_NAMES order. excitation: (T, 14) in MUSCLE_NAMES
     order or None. leg_state: (T, 2) ints 0..4 (right, left) or None.
-    extra_topics: topic -> (msgtype, iterable of (timestamp_ns, message dict)), written as well.
+    extra_topics: topic -> (msgtype, iterable of (timestamp_ns, typestore message)), written as well.
     Returns the bag path.
     """
     path = Path(path)
@@ -848,18 +633,15 @@ def write_gait_bag(path: str | os.PathLike, t, q, qd, excitation=None, leg_state
             leg_layout = labelled_layout(LEG_SIDES)
         for k, stamp_ns in enumerate(ns):
             stamp = stamp_from_ns(stamp_ns)
-            bag.write(CLOCK_TOPIC, stamp_ns, {"clock": stamp})
-            bag.write(JOINT_STATES_TOPIC, stamp_ns, {
-                "header": {"stamp": stamp, "frame_id": ""},
-                "name": list(DOF_NAMES),
-                "position": q[k].tolist(),
-                "velocity": qd[k].tolist(),
-                "effort": [],
-            })
+            bag.write(CLOCK_TOPIC, stamp_ns, T.Clock(clock=stamp))
+            bag.write(JOINT_STATES_TOPIC, stamp_ns, T.JointState(
+                header=T.Header(stamp=stamp, frame_id=""), name=list(DOF_NAMES),
+                position=q[k].copy(), velocity=qd[k].copy(), effort=np.zeros(0)))
             if excitation is not None:
-                bag.write(EXCITATION_TOPIC, stamp_ns, {"layout": muscle_layout, "data": excitation[k].tolist()})
+                bag.write(EXCITATION_TOPIC, stamp_ns, T.Float64MultiArray(layout=muscle_layout, data=excitation[k].copy()))
             if leg_state is not None:
-                bag.write(LEG_STATES_TOPIC, stamp_ns, {"layout": leg_layout, "data": leg_state[k].tolist()})
+                bag.write(LEG_STATES_TOPIC, stamp_ns,
+                          T.Int32MultiArray(layout=leg_layout, data=leg_state[k].astype(np.int32)))
         for topic, (msgtype, messages) in (extra_topics or {}).items():
             bag.add_topic(topic, msgtype)
             for stamp_ns, message in messages:

@@ -1,4 +1,5 @@
-"""Claims about exo_gait.bags, checked against the independent `rosbags` reader as the oracle."""
+"""Claims about exo_gait.bags (which writes and reads with rosbags), checked with a different
+library as the oracle: the mcap reader with mcap-ros2-support's decoder."""
 from __future__ import annotations
 
 import subprocess
@@ -9,15 +10,15 @@ import numpy as np
 import pytest
 import yaml
 from mcap.reader import make_reader
+from mcap_ros2.decoder import DecoderFactory
 from rclpy.serialization import deserialize_message, serialize_message
-from rosbags.rosbag2 import Reader as RosbagsReader
-from rosbags.typesys import Stores, get_typestore
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 
 from exo_gait import bags
 from exo_gait.bags import (
     CLOCK_TOPIC,
+    T,
     EXCITATION_TOPIC,
     JOINT_STATES_TOPIC,
     LEG_STATES_TOPIC,
@@ -31,7 +32,7 @@ from exo_gait.bags import (
 )
 from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
 
-TYPESTORE = get_typestore(Stores.ROS2_JAZZY)
+TYPES = bags.TYPESTORE.types
 
 
 def _gait(T=200, seed=0, dt=0.005):
@@ -41,12 +42,15 @@ def _gait(T=200, seed=0, dt=0.005):
             rng.uniform(size=(T, 14)), rng.integers(0, 5, size=(T, 2)))
 
 
-def _rosbags_read(path):
-    """{topic: [(timestamp_ns, deserialized message)]} as rosbags reads the bag."""
+def _independent_read(path):
+    """{topic: [(log_time_ns, decoded message)]} as the mcap reader with mcap-ros2-support's
+    decoder reads the bag's MCAP file (from its ros2msg schemas, not from rosbags' typestore)."""
     out = {}
-    with RosbagsReader(path) as reader:
-        for conn, ts, raw in reader.messages():
-            out.setdefault(conn.topic, []).append((ts, TYPESTORE.deserialize_cdr(raw, conn.msgtype)))
+    (mcap_file,) = path.glob("*.mcap")
+    with open(mcap_file, "rb") as stream:
+        reader = make_reader(stream, decoder_factories=[DecoderFactory()])
+        for _schema, channel, message, decoded in reader.iter_decoded_messages(log_time_order=True):
+            out.setdefault(channel.topic, []).append((message.log_time, decoded))
     return out
 
 
@@ -60,9 +64,9 @@ def gait_bag(tmp_path):
 # ---------------------------------------------------------------------------------------------
 # Written bags as an independent reader sees them
 # ---------------------------------------------------------------------------------------------
-def test_gait_bag_read_by_rosbags_gives_exactly_the_written_values(gait_bag):
+def test_gait_bag_read_by_the_mcap_reader_gives_exactly_the_written_values(gait_bag):
     path, (t, q, qd, e, ls) = gait_bag
-    got = _rosbags_read(path)
+    got = _independent_read(path)
     ns = [bags.seconds_to_ns(x) for x in t]
     js = got[JOINT_STATES_TOPIC]
     assert [ts for ts, _ in js] == ns
@@ -80,7 +84,7 @@ def test_gait_bag_read_by_rosbags_gives_exactly_the_written_values(gait_bag):
     assert all(m.layout.dim[0].label == "r,l" for _, m in legs)
 
 
-def test_metadata_yaml_counts_match_the_messages_and_rosbags_accepts_it(gait_bag):
+def test_metadata_yaml_counts_match_the_messages_the_mcap_file_holds(gait_bag):
     path, (t, *_rest) = gait_bag
     meta = yaml.safe_load((path / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
     assert meta["version"] == 9 and meta["storage_identifier"] == "mcap"
@@ -90,13 +94,14 @@ def test_metadata_yaml_counts_match_the_messages_and_rosbags_accepts_it(gait_bag
     assert meta["message_count"] == 4 * len(t) == meta["files"][0]["message_count"]
     assert meta["duration"]["nanoseconds"] == bags.seconds_to_ns(t[-1])
     assert meta["relative_file_paths"] == [meta["files"][0]["path"]]
-    assert all(isinstance(x["topic_metadata"]["offered_qos_profiles"], list)
+    assert all(x["topic_metadata"]["type_description_hash"].startswith("RIHS01_")
                for x in meta["topics_with_message_count"])
-    with RosbagsReader(path) as reader:
-        assert reader.message_count == 4 * len(t)
-        assert {c.topic: c.msgcount for c in reader.connections} == counts
-        assert reader.duration == bags.seconds_to_ns(t[-1]) + 1  # rosbags counts the end inclusively
-        assert all(c.ext.offered_qos_profiles for c in reader.connections)
+    (mcap_file,) = path.glob("*.mcap")
+    with open(mcap_file, "rb") as stream:
+        summary = make_reader(stream).get_summary()
+    by_channel = {summary.channels[c].topic: n for c, n in summary.statistics.channel_message_counts.items()}
+    assert by_channel == counts and summary.statistics.message_count == 4 * len(t)
+    assert summary.statistics.message_end_time - summary.statistics.message_start_time == bags.seconds_to_ns(t[-1])
 
 
 def test_mcap_file_has_ros2_profile_cdr_messages_and_full_ros2msg_definitions(gait_bag):
@@ -143,12 +148,12 @@ def test_read_gait_bag_holds_slower_topics_and_drops_samples_before_their_first_
         bag.add_topic(JOINT_STATES_TOPIC, bags.JOINT_STATES_TYPE)
         bag.add_topic(EXCITATION_TOPIC, bags.EXCITATION_TYPE)
         for k in range(10):  # joint states every 1 ms from 0 ms, excitations every 2 ms from 1 ms
-            bag.write(JOINT_STATES_TOPIC, k * 10**6, {"header": {"stamp": bags.stamp_from_ns(k * 10**6)},
-                                                      "name": list(DOF_NAMES), "position": q[k].tolist(),
-                                                      "velocity": q[k].tolist()})
+            bag.write(JOINT_STATES_TOPIC, k * 10**6, T.JointState(
+                header=T.Header(stamp=bags.stamp_from_ns(k * 10**6), frame_id=""), name=list(DOF_NAMES),
+                position=q[k], velocity=q[k], effort=np.zeros(0)))
         for k in range(5):
             bag.write(EXCITATION_TOPIC, (2 * k + 1) * 10**6,
-                      {"layout": bags.labelled_layout(MUSCLE_NAMES), "data": exc[k].tolist()})
+                      T.Float64MultiArray(layout=bags.labelled_layout(MUSCLE_NAMES), data=exc[k]))
     rec = read_gait_bag(tmp_path / "rates")
     assert np.array_equal(rec.q, q[1:])
     assert np.array_equal(rec.excitation, exc[[0, 0, 1, 1, 2, 2, 3, 3, 4]])
@@ -158,9 +163,9 @@ def test_read_joint_states_reorders_columns_by_joint_name(tmp_path):
     order = [4, 0, 8, 1, 7, 2, 6, 3, 5]
     with BagWriter(tmp_path / "shuffled") as bag:
         bag.add_topic(JOINT_STATES_TOPIC, bags.JOINT_STATES_TYPE)
-        bag.write(JOINT_STATES_TOPIC, 5, {"name": [DOF_NAMES[i] for i in order],
-                                          "position": [float(i) for i in order],
-                                          "velocity": [-float(i) for i in order]})
+        bag.write(JOINT_STATES_TOPIC, 5, T.JointState(
+            header=T.Header(stamp=bags.stamp_from_ns(0), frame_id=""), name=[DOF_NAMES[i] for i in order],
+            position=np.array(order, dtype=float), velocity=-np.array(order, dtype=float), effort=np.zeros(0)))
     t, pos, vel, names, log_ns = read_joint_states(tmp_path / "shuffled")
     assert names == DOF_NAMES
     assert np.array_equal(pos, np.arange(9.0)[None]) and np.array_equal(vel, -np.arange(9.0)[None])
@@ -172,7 +177,7 @@ def test_messages_come_back_in_time_order_whatever_the_write_order(tmp_path):
         bag.add_topic("/a", "std_msgs/msg/Float64")
         bag.add_topic("/b", "std_msgs/Float64")
         for ts, topic in [(30, "/a"), (10, "/b"), (20, "/a"), (0, "/b")]:
-            bag.write(topic, ts, {"data": float(ts)})
+            bag.write(topic, ts, T.Float64(data=float(ts)))
     got = [(topic, ts, msg.data) for topic, ts, msg in BagReader(tmp_path / "order").messages()]
     assert got == [("/b", 0, 0.0), ("/b", 10, 10.0), ("/a", 20, 20.0), ("/a", 30, 30.0)]
     assert [ts for _, ts, _ in BagReader(tmp_path / "order").messages(["/a"])] == [20, 30]
@@ -180,14 +185,19 @@ def test_messages_come_back_in_time_order_whatever_the_write_order(tmp_path):
 
 def test_extra_topics_are_written_alongside_the_gait(tmp_path):
     t, q, qd, _, _ = _gait(T=3)
-    msgs = [(bags.seconds_to_ns(x), {"data": [1.0, 2.0, 3.0, float(k)]}) for k, x in enumerate(t)]
-    report = {"header": {"stamp": {"sec": 1, "nanosec": 2}},
-              "status": [{"level": 1, "name": "dtw", "values": [{"key": "distance", "value": "0.5"}]}]}
+    empty = bags.labelled_layout(["a", "b", "c", "d"])
+    msgs = [(bags.seconds_to_ns(x), T.Float64MultiArray(layout=empty, data=np.array([1.0, 2.0, 3.0, k])))
+            for k, x in enumerate(t)]
+    status = TYPES["diagnostic_msgs/msg/DiagnosticStatus"](
+        level=1, name="dtw", message="", hardware_id="",
+        values=[TYPES["diagnostic_msgs/msg/KeyValue"](key="distance", value="0.5")])
+    report = TYPES["diagnostic_msgs/msg/DiagnosticArray"](header=T.Header(stamp=T.Time(sec=1, nanosec=2), frame_id=""),
+                                                           status=[status])
     path = write_gait_bag(tmp_path / "extra", t, q, qd, extra_topics={
         bags.COMMAND_TOPIC: (bags.COMMAND_TYPE, msgs),
         bags.EVALUATION_TOPIC: (bags.EVALUATION_TYPE, [(7, report)]),
     })
-    got = _rosbags_read(path)
+    got = _independent_read(path)
     assert [list(m.data) for _, m in got[bags.COMMAND_TOPIC]] == [[1.0, 2.0, 3.0, float(k)] for k in range(3)]
     ((ts, diag),) = got[bags.EVALUATION_TOPIC]
     assert ts == 7 and (diag.header.stamp.sec, diag.header.stamp.nanosec) == (1, 2)
@@ -221,9 +231,7 @@ def test_rclpy_serialized_messages_are_stored_unchanged_and_decode_equal(tmp_pat
     assert [(m.header.stamp.sec, m.header.stamp.nanosec) for m in ours] == [(k, 1000 * k) for k in range(5)]
 
 
-def test_rclpy_serialized_messages_written_serialized_are_read_equal_by_rosbags(tmp_path):
-    # serialize_message pads some types (JointState) with 4 trailing bytes that rosbags refuses
-    # ("CDR message size mismatch"); raw subscriptions deliver exact lengths. These types are exact.
+def test_rclpy_serialized_messages_written_serialized_are_read_equal_by_the_mcap_reader(tmp_path):
     from rosgraph_msgs.msg import Clock
 
     arrays = [Float64MultiArray(data=[0.25 * k, -1.0 / 3.0, 1e300]) for k in range(4)]
@@ -236,7 +244,7 @@ def test_rclpy_serialized_messages_written_serialized_are_read_equal_by_rosbags(
         for k in range(4):
             bag.write_serialized("/arr", k, serialize_message(arrays[k]))
             bag.write_serialized(CLOCK_TOPIC, k, serialize_message(clocks[k]))
-    got = _rosbags_read(tmp_path / "rec")
+    got = _independent_read(tmp_path / "rec")
     assert [list(m.data) for _, m in got["/arr"]] == [list(m.data) for m in arrays]
     assert [(m.clock.sec, m.clock.nanosec) for _, m in got[CLOCK_TOPIC]] == [(k, 999_999_999 - k) for k in range(4)]
 
@@ -262,7 +270,7 @@ def test_msg_adapters_messages_recorded_serialized_read_back_as_a_gait(tmp_path)
 def test_bag_appears_at_its_path_only_when_closed(tmp_path):
     bag = BagWriter(tmp_path / "late")
     bag.add_topic("/x", "std_msgs/msg/Float64")
-    bag.write("/x", 0, {"data": 1.0})
+    bag.write("/x", 0, T.Float64(data=1.0))
     assert not (tmp_path / "late").exists()
     bag.close()
     assert (tmp_path / "late" / "metadata.yaml").is_file()
@@ -273,7 +281,7 @@ def test_exception_inside_the_with_block_leaves_no_bag_and_no_temp_files(tmp_pat
     with pytest.raises(RuntimeError):
         with BagWriter(tmp_path / "broken") as bag:
             bag.add_topic("/x", "std_msgs/msg/Float64")
-            bag.write("/x", 0, {"data": 1.0})
+            bag.write("/x", 0, T.Float64(data=1.0))
             raise RuntimeError("simulated crash")
     assert list(tmp_path.iterdir()) == []
 
@@ -292,7 +300,7 @@ def test_writing_to_an_unknown_topic_raises_bag_error_naming_add_topic(tmp_path)
     with BagWriter(tmp_path / "u") as bag:
         bag.add_topic("/x", "std_msgs/msg/Float64")
         with pytest.raises(BagError, match=r"'/y' was not added; call add_topic"):
-            bag.write("/y", 0, {"data": 1.0})
+            bag.write("/y", 0, T.Float64(data=1.0))
         with pytest.raises(BagError, match=r"'/y' was not added"):
             bag.write_serialized("/y", 0, b"\x00\x01\x00\x00" + bytes(8))
 
@@ -302,13 +310,13 @@ def test_timestamps_must_be_non_negative_integer_nanoseconds(tmp_path, timestamp
     with BagWriter(tmp_path / "ts") as bag:
         bag.add_topic("/x", "std_msgs/msg/Float64")
         with pytest.raises(BagError, match="non-negative integer of ns"):
-            bag.write("/x", timestamp, {"data": 1.0})
+            bag.write("/x", timestamp, T.Float64(data=1.0))
 
 
 def test_bad_messages_types_and_serialized_bytes_are_rejected_with_bag_error(tmp_path):
     with BagWriter(tmp_path / "bad") as bag:
         bag.add_topic("/x", "std_msgs/msg/Float64")
-        with pytest.raises(BagError, match="does not match std_msgs/msg/Float64"):
+        with pytest.raises(BagError, match="is not a std_msgs/msg/Float64"):
             bag.write("/x", 0, {"data": "not a number"})
         with pytest.raises(BagError, match="CDR encapsulation header"):
             bag.write_serialized("/x", 0, b"\x07")
@@ -318,7 +326,7 @@ def test_bad_messages_types_and_serialized_bytes_are_rejected_with_bag_error(tmp
             bag.add_topic("/x", "std_msgs/msg/Int32MultiArray")
         with pytest.raises(BagError, match="pkg/msg/Type"):
             bag.add_topic("/z", "Float64")
-        with pytest.raises(BagError, match="no definition of nosuch_msgs/msg/Thing.*install"):
+        with pytest.raises(BagError, match="nosuch_msgs/msg/Thing is not a ROS 2 Jazzy type"):
             bag.add_topic("/z", "nosuch_msgs/msg/Thing")
         with pytest.raises(BagError, match="absolute ROS name"):
             bag.add_topic("relative", "std_msgs/msg/Float64")
@@ -376,11 +384,13 @@ def test_reading_an_unknown_topic_raises_bag_error_listing_the_topics(gait_bag):
 
 
 def _truncated_bag(tmp_path, n=400, keep=0.5):
-    """A bag of n Float64 messages in small chunks, its MCAP file cut to `keep` of its length."""
-    with BagWriter(tmp_path / "cut", chunk_size=2048, compression="none") as bag:
-        bag.add_topic("/x", "std_msgs/msg/Float64")
+    """A bag of n messages of 8 kB (rosbags writes 1 MiB chunks: 3+ of them), its MCAP file cut to
+    `keep` of its length."""
+    layout = bags.labelled_layout([f"v{i}" for i in range(1000)])
+    with BagWriter(tmp_path / "cut") as bag:
+        bag.add_topic("/x", "std_msgs/msg/Float64MultiArray")
         for k in range(n):
-            bag.write("/x", k, {"data": float(k)})
+            bag.write("/x", k, T.Float64MultiArray(layout=layout, data=np.full(1000, float(k))))
     (mcap_file,) = (tmp_path / "cut").glob("*.mcap")
     data = mcap_file.read_bytes()
     mcap_file.write_bytes(data[: int(len(data) * keep)])
@@ -389,7 +399,7 @@ def _truncated_bag(tmp_path, n=400, keep=0.5):
 
 def test_truncated_mcap_raises_bag_error_saying_how_to_read_what_is_left(tmp_path):
     path = _truncated_bag(tmp_path)
-    with pytest.raises(BagError, match=r"truncated.*complete messages precede the cut.*allow_truncated=True"):
+    with pytest.raises(BagError, match=r"truncated.*allow_truncated=True.*complete messages before the cut"):
         list(BagReader(path).messages())
 
 
@@ -397,7 +407,7 @@ def test_truncated_mcap_with_allow_truncated_yields_the_complete_messages_before
     path = _truncated_bag(tmp_path)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        got = [(ts, m.data) for _, ts, m in BagReader(path, allow_truncated=True).messages()]
+        got = [(ts, float(m.data[0])) for _, ts, m in BagReader(path, allow_truncated=True).messages()]
     assert any(issubclass(w.category, BagTruncatedWarning) for w in caught)
     assert 0 < len(got) < 400
     assert got == [(k, float(k)) for k in range(len(got))]
@@ -405,37 +415,16 @@ def test_truncated_mcap_with_allow_truncated_yields_the_complete_messages_before
 
 def test_mcap_cut_inside_its_header_still_gives_bag_error_not_a_library_trace(tmp_path):
     path = _truncated_bag(tmp_path, keep=0.001)
-    with pytest.raises(BagError, match="0 complete messages"):
+    with pytest.raises(BagError, match="truncated"):
         list(BagReader(path).messages())
+    with warnings.catch_warnings(record=True):
+        warnings.simplefilter("always")
+        assert list(BagReader(path, allow_truncated=True).messages()) == []
 
 
 # ---------------------------------------------------------------------------------------------
-# Message definitions and the ROS-free core
+# The ROS-free core
 # ---------------------------------------------------------------------------------------------
-def _strip(text):
-    lines = (line.split("#", 1)[0].strip() for line in text.splitlines())
-    return [" ".join(line.split()) for line in lines if line]
-
-
-@pytest.mark.parametrize("msgtype", sorted(bags._FALLBACK_MSG_TEXT))
-def test_embedded_fallback_definitions_match_the_installed_msg_files(msgtype):
-    installed = bags._msg_text(msgtype)
-    assert _strip(installed) == _strip(bags._FALLBACK_MSG_TEXT[msgtype])
-
-
-def test_bags_written_with_only_the_embedded_definitions_are_read_by_rosbags(tmp_path, monkeypatch):
-    monkeypatch.setattr(bags, "_share_dirs", lambda package: [])
-    t, q, qd, e, ls = _gait(T=5)
-    path = write_gait_bag(tmp_path / "fallback", t, q, qd, e, ls, extra_topics={
-        bags.EVALUATION_TOPIC: (bags.EVALUATION_TYPE, [(0, {"status": [{"level": 2, "name": "dtw",
-                                                                         "values": [{"key": "d", "value": "1.5"}]}]})]),
-    })
-    got = _rosbags_read(path)
-    assert np.array_equal(np.array([m.position for _, m in got[JOINT_STATES_TOPIC]]), q)
-    status = got[bags.EVALUATION_TOPIC][0][1].status[0]
-    assert (status.level, status.name, status.values[0].value) == (2, "dtw", "1.5")
-
-
 def test_importing_exo_gait_bags_does_not_import_rclpy():
     code = "import sys, exo_gait.bags; print(any(m.split('.')[0] in ('rclpy', 'sensor_msgs') for m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
