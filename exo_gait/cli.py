@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
 from pathlib import Path
 
@@ -129,8 +130,10 @@ def cmd_up(args: argparse.Namespace) -> int:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    from exo_gait.nodes.graph import replay
+    from exo_gait.nodes.graph import environment_domain_id, replay
 
+    domain = environment_domain_id() if args.domain_id is None else args.domain_id
+    print(f"[exo-gait replay] {args.bag} on ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True)
     result = replay(args.bag, args.rate, args.topics, args.loop, args.domain_id, args.wait_for_subscribers)
     _print(result, args.json)
     return 0
@@ -216,7 +219,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Exoskeleton assistance for pathological gait, learned by inverse RL on the "
         "H0914 musculoskeletal model in MuJoCo.",
     )
-    parser.add_argument("--debug", action="store_true", help="show the full traceback of an error")
+    parser.add_argument("--debug", action="store_true", help="show the full traceback of an error (and debug logs)")
+    parser.add_argument("--verbose", action="store_true", help="log what the library does (quiet by default)")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("info", help="model summary: DoF, muscles, exo actuators, mass, timestep")
@@ -374,6 +378,8 @@ one line, as argparse reports a bad option. Any other exception is a bug and kee
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.DEBUG if args.debug else logging.INFO if args.verbose else logging.WARNING,
+                        format="[exo-gait] %(levelname)s %(name)s: %(message)s")
     try:
         return int(args.func(args) or 0)
     except USER_ERRORS as exc:

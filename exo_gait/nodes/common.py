@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import logging
 import signal
 import time
 from pathlib import Path
@@ -177,7 +178,7 @@ def run(node_class: Callable[[], Node], args=None, body: Callable[[Node, StopFla
         if node is not None:
             node.get_logger().fatal(f"stopped by {type(exc).__name__}: {exc}")
         else:
-            print(f"[FATAL] node could not start: {type(exc).__name__}: {exc}", flush=True)
+            logging.getLogger("exo_gait.nodes").critical("node could not start: %s: %s", type(exc).__name__, exc)
         code = 1
     finally:
         if node is not None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import os
 import signal
 import subprocess
@@ -21,6 +22,7 @@ from pathlib import Path
 
 import yaml
 
+LOG = logging.getLogger(__name__)
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NODES_YAML = REPO_ROOT / "params" / "nodes.yaml"
 NODE_NAMES = ("simulator", "reflex_controller", "assist_policy", "dtw_evaluator", "bag_recorder", "bag_player")
@@ -197,8 +199,8 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
             for name in list(graph.procs):
                 if name != "simulator" and not graph.alive(name) and name not in reported:
                     reported.add(name)
-                    print(f"[exo-gait up] node {name} exited with {graph.procs[name].returncode}; "
-                          f"see {graph.log_path(name)}", file=sys.stderr)
+                    LOG.warning("node %s exited with %s; see %s", name, graph.procs[name].returncode,
+                                graph.log_path(name))
             time.sleep(0.1)
     except KeyboardInterrupt:
         interrupted = True
@@ -230,7 +232,7 @@ def replay(bag: str, rate: float = 1.0, topics: list[str] | None = None, loop: b
 
     BagReader(bag)  # a missing or broken bag is a clear error here, before any process starts
     graph = Graph(domain_id)
-    print(f"[exo-gait replay] {bag} on ROS_DOMAIN_ID {graph.domain_id}", file=sys.stderr, flush=True)
+    LOG.info("replaying %s on ROS_DOMAIN_ID %s", bag, graph.domain_id)
     params = {"bag": str(Path(bag).resolve()), "rate": float(rate), "loop": bool(loop),
               "wait_for_subscribers": int(wait_for_subscribers), "topics": list(topics) if topics else [""]}
     try:
@@ -254,7 +256,8 @@ def build_parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentP
         p = argparse.ArgumentParser(prog="exo-gait up", description="run the exo_gait ROS 2 graph, one process per node")
     p.add_argument("--condition", default="healthy", help="patient condition (default healthy)")
     p.add_argument("--policy", default="zero", help="'zero', 'pd', a policy file, or 'none' (default zero)")
-    p.add_argument("--mode", choices=["lockstep", "realtime"], default="lockstep")
+    p.add_argument("--mode", choices=["lockstep", "realtime"], default="lockstep",
+                   help="lockstep: deterministic, as fast as the graph allows; realtime: paced by the wall clock (default lockstep)")
     p.add_argument("--duration", type=float, default=10.0, help="s of sim time; 0 = until Ctrl-C (default 10)")
     p.add_argument("--record", default=None, metavar="DIR", help="record the graph's topics into this bag")
     p.add_argument("--reference-bag", default=None, help="healthy reference gait bag for the DTW evaluator")
