@@ -54,11 +54,13 @@ class PDPolicy:
     """τ = kp·(q_target − q) − kd·q̇ (N·m) at hip_r, knee_r, hip_l, knee_l.
 
     kp: N·m/rad, kd: N·m·s/rad, q_target: rad (4,), all in EXO_JOINTS order (scalars broadcast).
+    The defaults (kp 0, kd 0.5) are a joint-damping baseline the healthy gait walks with (slower:
+    0.93 m/s over 20 s); a stiffness toward fixed angles (kp 5) makes it fall within 1.4 s.
     """
 
     name = "pd"
 
-    def __init__(self, kp=5.0, kd=0.5, q_target=0.0):
+    def __init__(self, kp=0.0, kd=0.5, q_target=0.0):
         self.kp = np.broadcast_to(np.asarray(kp, dtype=np.float64), (N_EXO,)).copy()
         self.kd = np.broadcast_to(np.asarray(kd, dtype=np.float64), (N_EXO,)).copy()
         self.q_target = np.broadcast_to(np.asarray(q_target, dtype=np.float64), (N_EXO,)).copy()
@@ -98,7 +100,7 @@ LOADERS: Mapping[str, Callable[[Path], Policy]] = MappingProxyType({".pt": _load
 `loaders={**LOADERS, ".suffix": loader}` to load_policy."""
 
 
-def load_policy(spec: str, *, kp=5.0, kd=0.5, q_target=0.0,
+def load_policy(spec: str, *, kp=0.0, kd=0.5, q_target=0.0,
                 loaders: Mapping[str, Callable[[Path], Policy]] = LOADERS) -> Policy:
     """The Policy of `spec`: "zero", "pd" (with kp, kd, q_target) or a policy file path (its action
     chunking and ensembling come with it). Raises ValueError naming the spec when it is neither a

@@ -29,7 +29,7 @@ assist_policy:
   ros__parameters:
     use_sim_time: true
     policy: zero                # zero | pd | path to a policy file (.pt from exo-gait train)
-    kp: [5.0, 5.0, 5.0, 5.0]    # N·m/rad (pd), hip_r, knee_r, hip_l, knee_l
+    kp: [0.0, 0.0, 0.0, 0.0]    # N·m/rad (pd), hip_r, knee_r, hip_l, knee_l; 0: joint damping only
     kd: [0.5, 0.5, 0.5, 0.5]    # N·m·s/rad (pd)
     q_target: [0.0, 0.0, 0.0, 0.0]  # rad (pd)
     control_period: 0.01        # s

@@ -29,7 +29,7 @@ from exo_gait.sim import observation
 
 PARAMETERS = {
     "policy": "zero",  # "zero", "pd" or a policy file path
-    "kp": [5.0, 5.0, 5.0, 5.0],  # N·m/rad, pd policy, EXO_JOINTS order
+    "kp": [0.0, 0.0, 0.0, 0.0],  # N·m/rad, pd policy, EXO_JOINTS order (0: joint damping only)
     "kd": [0.5, 0.5, 0.5, 0.5],  # N·m·s/rad, pd policy
     "q_target": [0.0, 0.0, 0.0, 0.0],  # rad, pd policy
     "control_period": 0.01,  # s of joint-state stamps between commands
