@@ -258,3 +258,58 @@ def test_discriminator_reward_outside_training_equals_the_trainers(tmp_path, exp
     assert np.all(reward(obs) > 0)  # −log(1 − D) > 0
     with pytest.raises(FileNotFoundError, match="checkpoint"):
         DiscriminatorReward.from_checkpoint(tmp_path / "none.pt")
+
+
+def test_expert_from_several_bags_and_from_a_foreign_bag_with_extra_joints(tmp_path, expert_bag):
+    """Training reads every expert bag; any rosbag2 bag whose /joint_states carry the 9 DoF names
+    will do (a hardware driver's, with joints of its own); the first bag is the eval reference."""
+    from exo_gait.bags import BagWriter, T, read_gait_bag, seconds_to_ns
+    from exo_gait.irl.train import Trainer
+    from exo_gait.model import DOF_NAMES
+
+    rec = read_gait_bag(expert_bag)
+    foreign = tmp_path / "driver"
+    names = ["exo_motor_temperature", *reversed(DOF_NAMES)]  # another order, one extra joint
+    with BagWriter(foreign) as bag:
+        bag.add_topic("/joint_states", "sensor_msgs/msg/JointState")
+        for k in range(len(rec.t)):
+            ns = seconds_to_ns(rec.t[k])
+            bag.write("/joint_states", ns, T.JointState(
+                header=T.Header(stamp=T.Time(sec=ns // 10**9, nanosec=ns % 10**9), frame_id=""), name=names,
+                position=np.r_[40.0, rec.q[k][::-1]], velocity=np.r_[0.0, rec.qd[k][::-1]], effort=np.zeros(0)))
+    cfg = _tiny(expert_bag, expert_bag=(str(expert_bag), str(foreign)))
+    trainer = Trainer(cfg, tmp_path / "run")
+    assert len(trainer.expert_episodes) == 2
+    np.testing.assert_allclose(trainer.expert_episodes[1], trainer.expert_episodes[0], atol=1e-12)
+    assert trainer.expert_features().shape[0] == 2 * len(trainer.expert_obs)
+
+
+@pytest.mark.parametrize("fault, message", [
+    ("degrees", r"must be rad; .*hip_flexion_r reaches .*degrees\?"),
+    ("millimetres", r"pelvis_ty must be the pelvis height in m.*mm\?"),
+    ("missing", r"lacks joints \['ankle_angle_l'\]"),
+])
+def test_an_expert_bag_in_other_units_or_without_a_joint_is_refused_saying_what_is_wrong(tmp_path, expert_bag, fault, message):
+    from exo_gait.bags import BagError, read_gait_bag, write_gait_bag
+    from exo_gait.irl.train import expert_observations
+    from exo_gait.model import DOF_NAMES
+
+    rec = read_gait_bag(expert_bag)
+    q = rec.q.copy()
+    if fault == "degrees":
+        q[:, 3:] = np.degrees(q[:, 3:])
+    elif fault == "millimetres":
+        q[:, DOF_NAMES.index("pelvis_ty")] *= 1000.0
+    path = write_gait_bag(tmp_path / fault, rec.t, q, rec.qd)
+    if fault == "missing":
+        from exo_gait.bags import BagWriter, T, seconds_to_ns
+
+        path = tmp_path / "missing_joint"
+        with BagWriter(path) as bag:
+            bag.add_topic("/joint_states", "sensor_msgs/msg/JointState")
+            for k in range(5):
+                bag.write("/joint_states", seconds_to_ns(0.01 * k), T.JointState(
+                    header=T.Header(stamp=T.Time(sec=0, nanosec=10_000_000 * k), frame_id=""),
+                    name=list(DOF_NAMES[:-1]), position=q[k, :-1], velocity=q[k, :-1], effort=np.zeros(0)))
+    with pytest.raises((ValueError, BagError), match=message):
+        expert_observations(path, 0.01)

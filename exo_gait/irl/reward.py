@@ -15,7 +15,7 @@ import numpy as np
 import torch
 
 from exo_gait.irl.gail import Discriminator
-from exo_gait.irl.train import OBS_CLIP, _resolve, config_from_dict, expert_observations
+from exo_gait.irl.train import OBS_CLIP, config_from_dict, expert_bags, expert_observations
 from exo_gait.irl.vail import VAILDiscriminator
 
 
@@ -38,7 +38,7 @@ class DiscriminatorReward:
         disc = (VAILDiscriminator(18, config.disc, config.vail) if config.algo == "vail"
                 else Discriminator(18, config.disc))
         disc.load_state_dict(ck["disc"])
-        expert = expert_observations(_resolve(config.expert_bag), config.env.control_period)
+        expert = np.concatenate([expert_observations(b, config.env.control_period) for b in expert_bags(config)])
         return cls(disc, expert.mean(axis=0), expert.std(axis=0) + 1e-3)
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:

@@ -58,7 +58,7 @@ class TrainConfig:
     name: str = "gail"  # run name; run directory = out_dir/name
     seed: int = 0  # seeds torch, the environment's initial-state noise and the minibatch order
     total_steps: int = 18_000_000  # policy steps (simulations × 10 ms steps); thesis 1.8e7 single, 2e7 unified
-    expert_bag: str = "bags/healthy"  # gait bag of the expert (relative to the repository or absolute)
+    expert_bag: str | tuple[str, ...] = "bags/healthy"  # expert gait bag(s), relative to the repository or absolute; the first is the eval reference
     algo: str = "gail"  # "gail" or "vail"
     lstm: bool = False  # LSTM encoder in front of actor, critic and discriminator
     rollout_steps: int = 64  # control steps per simulation per update
@@ -148,17 +148,51 @@ def _resolve(p: str | Path) -> Path:
     return p if p.is_absolute() else REPO / p
 
 
+ANGLE_LIMIT = 2 * np.pi  # rad: no joint of the model turns further; more means degrees
+PELVIS_HEIGHT = (0.3, 2.0)  # m: a standing or walking pelvis; outside means other units or frames
+
+
+def check_expert_units(q: np.ndarray, bag) -> None:
+    """An expert recording must be in the model's units: angles in rad, pelvis height in m.
+    Raises ValueError saying what is off and what it looks like."""
+    from exo_gait.model import DOF_NAMES
+
+    angles = [i for i, n in enumerate(DOF_NAMES) if n not in ("pelvis_tx", "pelvis_ty")]
+    worst = np.abs(q[:, angles]).max(axis=0)
+    bad = [f"{DOF_NAMES[i]} reaches {w:.4g}" for i, w in zip(angles, worst) if w > ANGLE_LIMIT]
+    if bad:
+        raise ValueError(f"{bag}: /joint_states positions must be rad; {', '.join(bad)} (degrees? "
+                         f"convert with numpy.radians before recording)")
+    ty = q[:, DOF_NAMES.index("pelvis_ty")]
+    if not (PELVIS_HEIGHT[0] <= ty.min() and ty.max() <= PELVIS_HEIGHT[1]):
+        raise ValueError(f"{bag}: pelvis_ty must be the pelvis height in m (about 0.9); it spans "
+                         f"{ty.min():.4g}..{ty.max():.4g} (mm? another frame?)")
+
+
 def expert_observations(bag: str | Path, control_period: float) -> np.ndarray:
-    """The expert's observation trajectory (T, 18) from a gait bag, at the control period."""
+    """The expert's observation trajectory (T, 18) from one gait bag, at the control period.
+
+    Any rosbag2 MCAP bag whose /joint_states carry the 9 DoF names (DOF_NAMES; other joints are
+    ignored) will do, e.g. one recorded from a hardware driver; names, units and sampling are
+    checked, and what is wrong is said."""
     rec = read_gait_bag(bag)
     if len(rec.t) < 3:
         raise ValueError(f"{bag}: expert bag holds {len(rec.t)} samples; record a longer gait")
+    check_expert_units(rec.q, bag)
     dt = float(np.median(np.diff(rec.t)))
     stride = int(round(control_period / dt))
     if stride < 1 or abs(stride * dt - control_period) > 0.1 * control_period:
         raise ValueError(f"{bag}: samples every {dt:.4g} s; the expert must be sampled at a divisor of "
                          f"the control period {control_period} s (record with period 0.01)")
     return observation(rec.q[::stride], rec.qd[::stride])
+
+
+def expert_bags(config: "TrainConfig") -> list[Path]:
+    """The config's expert bag(s), resolved."""
+    bags = (config.expert_bag,) if isinstance(config.expert_bag, str) else tuple(config.expert_bag)
+    if not bags:
+        raise ValueError("expert_bag is empty; give one gait bag or a list of them")
+    return [_resolve(b) for b in bags]
 
 
 def _atomic_save(obj, path: Path) -> None:
@@ -187,9 +221,12 @@ class Trainer:
             self.disc = Discriminator(feat_dim, c.disc)
         self.disc_opt = torch.optim.Adam(self.disc.parameters(), lr=c.disc.learning_rate)
         self.normalizer = RunningMeanStd.zeros(obs_dim)
-        self.expert_obs = expert_observations(_resolve(c.expert_bag), c.env.control_period)
-        self.expert_mean = self.expert_obs.mean(axis=0)
-        self.expert_std = self.expert_obs.std(axis=0) + 1e-3
+        # every bag's trajectory (the discriminator's expert samples); the first is the eval reference
+        self.expert_episodes = [expert_observations(b, c.env.control_period) for b in expert_bags(c)]
+        self.expert_obs = self.expert_episodes[0]
+        all_obs = np.concatenate(self.expert_episodes)
+        self.expert_mean = all_obs.mean(axis=0)
+        self.expert_std = all_obs.std(axis=0) + 1e-3
         self.update = 0
         self.global_step = 0
         self.timing = {"rollout_env": 0.0, "rollout_policy": 0.0, "discriminator": 0.0, "ppo": 0.0, "eval": 0.0}
@@ -209,11 +246,14 @@ class Trainer:
     @torch.no_grad()
     def expert_features(self) -> torch.Tensor:
         if not self.config.lstm:
-            return self._disc_features_mlp(self.expert_obs)
-        x = self._norm(self.expert_obs).unsqueeze(1)  # (T, 1, D), one episode from its start
-        starts = torch.zeros(x.shape[:2])
-        starts[0] = 1.0
-        return self.agent.encode(x, starts, self.agent.initial_state(1)).squeeze(1)
+            return self._disc_features_mlp(np.concatenate(self.expert_episodes))
+        feats = []
+        for episode in self.expert_episodes:  # each bag one episode from its start
+            x = self._norm(episode).unsqueeze(1)  # (T, 1, D)
+            starts = torch.zeros(x.shape[:2])
+            starts[0] = 1.0
+            feats.append(self.agent.encode(x, starts, self.agent.initial_state(1)).squeeze(1))
+        return torch.cat(feats)
 
     # ---------------------------------------------------------------------------- rollout --
     @torch.no_grad()
