@@ -94,6 +94,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     result = evaluate(
         args.condition, exo_policy=_exo_policy(args.policy), rollouts=args.rollouts, seed=args.seed,
         duration=args.duration, reference=Path(args.reference), noise=args.noise, reflex=args.reflex,
+        features=args.features,
     )
     if args.out:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
@@ -117,7 +118,7 @@ def cmd_report(args: argparse.Namespace) -> int:
     path = report_command(
         args.out, args.conditions, policy=_exo_policy(args.policy), rollouts=args.rollouts, seed=args.seed,
         runs=args.runs, duration=args.duration, reference=Path(args.reference), noise=args.noise,
-        algorithm=args.algorithm, reflex=args.reflex,
+        algorithm=args.algorithm, reflex=args.reflex, features=args.features,
     )
     print(f"wrote {path}")
     return 0
@@ -317,6 +318,9 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--noise", type=float, default=0.01, help="initial-state noise std, rad (default 0.01)")
         p.add_argument("--reference", default="bags/healthy", help="healthy reference bag (default bags/healthy)")
         p.add_argument("--reflex", default=None, help="reflex parameter file (default: the condition's committed set)")
+        p.add_argument("--features", choices=["positions", "observation"], default="positions",
+                       help="compared features: the 9 positions in rad (the thesis's tables, default) or the "
+                            "18-d observation with velocities")
 
     p = sub.add_parser("evaluate", help="MSE, MAE and DTW of pathological and corrected gait against the healthy one")
     p.add_argument("--condition", required=True, help="named condition or spec string")

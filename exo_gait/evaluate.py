@@ -3,9 +3,12 @@
 The thesis's Tables 5.2–5.6: for one condition, the pathological gait (reflex controller alone) and,
 when an exoskeleton policy is given, the corrected gait are walked `rollouts` times (seeds
 seed .. seed+rollouts-1 of small Gaussian initial-state noise, all rollouts of one gait in one
-batch) and each rollout is compared with the healthy reference on the 18-d observation
-trajectories (`exo_gait.sim.observation`: DoF positions with pelvis_tx zeroed, then the 9
-velocities; rad, m, rad/s, m/s) sampled every 10 ms.
+batch) and each rollout is compared with the healthy reference sampled every 10 ms, on one of
+two feature sets (FEATURES, named in the JSON):
+- "positions" (the default, and the thesis's: "joint trajectories consist of values of each joint
+  in [rad]"): the 9 DoF positions with pelvis_tx zeroed (rad; pelvis_ty in m);
+- "observation": the policy's 18-d observation (`exo_gait.sim.observation`: those positions, then
+  the 9 velocities, rad/s and m/s), where the velocities dominate MSE and MAE.
 
 Alignment in time (ALIGNMENT below says the same in the JSON):
 - both trajectories start at t = 0 s: the rollout at its initial state, the reference at its first
@@ -43,8 +46,10 @@ METRICS = ("mse", "mae", "dtw")
 NOBS = 2 * len(DOF_NAMES)
 NACTION = len(EXO_JOINTS)
 MAX_GAP = 2.5  # periods: a larger hole between reference samples is an error, not interpolated
+FEATURES = {"positions": slice(0, len(DOF_NAMES)), "observation": slice(0, 2 * len(DOF_NAMES))}
+"""Feature set -> columns of the 18-d observation compared (see the module docstring)."""
 ALIGNMENT = (
-    "18-d observations (pelvis_tx zeroed; rad, m, rad/s, m/s) every 10 ms, both from t = 0 s; a "
+    "the feature set's columns of the observation (pelvis_tx zeroed) every 10 ms, both from t = 0 s; a "
     "rollout is compared over its walked span (up to its fall time when it fell); MSE/MAE over the "
     "same time span from the start, truncated to the shorter of rollout and reference, summed over "
     "features and averaged over time; DTW: whole walked span vs the reference, open end, "
@@ -222,11 +227,19 @@ def walk_rollouts(condition: str, exo_policy: Policy | None = None, rollouts: in
     return gaits
 
 
-def compare(gait: Gait, reference: Gait) -> dict:
+def check_features(features: str) -> slice:
+    if features not in FEATURES:
+        raise ValueError(f"features {features!r}: expected one of {sorted(FEATURES)} "
+                         "(positions: the thesis's tables; observation: positions and velocities)")
+    return FEATURES[features]
+
+
+def compare(gait: Gait, reference: Gait, features: str = "positions") -> dict:
     """MSE, MAE (same span from t = 0, truncated to the shorter) and normalized open-end DTW of one
-    gait's observations against the reference's; JSON-ready (see the module docstring)."""
-    query = check_trajectory(gait.observations, f"{gait.label or 'gait'} observations", NOBS)
-    ref = check_trajectory(reference.observations, "reference observations", NOBS)
+    gait's `features` against the reference's; JSON-ready (see the module docstring)."""
+    cols = check_features(features)
+    query = check_trajectory(gait.observations, f"{gait.label or 'gait'} observations", NOBS)[:, cols]
+    ref = check_trajectory(reference.observations, "reference observations", NOBS)[:, cols]
     n = min(len(query), len(ref))
     result = dtw(query, ref, open_end=True, step_pattern="symmetric2", return_path=False)
     return {
@@ -256,9 +269,10 @@ def summarize(per_rollout: list[dict]) -> dict:
 
 def run_evaluation(condition: str, exo_policy: Policy | None = None, rollouts: int = 10, seed: int = 0,
                    duration: float = 10.0, reference: str | Path | Gait = DEFAULT_REFERENCE,
-                   noise: float = 0.01, reflex: str | Path | None = None) -> Evaluation:
+                   noise: float = 0.01, reflex: str | Path | None = None, features: str = "positions") -> Evaluation:
     """`evaluate`, keeping the gaits (for figures). `reference` may be a loaded Gait."""
     _check_settings(rollouts, duration, noise)
+    check_features(features)
     ref = reference if isinstance(reference, Gait) else load_reference(reference)
     ref_name = "given Gait" if isinstance(reference, Gait) else str(reference)
     if ref.t[-1] + 1e-9 < duration:
@@ -276,19 +290,20 @@ def run_evaluation(condition: str, exo_policy: Policy | None = None, rollouts: i
         "period": PERIOD,
         "reference": ref_name,
         "reference_duration": float(ref.t[-1]),
+        "features": features,
         "alignment": ALIGNMENT,
     }
     gaits = {}
     for kind, policy in kinds.items():
         gaits[kind] = walk_rollouts(condition, policy, rollouts, seed, duration, noise, reflex,
                                     label=f"{kind} {condition}")
-        summary[kind] = summarize([dict(seed=seed + i, **compare(g, ref)) for i, g in enumerate(gaits[kind])])
+        summary[kind] = summarize([dict(seed=seed + i, **compare(g, ref, features)) for i, g in enumerate(gaits[kind])])
     return Evaluation(summary, ref, gaits)
 
 
 def evaluate(condition: str, exo_policy: Policy | None = None, rollouts: int = 10, seed: int = 0,
              duration: float = 10.0, reference: str | Path | Gait = DEFAULT_REFERENCE,
-             noise: float = 0.01, reflex: str | Path | None = None) -> dict:
+             noise: float = 0.01, reflex: str | Path | None = None, features: str = "positions") -> dict:
     """Pathological (and, with `exo_policy`, corrected) gait of `condition` vs the healthy reference.
 
     exo_policy: callable observation (nsim, 18) -> exo torques (nsim, 4) N·m, called every
@@ -296,8 +311,9 @@ def evaluate(condition: str, exo_policy: Policy | None = None, rollouts: int = 1
     rollouts: seeds seed .. seed+rollouts-1 of initial-state noise (std `noise`, rad).
     duration: s walked per rollout. reference: healthy gait bag directory (or a loaded Gait).
     reflex: reflex parameter file (default: the set committed for the condition).
+    features: "positions" (the thesis's tables) or "observation" (positions and velocities).
     Returns a JSON-ready dict: settings, "pathological" and (with a policy) "corrected", each
     {"mse"|"mae"|"dtw": {"mean", "std"}, "falls", "mean_walked_time" (s), "rollouts": [...]}.
     Units: those of the observations (rad, rad/s; m, m/s for pelvis_ty), squared for MSE and DTW.
     """
-    return run_evaluation(condition, exo_policy, rollouts, seed, duration, reference, noise, reflex).summary
+    return run_evaluation(condition, exo_policy, rollouts, seed, duration, reference, noise, reflex, features).summary

@@ -1,7 +1,9 @@
 """Trajectory metrics for comparing gaits: dynamic time warping (DTW), MSE and MAE (DESIGN.md §5).
 
 All metrics take trajectories as arrays of shape (T, D): T time samples of D features (for the
-gait evaluation, D = 18 joint angles in radians). A 1-D array is read as one feature (D = 1).
+gait evaluation: the 9 DoF positions with pelvis_tx zeroed, rad and m, as the thesis's tables;
+or the 18-d observation, positions then velocities, rad/s and m/s). A 1-D array is read as one
+feature (D = 1).
 The local cost between two samples is the squared Euclidean distance summed over features, so
 DTW, MSE and MAE all come out in (input unit)**2 (MAE: input unit).
 

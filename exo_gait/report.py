@@ -224,7 +224,7 @@ def gait_figures(name: str, gaits: Mapping[str, Gait], fig_dir: str | Path) -> l
 # ----------------------------------------------------------------------------------------------
 def _settings(rows: Sequence[Mapping]) -> list[str]:
     first = rows[0]
-    keys = ("reference", "reference_duration", "duration", "rollouts", "seeds", "noise")
+    keys = ("reference", "reference_duration", "duration", "rollouts", "seeds", "noise", "features")
     lines = [f"- {k}: {first.get(k)}" for k in keys if k in first]
     if "alignment" in first:
         lines.append(f"- alignment: {first['alignment']}")
@@ -248,8 +248,10 @@ def write_report(out_dir: str | Path, rows: Sequence[Mapping], trace_sets: Mappi
     fig_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "evaluation.json").write_text(json.dumps(list(rows), indent=2) + "\n", encoding="utf-8")
 
-    md = [f"# {title}", "", "Losses of each gait against the healthy reference (DESIGN §5), mean ± std over "
-          "rollouts; MSE and DTW in squared observation units, MAE in observation units (rad, rad/s).", ""]
+    md = [f"# {title}", "", "Losses of each gait against the healthy reference, mean ± std over rollouts, on "
+          f"the feature set `{rows[0].get('features', 'positions')}` (positions: the 9 DoF positions, pelvis_tx "
+          "zeroed, as the thesis's tables; observation: positions and velocities); MSE and DTW in squared "
+          "units, MAE in units (rad, m; rad/s, m/s).", ""]
     md += _settings(rows) + ["", "## Losses", "", results_tables(rows)]
     falls = sum(r[k]["falls"] for r in rows for k in GAIT_KINDS if k in r)
     if falls:
@@ -285,7 +287,7 @@ def write_report(out_dir: str | Path, rows: Sequence[Mapping], trace_sets: Mappi
 def report_command(out: str | Path, conditions: Sequence[str], policy: Policy | None = None, rollouts: int = 10,
                    seed: int = 0, runs: RunDirs = (), duration: float = 10.0,
                    reference: str | Path = DEFAULT_REFERENCE, noise: float = 0.01, algorithm: str = "policy",
-                   reflex: str | Path | None = None) -> Path:
+                   reflex: str | Path | None = None, features: str = "positions") -> Path:
     """`exo-gait report`: evaluate each condition (pathological and, with `policy`, corrected;
     see exo_gait.evaluate.evaluate), then write the report with the figures of each condition's
     first rollout (seed `seed`). Returns the path of report.md."""
@@ -294,7 +296,7 @@ def report_command(out: str | Path, conditions: Sequence[str], policy: Policy | 
     ref = load_reference(reference)
     rows, trace_sets = [], {}
     for condition in conditions:
-        ev = run_evaluation(condition, policy, rollouts, seed, duration, ref, noise, reflex)
+        ev = run_evaluation(condition, policy, rollouts, seed, duration, ref, noise, reflex, features)
         ev.summary["reference"] = str(reference)
         rows.append({"algorithm": algorithm if policy is not None else "none (reflex only)", **ev.summary})
         trace_sets[condition] = {"healthy": ref, **{k: v[0] for k, v in ev.gaits.items()}}

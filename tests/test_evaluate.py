@@ -72,7 +72,7 @@ def test_the_policy_callable_is_used_and_a_large_constant_torque_changes_the_cor
 
     def push(obs):
         calls.append(obs.shape)
-        return np.tile([2.0, -2.0, 2.0, -2.0], (obs.shape[0], 1))  # ±48 N·m on hips and knees
+        return np.tile([48.0, -48.0, 48.0, -48.0], (obs.shape[0], 1))  # ±48 N·m on hips and knees
 
     result = evaluate("healthy", exo_policy=push, rollouts=2, duration=1.0, reference=reference_bag)
     assert calls and set(calls) == {(2, 18)}
@@ -211,3 +211,25 @@ def test_a_policy_with_the_wrong_action_shape_is_refused_with_a_clear_error(refe
 def test_bad_settings_are_refused(reference_bag, kwargs, match):
     with pytest.raises(ValueError, match=match):
         evaluate("healthy", reference=reference_bag, **{"rollouts": 1, "duration": 0.5, **kwargs})
+
+
+def test_positions_are_the_thesis_features_and_observation_adds_the_velocities(reference_bag):
+    """Positions (the default): the 9 DoF positions with pelvis_tx zeroed; the JSON names the set.
+    Checked against MSE/MAE/DTW computed here on the gaits' own columns."""
+    from exo_gait.evaluate import run_evaluation
+    from exo_gait.metrics import dtw as dtw_of
+
+    ev = run_evaluation("weak_hamstring", rollouts=1, duration=DURATION, reference=reference_bag)
+    obs = run_evaluation("weak_hamstring", rollouts=1, duration=DURATION, reference=reference_bag,
+                         features="observation").summary
+    assert ev.summary["features"] == "positions" and obs["features"] == "observation"
+    gait, ref = ev.gaits["pathological"][0].observations, ev.reference.observations
+    n = min(len(gait), len(ref))
+    q, r = gait[:n, :9], ref[:n, :9]
+    got = ev.summary["pathological"]
+    assert got["mse"]["mean"] == pytest.approx(float(((q - r) ** 2).sum(axis=1).mean()), rel=1e-12)
+    assert got["mae"]["mean"] == pytest.approx(float(np.abs(q - r).sum(axis=1).mean()), rel=1e-12)
+    assert got["dtw"]["mean"] == pytest.approx(dtw_of(gait[:, :9], ref[:, :9], open_end=True).normalized_distance)
+    assert obs["pathological"]["mse"]["mean"] > 10 * got["mse"]["mean"]  # velocities dominate
+    with pytest.raises(ValueError, match="features 'angles'"):
+        evaluate("healthy", rollouts=1, duration=0.1, reference=reference_bag, features="angles")
