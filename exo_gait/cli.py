@@ -130,6 +130,17 @@ def cmd_up(args: argparse.Namespace) -> int:
     return run_from_args(args)
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from exo_gait.sweep import sweep, table
+
+    records = sweep(args.matrix, args.address, args.results, args.cpus_per_run)
+    if args.json:
+        print(json.dumps(records, indent=2))
+    else:
+        print(table(records))
+    return 0
+
+
 def cmd_replay(args: argparse.Namespace) -> int:
     from exo_gait.nodes.graph import environment_domain_id, replay
 
@@ -343,6 +354,14 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("up", help="start the ROS 2 node graph, one process per node, and summarize the run")
     graph_arguments(p)
     p.set_defaults(func=cmd_up)
+
+    p = sub.add_parser("sweep", help="run an experiment matrix (train + evaluate each run) as Ray tasks, resumably")
+    p.add_argument("--matrix", required=True, help="matrix YAML, e.g. params/experiments/thesis.yaml")
+    p.add_argument("--address", default=None, help="an existing Ray cluster (default: start a local instance)")
+    p.add_argument("--results", default=None, metavar="FILE", help="merge the records into this JSON (e.g. docs/results/matrix.json)")
+    p.add_argument("--cpus-per-run", type=int, default=2, help="CPUs a run reserves (default 2)")
+    p.add_argument("--json", action="store_true", help="print the records as JSON (default: a table)")
+    p.set_defaults(func=cmd_sweep)
 
     p = sub.add_parser("replay", help="play a recorded bag onto the ROS 2 graph, /clock included")
     p.add_argument("bag", help="rosbag2 bag directory (metadata.yaml + .mcap)")

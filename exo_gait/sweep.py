@@ -1,0 +1,223 @@
+"""`exo-gait sweep`: an experiment matrix (params/experiments/*.yaml) as Ray tasks.
+
+    exo-gait sweep --matrix params/experiments/thesis.yaml --results docs/results/matrix.json
+    exo-gait sweep --matrix params/experiments/thesis.yaml --address ray://head:10001   # a cluster
+
+A matrix lists runs; a run trains one policy (one seed) on its conditions and evaluates it on them
+and on its zero-shot conditions. Each run is one Ray task (Ray core: the runs are independent long
+jobs that already checkpoint and resume themselves, so a task per run is all the machinery needed;
+Tune's trial schedulers and search spaces would add nothing here). Without `--address` a local Ray
+instance is started on this machine; with it, an existing cluster is used.
+
+Resumable: a run whose `evaluation.json` exists is skipped (its records are read back); a run with
+a checkpoint and no evaluation resumes its training. Each run writes its run directory
+(`<out_dir>/<name>/`: checkpoint, TensorBoard logs, config.yaml, policy.pt, evaluation.json) and
+copies its policy to `<policies_dir>/<name>.pt`, name = `<algorithm>_<condition or unified>_s<seed>`.
+The records (one per run and evaluated condition) are merged into `--results` as they land.
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from exo_gait.irl.train import REPO
+
+GAIT_KINDS = ("pathological", "corrected")
+
+
+@dataclass(frozen=True)
+class Run:
+    """One training run of a matrix and the conditions its policy is evaluated on."""
+
+    experiment: str  # single, unified (zero_shot records come from a unified run)
+    algorithm: str  # the label in tables and file names (gail, gail_sn, gail_gp, vail_gp, ...)
+    config: str  # training config (params/train/*.yaml)
+    trained_on: tuple[str, ...]
+    steps: int  # policy steps to train
+    seed: int = 0
+    set: tuple[str, ...] = ()  # extra `--set` overrides of the config
+    zero_shot: tuple[str, ...] = ()
+
+    @property
+    def name(self) -> str:
+        target = self.trained_on[0] if len(self.trained_on) == 1 else "unified"
+        return f"{self.algorithm}_{target}_s{self.seed}"
+
+
+@dataclass(frozen=True)
+class Matrix:
+    runs: tuple[Run, ...]
+    evaluation: dict = field(default_factory=dict)  # rollouts, duration, seed, features
+    out_dir: Path = REPO / "runs" / "sweep"
+    policies_dir: Path = REPO / "params" / "policies"
+
+
+def _resolve(p) -> Path:
+    p = Path(p)
+    return p if p.is_absolute() else REPO / p
+
+
+def load_matrix(path: str | Path) -> Matrix:
+    """A matrix YAML: `runs` (each with `seeds: [...]` expanded into one Run per seed),
+    `evaluation`, `out_dir`, `policies_dir`. Errors name the run and the key."""
+    path = Path(path)
+    data = yaml.safe_load(path.read_text()) or {}
+    runs = []
+    known = {"experiment", "algorithm", "config", "trained_on", "steps", "seeds", "seed", "set", "zero_shot"}
+    for k, item in enumerate(data.get("runs") or []):
+        unknown = set(item) - known
+        missing = {"experiment", "algorithm", "config", "trained_on", "steps"} - set(item)
+        if unknown or missing:
+            raise ValueError(f"{path}: runs[{k}] has unknown keys {sorted(unknown)} / lacks {sorted(missing)}; "
+                             f"expected {sorted(known)}")
+        for seed in item.get("seeds", [item.get("seed", 0)]):
+            runs.append(Run(item["experiment"], item["algorithm"], item["config"], tuple(item["trained_on"]),
+                            int(item["steps"]), int(seed), tuple(item.get("set", ())), tuple(item.get("zero_shot", ()))))
+    if not runs:
+        raise ValueError(f"{path}: no runs; list them under `runs:`")
+    names = [r.name for r in runs]
+    if len(set(names)) != len(names):
+        raise ValueError(f"{path}: runs repeat {sorted({n for n in names if names.count(n) > 1})}")
+    return Matrix(tuple(runs), dict(data.get("evaluation") or {}), _resolve(data.get("out_dir", "runs/sweep")),
+                  _resolve(data.get("policies_dir", "params/policies")))
+
+
+def exo_cost(torques: np.ndarray, velocities: np.ndarray, period: float = 0.01) -> dict:
+    """What the assistance costs, per exo joint (hip_r, knee_r, hip_l, knee_l): RMS torque (N·m),
+    mean absolute mechanical power |τ·q̇| (W) and smoothness, mean |Δτ| per control period (N·m per
+    `period` s). torques, velocities: (T, n, 4) at the policy's calls."""
+    from exo_gait.model import EXO_JOINTS
+
+    out = {}
+    for j, joint in enumerate(EXO_JOINTS):
+        tau, qd = torques[..., j], velocities[..., j]
+        out[joint] = {"rms_torque_nm": float(np.sqrt(np.mean(tau**2))),
+                      "mean_abs_power_w": float(np.mean(np.abs(tau * qd))),
+                      "mean_abs_dtorque_nm": float(np.mean(np.abs(np.diff(tau, axis=0)))) if len(tau) > 1 else 0.0}
+    return out
+
+
+def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: dict) -> list[dict]:
+    """One record per evaluated condition (trained_on, then zero_shot)."""
+    from exo_gait.evaluate import evaluate
+    from exo_gait.irl.policy import load_policy_file
+    from exo_gait.model import DOF_NAMES, EXO_JOINTS
+
+    vel_cols = [len(DOF_NAMES) + DOF_NAMES.index(j) for j in EXO_JOINTS]
+    records = []
+    for condition in (*run.trained_on, *run.zero_shot):
+        runner = load_policy_file(policy_file)
+        calls = []
+
+        def policy(obs, runner=runner, calls=calls):
+            tau = runner.torque(obs)
+            calls.append((tau.copy(), obs[:, vel_cols].copy()))
+            return tau
+
+        result = evaluate(condition, exo_policy=policy, rollouts=int(evaluation.get("rollouts", 10)),
+                          seed=int(evaluation.get("seed", 0)), duration=float(evaluation.get("duration", 10.0)),
+                          features=str(evaluation.get("features", "positions")))
+        record = {
+            "experiment": "zero_shot" if condition in run.zero_shot else run.experiment,
+            "algorithm": run.algorithm, "trained_on": list(run.trained_on), "condition": condition,
+            "seed": run.seed, "steps": train_summary.get("steps"), "wall_s": train_summary.get("wall_s"),
+            "features": result["features"], "rollouts": result["rollouts"], "eval_seed": result["seeds"][0],
+            "duration": result["duration"], "run": run.name,
+            "policy": str(policy_file.relative_to(REPO)) if policy_file.is_relative_to(REPO) else str(policy_file),
+        }
+        for kind in GAIT_KINDS:
+            g = result[kind]
+            record[kind] = {m: g[m]["mean"] for m in ("mse", "mae")} | {"dtw": g["dtw"], "falls": g["falls"]}
+        tau = np.stack([c[0] for c in calls])
+        qd = np.stack([c[1] for c in calls])
+        record["exo"] = exo_cost(tau, qd)
+        records.append(record)
+    return records
+
+
+def run_one(run: Run, matrix: Matrix) -> list[dict]:
+    """Train (or resume) and evaluate one run; skipped when its evaluation exists."""
+    from exo_gait.irl.train import load_config, train_config
+
+    run_dir = matrix.out_dir / run.name
+    done = run_dir / "evaluation.json"
+    if done.exists():
+        return json.loads(done.read_text())
+    conditions = "[" + ", ".join(run.trained_on) + "]"
+    cfg = load_config(_resolve(run.config), [*run.set, f"seed={run.seed}", f"total_steps={run.steps}",
+                                              f"env.conditions={conditions}", f"name={run.name}"])
+    t0 = time.perf_counter()
+    resume = (run_dir / "checkpoint.pt").exists()
+    summary = train_config(cfg, resume=resume, run_dir=run_dir, progress=False)
+    wall_file = run_dir / "wall_s.txt"  # training wall-clock summed over resumed sittings
+    wall = (float(wall_file.read_text()) if resume and wall_file.exists() else 0.0) + time.perf_counter() - t0
+    wall_file.write_text(f"{wall:.1f}\n")
+    matrix.policies_dir.mkdir(parents=True, exist_ok=True)
+    policy = matrix.policies_dir / f"{run.name}.pt"
+    shutil.copyfile(summary["policy_file"], policy)
+    records = evaluate_run(run, policy, matrix.evaluation, {"steps": summary["steps"], "wall_s": round(wall, 1)})
+    tmp = done.with_suffix(".tmp")
+    tmp.write_text(json.dumps(records, indent=2) + "\n")
+    os.replace(tmp, done)
+    return records
+
+
+def merge_results(path: Path, records: list[dict]) -> None:
+    """Merge records into the results JSON list, replacing those of the same run and condition."""
+    old = json.loads(path.read_text()) if path.exists() else []
+    keys = {(r["run"], r["condition"]) for r in records}
+    merged = [r for r in old if (r.get("run"), r.get("condition")) not in keys] + records
+    merged.sort(key=lambda r: (r["experiment"], r["algorithm"], r["condition"], r["seed"]))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(merged, indent=2) + "\n")
+    os.replace(tmp, path)
+
+
+def table(records: list[dict]) -> str:
+    """One line per record: experiment, algorithm, condition, seed, DTW pathological → corrected."""
+    lines = [f"{'experiment':<10} {'algorithm':<13} {'condition':<40} {'seed':>4} {'DTW path.':>10} {'DTW corr.':>10} "
+             f"{'falls':>6}"]
+    for r in sorted(records, key=lambda r: (r["experiment"], r["algorithm"], r["condition"], r["seed"])):
+        p, c = r["pathological"], r["corrected"]
+        lines.append(f"{r['experiment']:<10} {r['algorithm']:<13} {r['condition']:<40} {r['seed']:>4} "
+                     f"{p['dtw']['mean']:>10.4f} {c['dtw']['mean']:>10.4f} {c['falls']:>6}")
+    return "\n".join(lines)
+
+
+def sweep(matrix_path: str | Path, address: str | None = None, results: str | Path | None = None,
+          cpus_per_run: int = 2, progress: bool = True) -> list[dict]:
+    """Run every run of the matrix as a Ray task (see the module docstring); returns all records."""
+    import ray
+    from tqdm import tqdm
+
+    matrix = load_matrix(matrix_path)
+    if address:
+        ray.init(address=address, log_to_driver=False)
+    else:
+        ray.init(num_cpus=max(cpus_per_run, os.cpu_count() or 1), include_dashboard=False, log_to_driver=False,
+                 runtime_env={"env_vars": {"PYTHONPATH": str(REPO)}})
+    try:
+        task = ray.remote(num_cpus=cpus_per_run)(run_one)
+        pending = {task.remote(run, matrix): run for run in matrix.runs}
+        records = []
+        with tqdm(total=len(pending), desc=f"sweep {Path(matrix_path).name}", unit="run", disable=not progress) as bar:
+            while pending:
+                ready, _ = ray.wait(list(pending), num_returns=1)
+                run = pending.pop(ready[0])
+                got = ray.get(ready[0])
+                records += got
+                if results:
+                    merge_results(_resolve(results), got)
+                bar.set_postfix(last=run.name)
+                bar.update(1)
+    finally:
+        ray.shutdown()
+    return records

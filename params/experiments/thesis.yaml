@@ -1,0 +1,37 @@
+# The thesis's experiment matrix (Tables 5.2-5.6, A.1, A.2), run by
+#   exo-gait sweep --matrix params/experiments/thesis.yaml --results docs/results/matrix.json
+# Each run trains one policy (resumable) and evaluates it on its conditions: 10 rollouts x 10 s,
+# the same seeds for the pathological and the corrected gait, on the thesis's features (positions).
+# A rerun skips finished runs and resumes killed ones from their checkpoints.
+evaluation: {rollouts: 10, duration: 10.0, seed: 0, features: positions}
+out_dir: runs/sweep/thesis          # run directories
+policies_dir: params/policies       # <algo>_<condition or unified>_s<seed>.pt
+runs:
+  # single patient (Tables 5.2, A.1, A.2): vanilla GAIL, SN, GP, SN+GP on three patients
+  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [short_hamstring], steps: 6000000}
+  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [weak_hamstring], steps: 6000000}
+  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [weak_iliopsoas], steps: 6000000}
+  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [short_hamstring], steps: 6000000}
+  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [weak_hamstring], steps: 6000000}
+  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [weak_iliopsoas], steps: 6000000}
+  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [short_hamstring], steps: 6000000, seeds: [0, 1, 2]}
+  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [weak_hamstring], steps: 6000000}
+  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [weak_iliopsoas], steps: 6000000}
+  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [short_hamstring], steps: 6000000}
+  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [weak_hamstring], steps: 6000000}
+  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [weak_iliopsoas], steps: 6000000}
+  # unified over the three (Tables 5.3, 5.4), chunking k = 4 with temporal ensembling, 2e7 steps;
+  # each evaluated on the three and zero-shot on four unseen patients (Table 5.6)
+  - experiment: unified
+    algorithm: vail_gp
+    config: params/train/vail_gp.yaml
+    trained_on: [short_hamstring, weak_hamstring, weak_iliopsoas]
+    steps: 20000000
+    seeds: [0, 1, 2]
+    zero_shot: [short_hamstring_0.9, weak_hamstring_0.4, weak_hamstring_0.8+short_hamstring_0.9, short_iliopsoas_0.7]
+  - experiment: unified
+    algorithm: gail_lstm_gp
+    config: params/train/gail_lstm_gp.yaml
+    trained_on: [short_hamstring, weak_hamstring, weak_iliopsoas]
+    steps: 20000000
+    zero_shot: [short_hamstring_0.9, weak_hamstring_0.4, weak_hamstring_0.8+short_hamstring_0.9, short_iliopsoas_0.7]

@@ -1,0 +1,94 @@
+"""`exo-gait sweep` on the smoke matrix: two tiny runs as Ray tasks on a local instance; each writes
+its run directory, policy and evaluation; a rerun skips them; the records carry every field."""
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+FIELDS = {"experiment", "algorithm", "trained_on", "condition", "seed", "steps", "wall_s", "features",
+          "pathological", "corrected", "policy", "exo"}
+
+
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("sweep")
+    matrix = yaml.safe_load((REPO / "params/experiments/smoke.yaml").read_text())
+    matrix["out_dir"], matrix["policies_dir"] = str(tmp / "runs"), str(tmp / "policies")
+    path = tmp / "smoke.yaml"
+    path.write_text(yaml.safe_dump(matrix))
+    results = tmp / "matrix.json"
+    run = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(path), "--results", str(results)],
+                         capture_output=True, text=True, timeout=900, cwd=REPO)
+    assert run.returncode == 0, run.stderr[-3000:]
+    return tmp, path, results, run
+
+
+def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
+    tmp, _, results, run = smoke
+    for name in ("gail_gp_short_hamstring_s0", "vail_gp_unified_s0"):
+        assert (tmp / "runs" / name / "evaluation.json").is_file()
+        assert (tmp / "runs" / name / "config.yaml").is_file()
+        assert (tmp / "policies" / f"{name}.pt").is_file()
+    records = json.loads(results.read_text())
+    # single: 1 condition; unified: 2 trained + 1 zero-shot
+    assert sorted((r["experiment"], r["condition"]) for r in records) == [
+        ("single", "short_hamstring"), ("unified", "short_hamstring"), ("unified", "weak_hamstring"),
+        ("zero_shot", "short_hamstring_0.9")]
+    for r in records:
+        assert FIELDS <= set(r), FIELDS - set(r)
+        assert r["features"] == "positions" and r["steps"] >= 64
+        for kind in ("pathological", "corrected"):
+            assert set(r[kind]) == {"mse", "mae", "dtw", "falls"} and set(r[kind]["dtw"]) == {"mean", "std"}
+        assert set(r["exo"]) == {"hip_flexion_r", "knee_angle_r", "hip_flexion_l", "knee_angle_l"}
+        assert all(v["rms_torque_nm"] <= 50.0 for v in r["exo"].values())
+    assert "gail_gp" in run.stdout and "zero_shot" in run.stdout  # the table at the end
+
+
+def test_a_rerun_skips_finished_runs_and_gives_the_same_records(smoke):
+    tmp, path, results, _ = smoke
+    before = json.loads(results.read_text())
+    stamp = (tmp / "runs" / "gail_gp_short_hamstring_s0" / "checkpoint.pt").stat().st_mtime
+    run = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(path), "--results", str(results), "--json"],
+                         capture_output=True, text=True, timeout=600, cwd=REPO)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert (tmp / "runs" / "gail_gp_short_hamstring_s0" / "checkpoint.pt").stat().st_mtime == stamp
+    assert json.loads(results.read_text()) == before
+
+
+def test_a_record_reproduces_with_exo_gait_evaluate(smoke):
+    """Every number of a record comes back from `exo-gait evaluate` with its policy and settings."""
+    tmp, _, results, _ = smoke
+    r = next(x for x in json.loads(results.read_text()) if x["experiment"] == "single")
+    out = subprocess.run([str(BIN / "exo-gait"), "evaluate", "--policy", str(REPO / r["policy"]) if not Path(r["policy"]).is_absolute() else r["policy"],
+                          "--condition", r["condition"], "--rollouts", str(r["rollouts"]), "--seed", str(r["eval_seed"]),
+                          "--duration", str(r["duration"]), "--features", r["features"], "--json"],
+                         capture_output=True, text=True, timeout=300, cwd=REPO)
+    assert out.returncode == 0, out.stderr[-2000:]
+    got = json.loads(out.stdout)
+    for kind in ("pathological", "corrected"):
+        assert got[kind]["dtw"]["mean"] == pytest.approx(r[kind]["dtw"]["mean"], rel=1e-12)
+        assert got[kind]["mse"]["mean"] == pytest.approx(r[kind]["mse"], rel=1e-12)
+
+
+def test_exo_cost_of_a_known_torque_profile():
+    from exo_gait.sweep import exo_cost
+
+    t = np.arange(100) * 0.01
+    tau = np.zeros((100, 1, 4))
+    tau[:, 0, 0] = 10.0 * np.sign(np.sin(2 * np.pi * t))  # ±10 N·m square wave at the hip
+    qd = np.full((100, 1, 4), 2.0)  # 2 rad/s
+    cost = exo_cost(tau, qd)
+    hip = cost["hip_flexion_r"]
+    assert hip["rms_torque_nm"] == pytest.approx(np.sqrt(np.mean(tau[:, 0, 0] ** 2)))
+    assert hip["mean_abs_power_w"] == pytest.approx(np.mean(np.abs(tau[:, 0, 0])) * 2.0)
+    assert hip["mean_abs_dtorque_nm"] == pytest.approx(np.abs(np.diff(tau[:, 0, 0])).mean())
+    assert cost["knee_angle_l"] == {"rms_torque_nm": 0.0, "mean_abs_power_w": 0.0, "mean_abs_dtorque_nm": 0.0}
