@@ -39,6 +39,7 @@ import numpy as np
 import yaml
 from rosbags.rosbag2 import Reader, Writer
 from rosbags.rosbag2 import StoragePlugin
+from rosbags.rosbag2.enums import CompressionFormat, CompressionMode
 from rosbags.typesys import Stores, get_typestore
 
 from exo_gait.model import DOF_NAMES, MUSCLE_NAMES
@@ -202,6 +203,8 @@ class BagWriter:
         except OSError as exc:
             raise BagError(f"{self.path}: cannot create the bag directory ({exc}); check the path and permissions") from None
         self._writer = Writer(self._tmp / self.path.name, version=9, storage_plugin=StoragePlugin.MCAP)
+        # zstd inside the MCAP chunks (storage-level, as `ros2 bag record --storage-preset-profile zstd_fast`)
+        self._writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
         self._writer.open()
         self._connections: dict[str, Any] = {}
         self._state = "open"
