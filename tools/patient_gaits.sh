@@ -38,8 +38,10 @@ for c in $CONDITIONS; do
     --proximity 10 --proximity-to "$HEALTHY" \
     --generations 20 --popsize 12 --seed 2 --duration 8 --variants 9 --init-noise 0.025 --delay-jitter 0.002 \
     --push 5 --aggregate q75 --resample --rel-std 0.05 --nthread "$NTHREAD" --out "$OUT/$c.yaml"
-  best="$OUT/$c.yaml"
-  robust "$c" "$OUT/$c.mean.yaml" && best="$OUT/$c.mean.yaml"  # the distribution mean often generalizes better
+  # the distribution mean often generalizes better than the best sample; commit only a robust set
+  if robust "$c" "$OUT/$c.mean.yaml"; then best="$OUT/$c.mean.yaml"
+  elif robust "$c" "$OUT/$c.yaml"; then best="$OUT/$c.yaml"
+  else echo "$c: STILL FALLS; params/reflex/$c.yaml left as it was"; continue; fi
   cp "$best" "params/reflex/$c.yaml"
-  if robust "$c" "params/reflex/$c.yaml"; then echo "$c: re-optimized set ($best) is robust"; else echo "$c: STILL FALLS"; fi
+  echo "$c: re-optimized set ($best) is robust"
 done
