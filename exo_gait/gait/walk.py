@@ -1,9 +1,10 @@
 """Reflex-controlled walking: BatchSim + ReflexController over a batch of patients and gain sets.
 
 Per physics step (1 ms): the controller reads the sensors of the current state and returns the
-excitations; the simulator advances with them (and with the exoskeleton action, held over each
-10 ms control period by whoever calls). This is the step code the simulator node, the RL
-environment and the optimizer all run.
+excitations; the simulator advances with them (and with the exoskeleton torques in N·m, held
+over each control period by whoever calls). The RL environment, the optimizer, evaluation and
+`exo-gait walk` run this step; the simulator node runs its physics half (BatchSim.step) with the
+reflex controller in a node of its own.
 """
 from __future__ import annotations
 
@@ -94,7 +95,8 @@ class Walker:
         self.fall_time = np.full(self.nsim, np.nan)
 
     def set_params(self, reflex_params: np.ndarray, ids=None) -> None:
-        """New gain rows for simulations `ids` (all when None); takes effect at their next reset."""
+        """New parameter rows for simulations `ids` (all when None): the reflex gains act from the
+        next step, the initial-state offsets and initial load at their next reset."""
         ids = slice(None) if ids is None else ids
         self.params[ids] = reflex_params
         self.controller.set_params(self.params)
