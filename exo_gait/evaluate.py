@@ -67,6 +67,8 @@ class Gait:
     fell: whether the walk ended in a fall (then the trajectory ends at the fall).
     walked_time: s, the fall time, or the walk's duration when it did not fall.
     label: e.g. "healthy", "pathological short_hamstring seed 0".
+    leg_state: (T, 2) gait state per leg (r, l; LEG_STATE_NAMES index) when known, for gait cycles.
+    exo_torque: (T, 4) N·m applied by the exoskeleton (EXO_JOINTS order) when known.
     """
 
     t: np.ndarray
@@ -75,6 +77,8 @@ class Gait:
     fell: bool = False
     walked_time: float = 0.0
     label: str = ""
+    leg_state: np.ndarray | None = None
+    exo_torque: np.ndarray | None = None
 
     @property
     def observations(self) -> np.ndarray:
@@ -153,7 +157,7 @@ def checked_policy(policy: Policy, nsim: int) -> Policy:
 # ----------------------------------------------------------------------------------------------
 # The healthy reference
 # ----------------------------------------------------------------------------------------------
-def reference_gait(t, q, qd, name: str = "reference", period: float = PERIOD) -> Gait:
+def reference_gait(t, q, qd, name: str = "reference", period: float = PERIOD, leg_state=None) -> Gait:
     """A reference Gait from samples at times t (T,) s (shifted to start at 0), q, qd (T, 9),
     linearly resampled onto the `period` grid. Raises ValueError naming `name` for unsorted
     stamps, holes of more than MAX_GAP periods or sampling coarser than `period`."""
@@ -181,7 +185,11 @@ def reference_gait(t, q, qd, name: str = "reference", period: float = PERIOD) ->
     t = t - t[0]
     grid = np.arange(int(math.floor(t[-1] / period + 1e-9)) + 1) * period
     resample = (lambda x: np.column_stack([np.interp(grid, t, x[:, j]) for j in range(x.shape[1])]))
-    return Gait(grid, resample(q), resample(qd), fell=False, walked_time=float(grid[-1]), label="healthy")
+    states = None
+    if leg_state is not None:  # a state holds until the next sample: the latest at or before each grid time
+        states = np.asarray(leg_state)[np.clip(np.searchsorted(t, grid + 1e-9, side="right") - 1, 0, len(t) - 1)]
+    return Gait(grid, resample(q), resample(qd), fell=False, walked_time=float(grid[-1]), label="healthy",
+                leg_state=states)
 
 
 def load_reference(path: str | Path = DEFAULT_REFERENCE, period: float = PERIOD) -> Gait:
@@ -194,7 +202,8 @@ def load_reference(path: str | Path = DEFAULT_REFERENCE, period: float = PERIOD)
     except BagError as exc:
         raise BagError(f"healthy reference bag: {exc}. Record one with `exo-gait walk --condition "
                        f"healthy --duration 30 --record {path}` or pass another reference") from None
-    return reference_gait(rec.t, rec.q, rec.qd, name=f"healthy reference bag {path}", period=period)
+    return reference_gait(rec.t, rec.q, rec.qd, name=f"healthy reference bag {path}", period=period,
+                          leg_state=rec.leg_state)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -223,7 +232,8 @@ def walk_rollouts(condition: str, exo_policy: Policy | None = None, rollouts: in
             fell = True
         walked_time = round(float(tr.fall_time[i]) if tr.fell[i] else float(tr.t[end - 1]), 6)
         gaits.append(Gait(tr.t[:end].copy(), tr.q[i, :end].copy(), tr.qd[i, :end].copy(), fell=fell,
-                          walked_time=walked_time, label=f"{label or condition} seed {s}".strip()))
+                          walked_time=walked_time, label=f"{label or condition} seed {s}".strip(),
+                          leg_state=tr.leg_state[i, :end].copy(), exo_torque=tr.exo_torque[i, :end].copy()))
     return gaits
 
 

@@ -5,7 +5,7 @@ Uses matplotlib's Agg backend (no display needed).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import matplotlib
 
@@ -237,5 +237,35 @@ def plot_training_curves(
     ax.legend(fontsize=8)
     if title:
         ax.set_title(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_gait_cycles(curves: Mapping[str, np.ndarray], labels: Sequence[str], path: str | Path, ylabel: str,
+                     title: str = "") -> Path:
+    """The field's standard figure: one panel per column (joint), each gait's mean ± std over its
+    cycles against 0–100 % of the gait cycle (from right heel strike).
+
+    curves: gait label -> cycles (n, 101, k) (measure.gait_cycles); labels: the k panel titles.
+    ylabel: the unit of the values (e.g. "angle (deg)", "torque (N·m)"). Returns the PNG path."""
+    k = len(labels)
+    fig, axes = plt.subplots(1, k, figsize=(3.4 * k, 3.2), squeeze=False)
+    pct = np.linspace(0.0, 100.0, 101)
+    for j, ax in enumerate(axes[0]):
+        for label, cycles in curves.items():
+            if len(cycles) == 0:
+                continue
+            mean, std = cycles[:, :, j].mean(axis=0), cycles[:, :, j].std(axis=0)
+            color = _gait_color(label) or GAIT_COLORS.get(label, None)
+            ax.plot(pct, mean, color=color, lw=1.6, label=f"{label} ({len(cycles)} cycles)")
+            ax.fill_between(pct, mean - std, mean + std, color=color, alpha=0.2, lw=0)
+        ax.set_title(labels[j], fontsize=10)
+        ax.set_xlabel("gait cycle (%)")
+        ax.grid(alpha=0.3)
+        ax.set_xlim(0, 100)
+    axes[0, 0].set_ylabel(ylabel)
+    axes[0, -1].legend(fontsize=7, loc="best")
+    if title:
+        fig.suptitle(title)
     fig.tight_layout()
     return _save(fig, path)

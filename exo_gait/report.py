@@ -19,7 +19,15 @@ import numpy as np
 
 from exo_gait.evaluate import DEFAULT_REFERENCE, GAIT_KINDS, METRICS, PERIOD, Gait, Policy, load_reference, run_evaluation
 from exo_gait.metrics import dtw
-from exo_gait.plots import plot_dof_trajectories, plot_dtw_matching, plot_stick_overlay, plot_training_curves
+from exo_gait.gait.measure import gait_cycles
+from exo_gait.model import DOF_NAMES, EXO_JOINTS
+from exo_gait.plots import (
+    plot_dof_trajectories,
+    plot_dtw_matching,
+    plot_gait_cycles,
+    plot_stick_overlay,
+    plot_training_curves,
+)
 
 DTW_TAG = "eval/dtw"
 STRIDE_WINDOW = 1.2  # s: the stick figures span about one stride
@@ -216,6 +224,37 @@ def gait_figures(name: str, gaits: Mapping[str, Gait], fig_dir: str | Path) -> l
                 "left legs dashed.",
                 plot_stick_overlay(panels, fig_dir / f"{slug}_stick_figures.png",
                                          title=f"{display_name(name)}: overlaid after DTW alignment")))
+    out += gait_cycle_figures(name, gaits, fig_dir)
+    return out
+
+
+CYCLE_JOINTS = ("hip_flexion_r", "knee_angle_r", "ankle_angle_r")
+
+
+def gait_cycle_figures(name: str, gaits: Mapping[str, Gait], fig_dir: Path) -> list[tuple[str, Path]]:
+    """Joint angles over the right leg's gait cycle (mean ± std over strides) of every gait with
+    leg states; the exoskeleton's torque and power per joint over the cycle of the corrected gait."""
+    slug = _slug(name)
+    cols = [DOF_NAMES.index(j) for j in CYCLE_JOINTS]
+    angles = {k: gait_cycles(g.leg_state, np.degrees(g.q[:, cols])) for k, g in gaits.items() if g.leg_state is not None}
+    out = []
+    if angles:
+        out.append((f"Joint angles over the gait cycle (0–100 % from right heel strike), {display_name(name)}: "
+                    "mean ± std over strides.",
+                    plot_gait_cycles(angles, CYCLE_JOINTS, fig_dir / f"{slug}_gait_cycle_angles.png", "angle (deg)",
+                                     f"{display_name(name)}: joint angles over the gait cycle")))
+    corrected = gaits.get("corrected")
+    if corrected is not None and corrected.exo_torque is not None and corrected.leg_state is not None:
+        vel = corrected.qd[:, [DOF_NAMES.index(j) for j in EXO_JOINTS]]
+        torque = gait_cycles(corrected.leg_state, corrected.exo_torque)
+        power = gait_cycles(corrected.leg_state, corrected.exo_torque * vel)
+        out.append((f"Exoskeleton torque over the gait cycle, {display_name(name)} (N·m, mean ± std over strides).",
+                    plot_gait_cycles({"corrected": torque}, EXO_JOINTS, fig_dir / f"{slug}_gait_cycle_exo_torque.png",
+                                     "torque (N·m)", f"{display_name(name)}: exoskeleton torque")))
+        out.append((f"Exoskeleton mechanical power τ·q̇ over the gait cycle, {display_name(name)} (W; positive: "
+                    "the exoskeleton does work on the body).",
+                    plot_gait_cycles({"corrected": power}, EXO_JOINTS, fig_dir / f"{slug}_gait_cycle_exo_power.png",
+                                     "power (W)", f"{display_name(name)}: exoskeleton power")))
     return out
 
 

@@ -111,7 +111,8 @@ def _synthetic_trace(stride=1.0, shift_l=0.5, stance=0.6, seconds=10.0, speed=1.
     load[0, int(3.0 / period), 0] = 1.7  # one peak at 3 s
     return WalkTrace(
         t=t, q=q, qd=np.zeros_like(q), leg_load=load, leg_state=leg_state, excitation=np.full((1, T, 14), 0.1),
-        knee_limit_torque=np.zeros((1, T, 2)), fall_time=np.array([np.nan]), initial_height=np.array([0.95]),
+        knee_limit_torque=np.zeros((1, T, 2)), exo_torque=np.zeros((1, T, 4)), fall_time=np.array([np.nan]),
+        initial_height=np.array([0.95]),
         conditions=["healthy"], period=period,
     )
 

@@ -107,7 +107,8 @@ def test_report_writes_report_md_and_every_png_it_references_exists_and_is_not_e
     assert md_path == out / "report.md"
     md = md_path.read_text(encoding="utf-8")
     images = IMAGE.findall(md)
-    assert len(images) == 2 * 3 + 1  # per condition: trajectories, DTW matching, stick figures; + training
+    # per condition: trajectories, DTW matching, stick figures, gait-cycle angles, exo torque and power; + training
+    assert len(images) == 2 * 6 + 1
     for rel in images:
         png = out / rel
         assert png.is_file() and png.stat().st_size > 1000, rel
@@ -176,3 +177,29 @@ def test_stick_frames_are_taken_at_dtw_matched_indices():
 def test_stick_figure_points_refuse_bad_joint_angles():
     with pytest.raises(ValueError, match=r"expected finite \(T, 9\)"):
         stick_figure_points(np.zeros((3, 8)))
+
+
+def test_gait_cycles_of_a_known_stride_pattern():
+    from exo_gait.gait.measure import gait_cycles
+
+    leg_state = np.full((100, 2), 3)
+    leg_state[[10, 40, 70], 0] = 0  # right heel strikes every 30 samples
+    values = np.arange(100, dtype=float)[:, None]
+    cycles = gait_cycles(leg_state, values)
+    assert cycles.shape == (2, 101, 1)
+    np.testing.assert_allclose(cycles[0, [0, 50, 100], 0], [10.0, 25.0, 40.0])
+    assert gait_cycles(np.zeros((50, 2), int), values[:50]).shape == (0, 101, 1)  # no strike: no cycle
+
+
+def test_report_has_gait_cycle_figures_with_exo_torque_and_power(tmp_path):
+    from exo_gait.report import report_command
+
+    ref = walk_conditions(["healthy"], duration=3.0)
+    bag = record_bag(ref, 0, tmp_path / "healthy")
+    push = lambda obs: np.tile([5.0, -5.0, 5.0, -5.0], (obs.shape[0], 1))  # noqa: E731
+    path = report_command(tmp_path / "report", ["weak_iliopsoas"], policy=push, rollouts=1, duration=2.5,
+                          reference=bag)
+    text = path.read_text()
+    for figure in ("gait_cycle_angles", "gait_cycle_exo_torque", "gait_cycle_exo_power"):
+        assert f"weak_iliopsoas_{figure}.png" in text
+        assert (tmp_path / "report" / "figures" / f"weak_iliopsoas_{figure}.png").stat().st_size > 10_000

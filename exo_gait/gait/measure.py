@@ -193,3 +193,22 @@ def objective(stats: GaitStats, w: ObjectiveWeights = ObjectiveWeights()) -> dic
     }
     parts["total"] = float(sum(parts.values()))
     return parts
+
+
+def gait_cycles(leg_state: np.ndarray, values: np.ndarray, leg: int = 0, points: int = 101,
+                min_cycle: int = 3) -> np.ndarray:
+    """`values` (T, k) cut into gait cycles of one leg — from one heel strike (entry into
+    EarlyStance, `leg_state` (T, 2)) to the next — each resampled onto `points` samples of 0–100 %
+    of the cycle. Returns (cycles, points, k); no cycle (0, points, k) when fewer than two strikes.
+    Cycles shorter than `min_cycle` samples are dropped."""
+    s = np.asarray(leg_state)[:, leg]
+    strikes = np.flatnonzero((s[1:] == EARLY_STANCE) & (s[:-1] != EARLY_STANCE)) + 1
+    values = np.asarray(values, dtype=np.float64)
+    out = []
+    grid = np.linspace(0.0, 1.0, points)
+    for a, b in zip(strikes[:-1], strikes[1:]):
+        if b - a < min_cycle:
+            continue
+        phase = np.linspace(0.0, 1.0, b - a + 1)
+        out.append(np.column_stack([np.interp(grid, phase, values[a : b + 1, j]) for j in range(values.shape[1])]))
+    return np.asarray(out).reshape(-1, points, values.shape[1])

@@ -206,6 +206,7 @@ class WalkTrace:
     t (T,) s; q, qd (nsim, T, 9) DOF_NAMES order; leg_load (nsim, T, 2) body weights;
     leg_state (nsim, T, 2) int8 STATE_NAMES index; excitation (nsim, T, 14);
     knee_limit_torque (nsim, T, 2) N·m, the soft-limit torques at the knees (r, l);
+    exo_torque (nsim, T, 4) N·m, the exoskeleton torques applied (EXO_JOINTS order);
     fall_time (nsim,) s, NaN where the simulation did not fall; initial_height (nsim,) m.
     Samples after a fall repeat the state at the fall.
     """
@@ -217,6 +218,7 @@ class WalkTrace:
     leg_state: np.ndarray
     excitation: np.ndarray
     knee_limit_torque: np.ndarray
+    exo_torque: np.ndarray
     fall_time: np.ndarray
     initial_height: np.ndarray
     conditions: list[str]
@@ -262,7 +264,7 @@ def walk(
         t=np.arange(nrec) * every * dt,
         q=np.empty(shape + (9,)), qd=np.empty(shape + (9,)), leg_load=np.empty(shape + (2,)),
         leg_state=np.empty(shape + (2,), dtype=np.int8), excitation=np.empty(shape + (14,)),
-        knee_limit_torque=np.empty(shape + (2,)), fall_time=walker.fall_time,
+        knee_limit_torque=np.empty(shape + (2,)), exo_torque=np.empty(shape + (4,)), fall_time=walker.fall_time,
         initial_height=walker.initial_height.copy(), conditions=walker.conditions, period=every * dt,
     )
 
@@ -273,6 +275,7 @@ def walk(
         trace.leg_state[:, k] = walker.leg_state
         trace.excitation[:, k] = sim.excitation
         trace.knee_limit_torque[:, k] = sim.joint_limit_torque[:, knee]
+        trace.exo_torque[:, k] = sim.exo_torque
 
     record(0)
     action = None
