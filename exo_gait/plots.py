@@ -264,7 +264,8 @@ def plot_gait_cycles(curves: Mapping[str, np.ndarray], labels: Sequence[str], pa
         ax.grid(alpha=0.3)
         ax.set_xlim(0, 100)
     axes[0, 0].set_ylabel(ylabel)
-    axes[0, -1].legend(fontsize=7, loc="best")
+    if axes[0, -1].get_legend_handles_labels()[0]:
+        axes[0, -1].legend(fontsize=7, loc="best")
     if title:
         fig.suptitle(title)
     fig.tight_layout()
