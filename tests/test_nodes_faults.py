@@ -78,7 +78,7 @@ def test_malformed_command_burst_leaves_the_realtime_walk_unaffected(graph_and_l
     graph.start("reflex_controller")
     graph.start("simulator", {"mode": "realtime"})
     pub = listener.publisher(Float64MultiArray, ma.COMMAND_TOPIC)
-    listener.spin_until(lambda: pub.get_subscription_count() > 0 and clock["t"] > 0.5, 60, "the simulator to run")
+    listener.spin_until(lambda: pub.get_subscription_count() > 0 and clock["t"] > 0.5, 120, "the simulator to run")
     malformed_burst(listener, pub, count)
     listener.spin(1.0)
     assert graph.stop("simulator") == 0, graph.log("simulator")

@@ -38,6 +38,7 @@ class ReflexControllerNode(Node):
         reflex = p["reflex_file"] or str(reflex_file_for(p["condition"]))
         self.controller = ReflexController(load_params(reflex), leg_length=leg_length(load_init_state().positions))
         self.state = None
+        self.last_step = -1
         self.leg_every = max(1, round(p["leg_state_period"] / self.controller.dt))
         qos = stream_qos(p["qos_depth"])
         self.pub_excitation = self.create_publisher(ma.topic_class(ma.EXCITATION_TOPIC), ma.EXCITATION_TOPIC, qos)
@@ -66,6 +67,9 @@ class ReflexControllerNode(Node):
             self.get_logger().error(f"muscle sensing rejected: {exc}; no excitations for this sample",
                                     throttle_duration_sec=1.0)
             return
+        if self.state is not None and step == self.last_step and step != 0:
+            return  # the same sample again (resent by a paused simulator): answered already
+        self.last_step = step
         if self.state is None or step == 0:
             self.state = self.controller.init_state(1, sensors)
             if step != 0:

@@ -209,6 +209,7 @@ class SimulatorNode(Node):
             return True
         t0 = time.perf_counter()
         publishers = inbox.publisher_count()
+        resent = t0
         while not stop:
             self.get_logger().warn(
                 f"lockstep paused at t = {self.now_s:.3f} s: no excitations on {ma.EXCITATION_TOPIC} "
@@ -219,9 +220,13 @@ class SimulatorNode(Node):
                 self.get_logger().info("reflex controller answered; lockstep resumed")
                 return True
             now_publishers = inbox.publisher_count()
-            if now_publishers > 0 and now_publishers != publishers and self.pub_sensing.get_subscription_count() > 0:
-                time.sleep(0.2)  # a new controller: let it match, then send it this step's sensing
+            new_controller = now_publishers > 0 and now_publishers != publishers
+            # a new controller, or one that missed the sample (its subscription not yet matched on
+            # this side when the sample went out): send this step's sensing again, every second
+            if self.pub_sensing.get_subscription_count() > 0 and (new_controller or time.perf_counter() - resent > 1.0):
+                time.sleep(0.2)
                 self.publish_sensing()
+                resent = time.perf_counter()
             publishers = now_publishers
         self.paused_s += time.perf_counter() - t0
         return False
