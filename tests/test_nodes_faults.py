@@ -116,8 +116,20 @@ def test_missing_reflex_controller_pauses_lockstep(graph_and_listener):
     graph.stop("reflex_controller")
     paused = wait_for(lambda: re.search(r"lockstep paused at t = ([0-9.]+) s", graph.log("simulator")), 20,
                       "the pause warning")
-    listener.spin(0.3)  # every /clock published before the pause has arrived by now
-    assert clock["t"] <= float(paused.group(1)), "lock-step went on without excitations"
+    # excitations still in flight from the stopped controller may carry it a few steps further;
+    # then sim time stands still: wait until /clock stops changing and check where it stood
+    standing = {"t": None, "since": 0}
+
+    def stands_still() -> bool:
+        if clock["t"] != standing["t"]:
+            standing["t"], standing["since"] = clock["t"], 0
+        standing["since"] += 1
+        return standing["since"] > 50  # 50 spins of 10 ms without a new /clock
+
+    listener.spin_until(stands_still, 30, "sim time to stand still")
+    # /clock goes out every 10 ms: the last one before the pause is at most 10 ms older
+    assert float(paused.group(1)) - 0.0101 <= clock["t"] <= float(paused.group(1)) + 0.1, \
+        f"lock-step went on without excitations: paused at {paused.group(1)} s, clock {clock['t']} s"
     assert graph.alive("simulator")
     graph.start("reflex_controller")
     wait_for(lambda: "lockstep resumed" in graph.log("simulator"), 60, "lock-step to resume")
