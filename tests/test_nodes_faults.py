@@ -41,7 +41,8 @@ def advancing(listener, clock, seconds: float = 1.0) -> bool:
 def test_bad_and_stale_commands(graph_and_listener):
     graph, listener, clock = graph_and_listener
     graph.start("reflex_controller")
-    graph.start("simulator", {"mode": "realtime"})
+    # 50 N·m for 50 ms may topple the model; this test is about the commands, so the walk goes on
+    graph.start("simulator", {"mode": "realtime", "on_fall": "continue"})
     pub = listener.publisher(Float64MultiArray, ma.COMMAND_TOPIC)
     listener.spin_until(lambda: pub.get_subscription_count() > 0 and clock["t"] > 0.2, 60, "the simulator to run")
     for data in ([1.0, 2.0, 3.0], [float("nan"), 0.0, 0.0, 0.0], [80.0, 0.0, 0.0, -80.0], [1.0, 1.0, 1.0, 1.0]):
