@@ -226,7 +226,7 @@ class BatchSim:
     def joint_limit_torque(self) -> np.ndarray:
         """Soft joint-limit torques (nsim, 9) N·m in DOF_NAMES order of the latest step (0 at
         the unlimited pelvis DoFs)."""
-        return self._qfrc[:, self._dof_qvel].copy() * self._limited
+        return self._qfrc[:, self._dof_qvel] * self._limited
 
     def reset(self, ids=None, qpos: np.ndarray | None = None, qvel: np.ndarray | None = None) -> None:
         """Restart simulations `ids` (all when None) at DoF positions/velocities (n, 9) in DOF_NAMES

@@ -98,7 +98,7 @@ class Evaluator:
         walk_cfg = WalkConfig(init_noise=cfg.init_noise, delay_jitter=cfg.delay_jitter, sim=SimConfig(nthread=cfg.nthread))
         self.walker = Walker([cfg.condition] * self.nsim, GH2010.defaults(), walk_cfg)
         self.variant = np.tile(np.arange(cfg.variants), cfg.popsize)
-        self.walker.jitter_groups = self.variant
+        self.walker.set_jitter_groups(self.variant)
 
     def __call__(self, population: np.ndarray, generation: int = 0) -> tuple[np.ndarray, list[dict]]:
         """Scores (P,) and, per candidate, the objective components of its scoring walk (the

@@ -58,7 +58,7 @@ class Walker:
     - delay jitter (`config.delay_jitter` = J s, j = J/dt steps): every physics step, each sensor
       delay of the controller changes by a uniform whole number of steps in [−j, j], and the
       excitations the muscles receive are those of 0..j steps before (uniform): the timing noise
-      of a sensing → controller → muscle loop over a real-time graph. `jitter_groups` (nsim,)
+      of a sensing → controller → muscle loop over a real-time graph. `set_jitter_groups(groups)`
       makes simulations of one group draw the same jitter (default: each its own).
     - pushes (`push()`): a horizontal force on the pelvis for PUSH_DURATION s.
     """
@@ -84,7 +84,8 @@ class Walker:
             max_jitter=self.jitter_steps
         )
         self._jitter_rng = np.random.default_rng(config.jitter_seed)
-        self.jitter_groups = np.arange(self.nsim)
+        self._rows = np.arange(self.nsim)
+        self.set_jitter_groups(self._rows)
         # excitations of the last jitter_steps + 1 updates, ring (j + 1, nsim, 14)
         self._recent = np.zeros((self.jitter_steps + 1, self.nsim, len(MUSCLE_NAMES)))
         self._updates = 0
@@ -141,6 +142,11 @@ class Walker:
             self.controller.reset(self.state, ids, sensors)
         self._recent[:, ids] = self.state.excitation[ids]
 
+    def set_jitter_groups(self, groups: np.ndarray) -> None:
+        """(nsim,) int: simulations of one group draw the same delay jitter every step."""
+        self._jitter_groups = np.asarray(groups, dtype=np.int64)
+        self._ngroup = int(self._jitter_groups.max()) + 1
+
     def reseed_jitter(self, seed: int) -> None:
         """Restart the delay-jitter draws from `seed` (reproducible perturbations)."""
         self._jitter_rng = np.random.default_rng(seed)
@@ -158,15 +164,14 @@ class Walker:
         j = self.jitter_steps
         if j == 0:
             return self.controller.step(self.state, reflex_sensors(self.sim))
-        ngroup = int(self.jitter_groups.max()) + 1
-        rng = self._jitter_rng
-        sensing = rng.integers(-j, j + 1, size=ngroup)[self.jitter_groups]
-        late = rng.integers(0, j + 1, size=ngroup)[self.jitter_groups]
+        rng, groups = self._jitter_rng, self._jitter_groups
+        sensing = rng.integers(-j, j + 1, size=self._ngroup)[groups]
+        late = rng.integers(0, j + 1, size=self._ngroup)[groups]
         fresh = self.controller.step(self.state, reflex_sensors(self.sim), sensing)
         self._updates += 1
         ring = self._recent
         ring[self._updates % (j + 1)] = fresh
-        return ring[(self._updates - late) % (j + 1), np.arange(self.nsim)]
+        return ring[(self._updates - late) % (j + 1), self._rows]
 
     @property
     def leg_state(self) -> np.ndarray:

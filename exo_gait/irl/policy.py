@@ -36,14 +36,14 @@ FORMAT = "exo_gait.policy"
 VERSION = 1
 
 
-def _plain(x):
+def as_plain(x):
     """Config values as JSON-like builtins."""
     if is_dataclass(x):
         x = asdict(x)
     if isinstance(x, dict):
-        return {str(k): _plain(v) for k, v in x.items()}
+        return {str(k): as_plain(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
-        return [_plain(v) for v in x]
+        return [as_plain(v) for v in x]
     if isinstance(x, Path):
         return str(x)
     return x
@@ -71,7 +71,7 @@ def export_policy(path: str | Path, agent, normalizer: RunningMeanStd, chunk_k: 
         "lstm_hidden": int(getattr(agent, "hidden", 0)),
         "chunk_k": int(chunk_k), "chunk_m": float(chunk_m), "torque_limit": float(EXO_TORQUE_LIMIT),
         "normalizer": {**normalizer.state_dict(), "clip": float(clip)},
-        "conditions": list(conditions), "config": _plain(config) if config is not None else {},
+        "conditions": list(conditions), "config": as_plain(config) if config is not None else {},
         "state_dict": {k: v.detach().clone() for k, v in agent.state_dict().items()},
     }
     tmp = path.with_name(path.name + ".tmp")

@@ -40,7 +40,7 @@ from exo_gait.gait.walk import WalkConfig, Walker, walk
 from exo_gait.irl.gail import Discriminator, DiscriminatorConfig, update_discriminator
 from exo_gait.irl.lstm import LSTMActorCritic
 from exo_gait.irl.normalization import RunningMeanStd
-from exo_gait.irl.policy import PolicyRunner, export_policy
+from exo_gait.irl.policy import PolicyRunner, as_plain, export_policy
 from exo_gait.irl.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
 from exo_gait.irl.vail import VAILConfig, VAILDiscriminator
 from exo_gait.metrics import dtw
@@ -130,17 +130,9 @@ def load_config(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -
 def save_config(config: TrainConfig, path: Path) -> Path:
     """The effective config as YAML (what `exo-gait train --config` reads back)."""
     tmp = path.with_suffix(".tmp")
-    tmp.write_text(yaml.safe_dump(_plain_config(dataclasses.asdict(config)), sort_keys=False))
+    tmp.write_text(yaml.safe_dump(as_plain(config), sort_keys=False))
     os.replace(tmp, path)
     return path
-
-
-def _plain_config(x):
-    if isinstance(x, dict):
-        return {k: _plain_config(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_plain_config(v) for v in x]
-    return x
 
 
 def _resolve(p: str | Path) -> Path:
