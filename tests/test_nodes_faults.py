@@ -114,9 +114,12 @@ def test_missing_reflex_controller_pauses_lockstep(graph_and_listener):
     graph.start("reflex_controller")
     graph.start("simulator", {"excitation_warn": 0.3})
     listener.spin_until(lambda: clock["t"] > 0.3, 90, "the lock-step graph to walk")
+    # a cold start may already have paused once at t = 0 before the controller matched: only a pause
+    # logged after the controller stops counts
+    log_before = len(graph.log("simulator"))
     graph.stop("reflex_controller")
-    paused = wait_for(lambda: re.search(r"lockstep paused at t = ([0-9.]+) s", graph.log("simulator")), 20,
-                      "the pause warning")
+    paused = wait_for(lambda: re.search(r"lockstep paused at t = ([0-9.]+) s", graph.log("simulator")[log_before:]),
+                      20, "the pause warning")
     # excitations still in flight from the stopped controller may carry it a few steps further;
     # then sim time stands still: wait until /clock stops changing and check where it stood
     standing = {"t": None, "since": 0}
@@ -133,6 +136,6 @@ def test_missing_reflex_controller_pauses_lockstep(graph_and_listener):
         f"lock-step went on without excitations: paused at {paused.group(1)} s, clock {clock['t']} s"
     assert graph.alive("simulator")
     graph.start("reflex_controller")
-    wait_for(lambda: "lockstep resumed" in graph.log("simulator"), 60, "lock-step to resume")
+    wait_for(lambda: "lockstep resumed" in graph.log("simulator")[log_before:], 60, "lock-step to resume")
     assert advancing(listener, clock, 15.0)
     assert graph.stop("simulator") == 0
