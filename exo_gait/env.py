@@ -116,13 +116,7 @@ class ExoEnv:
             raise ValueError(f"action must have shape (nsim, 4) = ({self.nsim}, 4), got {action.shape}")
         torque = action_to_torque(action)
         w = self.walker
-        active = None
-        for _ in range(self.substeps):
-            new = w.step(torque, active)
-            if new.size:
-                active = np.flatnonzero(~w.fallen)
-                if active.size == 0:
-                    break
+        w.advance(torque, self.substeps)
         self.steps += 1
         final_obs = self.observation()
         if not np.isfinite(final_obs).all():

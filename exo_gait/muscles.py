@@ -178,6 +178,35 @@ def _substep(lm, lce, act, fmax, lopt, lslack, cos_p, vmax, h):
 
 
 @nb.njit(cache=True)
+def muscle_row(
+    l_mtu, v_mtu, excitation, lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub,
+    force_out, force_norm_out, lce_norm_out, vce_norm_out,
+):
+    """Advance the 14 MTUs of one simulation by dt (s) in `nsub` sub-steps, in place; every
+    argument but dt and nsub is a (14,) row of the arrays `muscle_step` describes."""
+    h = dt / nsub
+    alpha = 1.0 - math.exp(-h / TAU_ACT)
+    for j in range(lce.shape[0]):
+        u = min(max(excitation[j], MIN_ACTIVATION), 1.0)
+        a = act[j]
+        l = lce[j]
+        total = 0.0
+        f = 0.0
+        v = 0.0
+        for k in range(nsub):
+            a += (u - a) * alpha
+            lm = l_mtu[j] + v_mtu[j] * (k + 1) * h
+            l, f, v = _substep(lm, l, a, fmax[j], lopt[j], lslack[j], cos_p[j], vmax[j], h)
+            total += f
+        act[j] = a
+        lce[j] = l
+        force_out[j] = total / nsub
+        force_norm_out[j] = f / fmax[j]
+        lce_norm_out[j] = l / lopt[j]
+        vce_norm_out[j] = v / lopt[j]
+
+
+@nb.njit(cache=True)
 def muscle_step(
     l_mtu, v_mtu, excitation, lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub,
     force_out, force_norm_out, lce_norm_out, vce_norm_out,
@@ -190,28 +219,11 @@ def muscle_step(
     force_out (nsim, 14): mean tendon force over the step (N), to apply during the physics step.
     force_norm_out, lce_norm_out, vce_norm_out: F_se/F_max, l_ce/l_opt, v_ce/l_opt (1/s) at the end.
     """
-    h = dt / nsub
-    alpha = 1.0 - math.exp(-h / TAU_ACT)
-    nsim, nm = lce.shape
-    for i in range(nsim):
-        for j in range(nm):
-            u = min(max(excitation[i, j], MIN_ACTIVATION), 1.0)
-            a = act[i, j]
-            l = lce[i, j]
-            total = 0.0
-            f = 0.0
-            v = 0.0
-            for k in range(nsub):
-                a += (u - a) * alpha
-                lm = l_mtu[i, j] + v_mtu[i, j] * (k + 1) * h
-                l, f, v = _substep(lm, l, a, fmax[i, j], lopt[i, j], lslack[i, j], cos_p[i, j], vmax[i, j], h)
-                total += f
-            act[i, j] = a
-            lce[i, j] = l
-            force_out[i, j] = total / nsub
-            force_norm_out[i, j] = f / fmax[i, j]
-            lce_norm_out[i, j] = l / lopt[i, j]
-            vce_norm_out[i, j] = v / lopt[i, j]
+    for i in range(lce.shape[0]):
+        muscle_row(
+            l_mtu[i], v_mtu[i], excitation[i], lce[i], act[i], fmax[i], lopt[i], lslack[i], cos_p[i], vmax[i],
+            dt, nsub, force_out[i], force_norm_out[i], lce_norm_out[i], vce_norm_out[i],
+        )
 
 
 @nb.njit(cache=True)

@@ -31,7 +31,7 @@ from exo_gait.model import (
     ModelInfo,
     load_model,
 )
-from exo_gait.muscles import MIN_ACTIVATION, MuscleParams, Muscles, muscle_step
+from exo_gait.muscles import MIN_ACTIVATION, MuscleParams, Muscles, muscle_row
 
 MAX_QVEL = 1e3  # rad/s or m/s: beyond this a simulation counts as diverged
 NDOF = len(DOF_NAMES)
@@ -50,21 +50,41 @@ class SimConfig:
 
 
 @nb.njit(cache=True)
-def _joint_limit_torques(qpos, qvel, limits, qfrc):
-    """Soft limits: τ = k·(violation) − d·q̇ while beyond the range, else 0. limits (6, 6) as
-    ModelInfo.joint_limits; qfrc (nsim, nv) is overwritten at the limited DoFs."""
-    nsim = qpos.shape[0]
-    for i in range(nsim):
-        for j in range(limits.shape[0]):
-            lo, hi, k, d = limits[j, 0], limits[j, 1], limits[j, 2], limits[j, 3]
-            q = qpos[i, int(limits[j, 4])]
-            dof = int(limits[j, 5])
-            tau = 0.0
-            if q > hi:
-                tau = -k * (q - hi) - d * qvel[i, dof]
-            elif q < lo:
-                tau = k * (lo - q) - d * qvel[i, dof]
-            qfrc[i, dof] = tau
+def joint_limit_row(qpos, qvel, limits, qfrc):
+    """Soft limits of one simulation: τ = k·(violation) − d·q̇ while beyond the range, else 0.
+    limits (6, 6) as ModelInfo.joint_limits; qpos (nq,), qvel and qfrc (nv,), qfrc overwritten
+    at the limited DoFs."""
+    for j in range(limits.shape[0]):
+        lo, hi, k, d = limits[j, 0], limits[j, 1], limits[j, 2], limits[j, 3]
+        q = qpos[int(limits[j, 4])]
+        dof = int(limits[j, 5])
+        tau = 0.0
+        if q > hi:
+            tau = -k * (q - hi) - d * qvel[dof]
+        elif q < lo:
+            tau = k * (lo - q) - d * qvel[dof]
+        qfrc[dof] = tau
+
+
+@nb.njit(cache=True)
+def prepare_row(
+    ten_length, ten_velocity, excitation, exo_torque,
+    lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub,
+    force, force_norm, lce_norm, vce_norm,
+    ctrl, qpos, qvel, limits, qfrc,
+):
+    """The work before MuJoCo's step of one simulation (rows of the BatchSim arrays): muscles,
+    exoskeleton torques (N·m, clipped to ±EXO_TORQUE_LIMIT) into ctrl, joint limits into qfrc."""
+    muscle_row(
+        ten_length, ten_velocity, excitation, lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub,
+        force, force_norm, lce_norm, vce_norm,
+    )
+    nm = force.shape[0]
+    for j in range(nm):
+        ctrl[j] = force[j]
+    for j in range(exo_torque.shape[0]):
+        ctrl[nm + j] = min(max(exo_torque[j], -EXO_TORQUE_LIMIT), EXO_TORQUE_LIMIT)
+    joint_limit_row(qpos, qvel, limits, qfrc)
 
 
 @nb.njit(cache=True)
@@ -74,18 +94,14 @@ def _prepare_step(
     force, force_norm, lce_norm, vce_norm,
     ctrl, qpos, qvel, limits, qfrc,
 ):
-    """Fused per-step work before MuJoCo's step: muscles, exoskeleton torques, joint limits."""
-    muscle_step(
-        ten_length, ten_velocity, excitation, lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub,
-        force, force_norm, lce_norm, vce_norm,
-    )
-    nsim, nm = force.shape
-    for i in range(nsim):
-        for j in range(nm):
-            ctrl[i, j] = force[i, j]
-        for j in range(exo_torque.shape[1]):
-            ctrl[i, nm + j] = min(max(exo_torque[i, j], -EXO_TORQUE_LIMIT), EXO_TORQUE_LIMIT)
-    _joint_limit_torques(qpos, qvel, limits, qfrc)
+    """prepare_row for every simulation."""
+    for i in range(lce.shape[0]):
+        prepare_row(
+            ten_length[i], ten_velocity[i], excitation[i], exo_torque[i],
+            lce[i], act[i], fmax[i], lopt[i], lslack[i], cos_p[i], vmax[i], dt, nsub,
+            force[i], force_norm[i], lce_norm[i], vce_norm[i],
+            ctrl[i], qpos[i], qvel[i], limits, qfrc[i],
+        )
 
 
 @nb.njit(cache=True)

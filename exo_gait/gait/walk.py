@@ -8,6 +8,7 @@ reflex controller in a node of its own.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -94,6 +95,7 @@ class Walker:
         self.state: ReflexState | None = None
         self.fallen = np.zeros(self.nsim, dtype=bool)
         self.fall_time = np.full(self.nsim, np.nan)
+        self._fused = None  # exo_gait.fused.FusedStep, made on the first advance()
 
     def set_params(self, reflex_params: np.ndarray, ids=None) -> None:
         """New parameter rows for simulations `ids` (all when None): the reflex gains act from the
@@ -199,6 +201,40 @@ class Walker:
         self.fall_time[new] = self.sim.time[new]
         return new
 
+    def advance(self, exo_torque: np.ndarray | None, nstep: int, active: np.ndarray | None = None) -> np.ndarray:
+        """`nstep` physics steps of every (or every `active`) simulation with the exoskeleton
+        torques `exo_torque` (nsim, 4) N·m held: one control period. Runs them as one compiled
+        call (exo_gait.fused) where it applies, bit-identical to `nstep` calls of `step`, except
+        that a simulation that falls mid-period goes on to its end (its fall time is still the
+        exact step); with delay jitter or a non-persistent batch it calls `step`. Returns the
+        indices of simulations that fell."""
+        if self.jitter_steps or not self.sim.config.persistent:
+            fell = []
+            for _ in range(nstep):
+                new = self.step(exo_torque, active)
+                fell.append(new)
+                if new.size:
+                    active = np.flatnonzero(~self.fallen)
+                    if active.size == 0:
+                        break
+            return np.concatenate(fell) if fell else np.zeros(0, dtype=np.int64)
+        if self._fused is None:
+            from exo_gait.fused import FusedStep
+
+            self._fused = FusedStep(self, PUSH_DURATION)
+        diverged = self._fused(exo_torque, nstep, active)
+        fall_at = self._fused.fall_at
+        fell = ~self.fallen & (np.isfinite(fall_at) | self.below_fall_height())
+        fell[diverged] = True
+        if active is not None:
+            mask = np.zeros(self.nsim, dtype=bool)
+            mask[active] = True
+            fell &= mask
+        new = np.flatnonzero(fell)
+        self.fallen[new] = True
+        self.fall_time[new] = np.where(np.isfinite(fall_at[new]), fall_at[new], self.sim.time[new])
+        return new
+
     def below_fall_height(self) -> np.ndarray:
         """(nsim,) bool: the pelvis is below `fall_fraction` of its initial height (a fall)."""
         return self.sim.pelvis_height < self.config.fall_fraction * self.initial_height
@@ -254,7 +290,8 @@ def walk(
 
     exo_policy: None (no exoskeleton) or a callable observation (nsim, 18) -> exo torques
         (nsim, 4) N·m, called every `control_period` s with the torques held in between.
-    stop_fallen: fallen simulations stop stepping (their state stays at the fall).
+    stop_fallen: fallen simulations stop stepping at the end of the advance() call in which they
+        fell (at most one record or control period after the fall; their fall time is exact).
     progress: optional callable(seconds_simulated) for progress bars.
     """
     sim = walker.sim
@@ -285,10 +322,14 @@ def walk(
     record(0)
     action = None
     active = None
-    for step in range(1, nstep + 1):
-        if exo_policy is not None and (step - 1) % control_every == 0:
+    chunk = math.gcd(every, control_every)  # physics steps per Walker.advance call
+    step = 0
+    while step < nstep:
+        if exo_policy is not None and step % control_every == 0:
             action = exo_policy(sim.observation)
-        walker.step(action, active)
+        n = min(chunk, nstep - step)
+        walker.advance(action, n, active)
+        step += n
         if stop_fallen and walker.fallen.any():
             if walker.fallen.all():
                 for k in range(-(-step // every), nrec):  # the rest repeat the final state
@@ -297,7 +338,7 @@ def walk(
             active = np.flatnonzero(~walker.fallen)
         if step % every == 0:
             record(step // every)
-        if progress is not None and step % 1000 == 0:
+        if progress is not None and step // 1000 > (step - n) // 1000:
             progress(step * dt)
     trace.fall_time = walker.fall_time.copy()
     return trace

@@ -4,7 +4,7 @@
 <mujoco model="h0914">
   <compiler angle="degree" autolimits="true"/>
   <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler"/>
-  <size nuser_jnt="4"/>
+  <size nuser_jnt="4" nuserdata="3"/>
   <default>
     <geom contype="0" conaffinity="0" group="1"/>
     <default class="bone"><geom type="capsule" size="0.02" rgba="0.9 0.85 0.75 1" mass="0"/></default>

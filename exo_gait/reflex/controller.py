@@ -191,152 +191,148 @@ def resolve_gains(params: np.ndarray, table: ReflexTable) -> tuple[np.ndarray, n
     return np.ascontiguousarray(gains), np.ascontiguousarray(thresholds)
 
 
+@njit(cache=True, inline="always")
+def _next_leg_state(s, stance, other_stance, behind, ahead, late, liftoff, landing, swing):
+    """SCONE's gait-state transition of one leg (see the module docstring); -1 is UnknownState."""
+    if s == -1:
+        if stance:
+            if other_stance and behind:
+                return 2
+            if late:
+                return 1
+            return 0
+        return 4 if landing else 3
+    if s == 0:
+        if other_stance and behind:
+            return 2
+        if late:
+            return 1
+    elif s == 1:
+        if (other_stance and behind) or liftoff:
+            return 2
+    elif s == 2:
+        if swing:
+            return 3
+    elif s == 3:
+        if stance and ahead:
+            return 0
+        if not stance and landing:
+            return 4
+    elif s == 4:
+        if stance:
+            return 0
+    return s
+
+
+@njit(cache=True)
+def update_row(g, thresholds, leg_length, ints, jitter, history, leg_state, k, excitation,
+               force, length, velocity, dof_pos, dof_vel, leg_load, foot_x):
+    """One controller update of one simulation, in place; see the module docstring.
+
+    g (nrow, 11) and thresholds (5,): its resolved gains; history (H, 60), leg_state (2,) and
+    excitation (14,): its state rows; k: updates done before this one (the step count); jitter:
+    steps added to every sensor delay (clipped to the history); sensors: its (14,), (9,) and
+    (2,) rows of ReflexSensors."""
+    H = history.shape[0]
+    nm = force.shape[0]
+    nd = dof_pos.shape[0]
+    base = 3 * nm
+    # record this sample
+    h = history[k % H]
+    for m in range(nm):
+        h[m] = force[m]
+        h[nm + m] = length[m]
+        h[2 * nm + m] = velocity[m]
+    for d in range(nd):
+        h[base + d] = dof_pos[d]
+        h[base + nd + d] = dof_vel[d]
+
+    # gait states (undelayed load and position)
+    stance_thr, swing_thr = thresholds[0], thresholds[1]
+    late_thr, liftoff_thr, landing_thr = (thresholds[2] * leg_length, thresholds[3] * leg_length,
+                                          thresholds[4] * leg_length)
+    stance_r, stance_l = leg_load[0] > stance_thr, leg_load[1] > stance_thr
+    x_r, x_l = foot_x[0], foot_x[1]
+    state_r = _next_leg_state(leg_state[0], stance_r, stance_l, x_r < x_l, x_r > x_l, x_r < late_thr,
+                              x_r < liftoff_thr, x_r > landing_thr, leg_load[0] <= swing_thr)
+    state_l = _next_leg_state(leg_state[1], stance_l, stance_r, x_l < x_r, x_l > x_r, x_l < late_thr,
+                              x_l < liftoff_thr, x_l > landing_thr, leg_load[1] <= swing_thr)
+    leg_state[0] = state_r
+    leg_state[1] = state_l
+
+    # reflexes
+    for m in range(excitation.shape[0]):
+        excitation[m] = 0.0
+    for r in range(ints.shape[0]):
+        st = leg_state[ints[r, 1]]
+        if st < 0 or ((ints[r, 2] >> st) & 1) == 0:
+            continue
+        d = ints[r, 6] + jitter
+        d = 0 if d < 0 else (H - 1 if d > H - 1 else d)
+        hd = history[(k - d + H) % H]
+        kind = ints[r, 0]
+        src = ints[r, 4]
+        u = g[r, 6]
+        if kind == 1:
+            pos = hd[base + src]
+            vel = hd[base + nd + src]
+            up = g[r, 7] * (g[r, 8] - pos)
+            if ints[r, 10] == 0 and up < 0.0:
+                up = 0.0
+            uv = g[r, 2] * (g[r, 3] - vel)
+            if ints[r, 11] == 0 and uv < 0.0:
+                uv = 0.0
+            u += up + uv
+        else:
+            suppress = False
+            if kind == 2:
+                cd = ints[r, 5]
+                dpos = hd[base + cd]
+                pmax = g[r, 9]
+                pmin = g[r, 10]
+                if dpos > pmax or dpos < pmin:
+                    violation = dpos - pmax if dpos > pmax else dpos - pmin
+                    dvel = hd[base + nd + cd]
+                    if (math.copysign(1.0, violation) < 0.0) == (math.copysign(1.0, dvel) < 0.0):
+                        suppress = True
+            if not suppress:
+                kl = g[r, 0]
+                if kl != 0.0:
+                    e = hd[nm + src] - g[r, 1]
+                    if ints[r, 7] == 0 and e < 0.0:
+                        e = 0.0
+                    u += kl * e
+                kv = g[r, 2]
+                if kv != 0.0:
+                    e = hd[2 * nm + src] - g[r, 3]
+                    if ints[r, 8] == 0 and e < 0.0:
+                        e = 0.0
+                    u += kv * e
+                kf = g[r, 4]
+                if kf != 0.0:
+                    e = hd[src] - g[r, 5]
+                    if ints[r, 9] == 0 and e < 0.0:
+                        e = 0.0
+                    u += kf * e
+        excitation[ints[r, 3]] += u
+    for m in range(excitation.shape[0]):
+        x = excitation[m]
+        excitation[m] = EXCITATION_MIN if x < EXCITATION_MIN else (EXCITATION_MAX if x > EXCITATION_MAX else x)
+
+
 @njit(cache=True)
 def _update(ids, gains, thresholds, leg_length, ints, jitter,
             history, leg_state, step_count, excitation,
             force, length, velocity, dof_pos, dof_vel, leg_load, foot_x):
-    """One controller update of simulations `ids`; see the module docstring. jitter (nsim,)
-    int64: steps added to every sensor delay of a simulation in this update (clipped to the
-    history)."""
-    H = history.shape[1]
-    nrow = ints.shape[0]
-    allow_stance = np.empty(2, dtype=np.bool_)
-    allow_swing = np.empty(2, dtype=np.bool_)
-    allow_late = np.empty(2, dtype=np.bool_)
-    allow_liftoff = np.empty(2, dtype=np.bool_)
-    allow_landing = np.empty(2, dtype=np.bool_)
-    new_state = np.empty(2, dtype=np.int64)
+    """One controller update of simulations `ids` (update_row on each). gains (P, nrow, 11) and
+    thresholds (P, 5), P = 1 (shared) or nsim; jitter (nsim,) int64."""
     for n in range(ids.shape[0]):
         i = ids[n]
         row = i if gains.shape[0] > 1 else 0
-        g = gains[row]
-        k = step_count[i]
-        slot = k % H
-        # record this sample
-        h = history[i, slot]
-        for m in range(force.shape[1]):
-            h[m] = force[i, m]
-            h[length.shape[1] + m] = length[i, m]
-            h[2 * length.shape[1] + m] = velocity[i, m]
-        base = 3 * force.shape[1]
-        nd = dof_pos.shape[1]
-        for d in range(nd):
-            h[base + d] = dof_pos[i, d]
-            h[base + nd + d] = dof_vel[i, d]
-
-        # gait states (undelayed load and position)
-        stance_thr = thresholds[row, 0]
-        swing_thr = thresholds[row, 1]
-        late_thr = thresholds[row, 2] * leg_length
-        liftoff_thr = thresholds[row, 3] * leg_length
-        landing_thr = thresholds[row, 4] * leg_length
-        for leg in range(2):
-            load = leg_load[i, leg]
-            pos = foot_x[i, leg]
-            allow_stance[leg] = load > stance_thr
-            allow_swing[leg] = load <= swing_thr
-            allow_late[leg] = pos < late_thr
-            allow_liftoff[leg] = pos < liftoff_thr
-            allow_landing[leg] = pos > landing_thr
-        for leg in range(2):
-            mir = leg ^ 1
-            s = leg_state[i, leg]
-            behind = foot_x[i, leg] < foot_x[i, mir]
-            ahead = foot_x[i, leg] > foot_x[i, mir]
-            ns = s
-            if s == -1:
-                if allow_stance[leg]:
-                    if allow_stance[mir] and behind:
-                        ns = 2
-                    elif allow_late[leg]:
-                        ns = 1
-                    else:
-                        ns = 0
-                else:
-                    ns = 4 if allow_landing[leg] else 3
-            elif s == 0:
-                if allow_stance[mir] and behind:
-                    ns = 2
-                elif allow_late[leg]:
-                    ns = 1
-            elif s == 1:
-                if (allow_stance[mir] and behind) or allow_liftoff[leg]:
-                    ns = 2
-            elif s == 2:
-                if allow_swing[leg]:
-                    ns = 3
-            elif s == 3:
-                if allow_stance[leg] and ahead:
-                    ns = 0
-                if not allow_stance[leg] and allow_landing[leg]:
-                    ns = 4
-            elif s == 4:
-                if allow_stance[leg]:
-                    ns = 0
-            new_state[leg] = ns
-        leg_state[i, 0] = new_state[0]
-        leg_state[i, 1] = new_state[1]
-
-        # reflexes
-        for m in range(excitation.shape[1]):
-            excitation[i, m] = 0.0
-        for r in range(nrow):
-            st = leg_state[i, ints[r, 1]]
-            if st < 0 or ((ints[r, 2] >> st) & 1) == 0:
-                continue
-            d = ints[r, 6] + jitter[i]
-            d = 0 if d < 0 else (H - 1 if d > H - 1 else d)
-            hd = history[i, (k - d + H) % H]
-            kind = ints[r, 0]
-            src = ints[r, 4]
-            c0 = g[r, 6]
-            u = c0
-            if kind == 1:
-                pos = hd[base + src]
-                vel = hd[base + nd + src]
-                up = g[r, 7] * (g[r, 8] - pos)
-                if ints[r, 10] == 0 and up < 0.0:
-                    up = 0.0
-                uv = g[r, 2] * (g[r, 3] - vel)
-                if ints[r, 11] == 0 and uv < 0.0:
-                    uv = 0.0
-                u += up + uv
-            else:
-                suppress = False
-                if kind == 2:
-                    cd = ints[r, 5]
-                    dpos = hd[base + cd]
-                    pmax = g[r, 9]
-                    pmin = g[r, 10]
-                    if dpos > pmax or dpos < pmin:
-                        violation = dpos - pmax if dpos > pmax else dpos - pmin
-                        dvel = hd[base + nd + cd]
-                        if (math.copysign(1.0, violation) < 0.0) == (math.copysign(1.0, dvel) < 0.0):
-                            suppress = True
-                if not suppress:
-                    kl = g[r, 0]
-                    if kl != 0.0:
-                        e = hd[length.shape[1] + src] - g[r, 1]
-                        if ints[r, 7] == 0 and e < 0.0:
-                            e = 0.0
-                        u += kl * e
-                    kv = g[r, 2]
-                    if kv != 0.0:
-                        e = hd[2 * length.shape[1] + src] - g[r, 3]
-                        if ints[r, 8] == 0 and e < 0.0:
-                            e = 0.0
-                        u += kv * e
-                    kf = g[r, 4]
-                    if kf != 0.0:
-                        e = hd[src] - g[r, 5]
-                        if ints[r, 9] == 0 and e < 0.0:
-                            e = 0.0
-                        u += kf * e
-            excitation[i, ints[r, 3]] += u
-        for m in range(excitation.shape[1]):
-            x = excitation[i, m]
-            excitation[i, m] = 0.01 if x < 0.01 else (1.0 if x > 1.0 else x)
-        step_count[i] = k + 1
+        update_row(gains[row], thresholds[row], leg_length, ints, jitter[i], history[i], leg_state[i],
+                   step_count[i], excitation[i], force[i], length[i], velocity[i], dof_pos[i], dof_vel[i],
+                   leg_load[i], foot_x[i])
+        step_count[i] += 1
 
 
 class ReflexController:

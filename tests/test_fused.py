@@ -1,0 +1,86 @@
+"""The fused physics step (exo_gait/fused.py) against the per-step path it replaces."""
+import mujoco
+import numpy as np
+import pytest
+
+from exo_gait.gait.walk import WalkConfig, Walker, walk
+from exo_gait.reflex.params import load_params, reflex_file_for
+from exo_gait.sim import SimConfig
+
+CONDITIONS = ["healthy", "short_hamstring", "weak_hamstring", "healthy", "weak_iliopsoas", "healthy"]
+
+
+def walker(persistent=True, delay_jitter=0.0, nthread=2) -> Walker:
+    params = np.stack([load_params(reflex_file_for(c)) for c in CONDITIONS])
+    config = WalkConfig(init_noise=0.01, sim=SimConfig(nthread=nthread, persistent=persistent),
+                        delay_jitter=delay_jitter, jitter_seed=5)
+    w = Walker(CONDITIONS, params, config)
+    w.reset(None, np.random.default_rng(3))
+    w.push([1, 4], 0.4, [15.0, -15.0])
+    return w
+
+
+def state(w: Walker) -> dict:
+    s = w.sim
+    return {"qpos": s._qpos.copy(), "qvel": s._qvel.copy(), "lce": s.muscles.state.lce.copy(),
+            "act": s.muscles.state.act.copy(), "history": w.state.history.copy(),
+            "leg_state": w.state.leg_state.copy(), "excitation": s.excitation.copy(),
+            "ctrl": s._ctrl.copy(), "time": s.time}
+
+
+def torques(k: int) -> np.ndarray:
+    return np.random.default_rng(k).normal(0.0, 8.0, (len(CONDITIONS), 4))
+
+
+def test_a_fused_period_is_bit_identical_to_ten_steps():
+    fused, stepped = walker(), walker()
+    for k in range(80):  # 0.8 s: pushes, gait-state changes, exo torques
+        fused.advance(torques(k), 10)
+        for _ in range(10):
+            stepped.step(torques(k))
+    assert fused._fused is not None  # the fused path ran
+    walking = ~stepped.fallen
+    assert walking.sum() >= 3
+    a, b = state(fused), state(stepped)
+    for key in a:
+        assert np.array_equal(a[key][walking], b[key][walking]), key
+    assert np.array_equal(fused.fallen, stepped.fallen)
+    assert np.array_equal(fused.fall_time, stepped.fall_time, equal_nan=True)
+    assert mujoco.get_mjcb_control() is None  # the callback is only installed during the call
+
+
+def test_a_non_finite_torque_fails_only_its_simulation():
+    fused, stepped = walker(), walker()
+    bad = torques(0)
+    bad[2, 1] = np.nan
+    fell = fused.advance(bad, 10)
+    for _ in range(10):
+        stepped.step(bad)
+    assert list(fell) == [2] and fused.fallen[2]
+    others = np.arange(len(CONDITIONS)) != 2
+    assert np.array_equal(state(fused)["qpos"][others], state(stepped)["qpos"][others])
+    assert np.isfinite(fused.sim._qpos).all()
+
+
+def test_delay_jitter_and_shared_mjdata_fall_back_to_the_step_path():
+    for make in (lambda: walker(delay_jitter=0.002), lambda: walker(persistent=False)):
+        a, b = make(), make()
+        for k in range(20):
+            a.advance(torques(k), 10)
+            for _ in range(10):
+                b.step(torques(k))
+        assert a._fused is None
+        assert np.array_equal(state(a)["qpos"], state(b)["qpos"])
+
+
+@pytest.mark.parametrize("nthread", [1, 2])
+def test_walk_records_the_same_gait_fused_and_stepped(nthread):
+    """walk() advances one record period per call; a shared-mjData batch takes the step path."""
+    runs = [walk(walker(persistent=p, nthread=nthread), 1.5, exo_policy=lambda obs: 5.0 * np.tanh(obs[:, 3:7]))
+            for p in (True, False)]
+    fast, slow = runs
+    assert np.array_equal(fast.fall_time, slow.fall_time, equal_nan=True)
+    walking = ~fast.fell
+    assert walking.sum() >= 3
+    assert np.array_equal(fast.q[walking], slow.q[walking])
+    assert np.array_equal(fast.exo_torque[walking], slow.exo_torque[walking])
