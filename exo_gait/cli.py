@@ -62,9 +62,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
         result = run()
     elif args.what == "train":
-        from exo_gait.bench.train import run
+        from exo_gait.bench.train import run, summary
 
-        result = run()
+        result = run(args.config, args.updates, tuple(args.set))
+        if not args.json:
+            print(summary(result))
+            return 0
     else:  # pragma: no cover - argparse restricts choices
         raise AssertionError(args.what)
     _print(result, args.json)
@@ -252,6 +255,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--condition", default="healthy", help="graph --mode realtime: condition (default healthy)")
     p.add_argument("--policy", default="none", help="graph --mode realtime: policy, 'zero' or a file (default none)")
     p.add_argument("--record", action="store_true", help="graph --mode realtime: record every run and count losses")
+    p.add_argument("--config", default="params/train/gail_gp.yaml", help="train: training config (default gail_gp)")
+    p.add_argument("--updates", type=int, default=20, help="train: timed updates after one warm-up (default 20)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="train: config override as for `exo-gait train`, e.g. ppo.bf16=true; repeatable")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_bench)
 

@@ -48,10 +48,12 @@ def _mean_return(agent, env, steps=40) -> float:
     return float(total.mean() / (steps / 20))
 
 
-def test_ppo_learns_to_hold_a_point_mass_at_the_origin():
+@pytest.mark.parametrize("bf16", [False, True], ids=["float32", "bf16"])
+def test_ppo_learns_to_hold_a_point_mass_at_the_origin(bf16):
     torch.manual_seed(0)
     gen = torch.Generator().manual_seed(0)
-    cfg = PPOConfig(hidden=(64, 64), learning_rate=3e-3, epochs=4, minibatches=4, gamma=0.95, init_log_std=-0.5)
+    cfg = PPOConfig(hidden=(64, 64), learning_rate=3e-3, epochs=4, minibatches=4, gamma=0.95, init_log_std=-0.5,
+                    bf16=bf16)
     agent = ActorCritic(1, 1, cfg)
     opt = torch.optim.Adam(agent.parameters(), lr=cfg.learning_rate, eps=1e-5)
     env = PointMass(32, np.random.default_rng(0))
@@ -241,6 +243,18 @@ def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_pa
     result = train_config(cfg, run_dir=tmp_path / "run", progress=False)
     saved = load_config(tmp_path / "run" / "config.yaml")
     assert saved == cfg and result["updates"] == 2
+
+
+def test_bench_train_reports_end_to_end_env_only_and_shares(expert_bag, monkeypatch):
+    from exo_gait.bench import train as bench
+
+    monkeypatch.setattr(bench, "_expert_bag", lambda tmp: expert_bag)
+    r = bench.run(updates=2, overrides=("env.nsim=4", "env.nthread=1", "rollout_steps=8", "ppo.hidden=[16, 16]",
+                                        "disc.hidden=[8, 8]", "disc.batch_size=16"))
+    assert r["policy_steps"] == 2 * 8 * 4 and r["policy_steps_per_s"] > 0 and r["env_only_steps_per_s"] > 0
+    assert r["env_ratio"] == pytest.approx(r["policy_steps_per_s"] / r["env_only_steps_per_s"], rel=1e-2)
+    assert set(r["share"]) == {"rollout_env", "rollout_policy", "discriminator", "ppo", "other"}
+    assert sum(r["share"].values()) == pytest.approx(1.0, abs=0.01)
 
 
 def test_discriminator_reward_outside_training_equals_the_trainers(tmp_path, expert_bag):

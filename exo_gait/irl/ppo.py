@@ -37,6 +37,7 @@ class PPOConfig:
     clip_value: bool = False  # clip the value update like the policy
     init_log_std: float = -0.5  # initial log σ of the Gaussian policy (pre-tanh action units)
     anneal_lr: bool = False  # linear learning-rate decay to 0 over the run
+    bf16: bool = False  # the update's forward/backward matmuls in bfloat16 (autocast; weights, losses and Adam stay float32)
 
 
 def layer(n_in: int, n_out: int, std: float = np.sqrt(2)) -> nn.Linear:
@@ -144,15 +145,17 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
             perm = torch.randperm(T * n, generator=generator)
             groups = perm.chunk(config.minibatches)
         for idx in groups:
-            if agent.recurrent:
-                state0 = agent.select_state(ro.state0, idx)
-                mean, value = agent.evaluate(ro.obs[:, idx], ro.starts[:, idx], state0)
-                sl = (slice(None), idx)
-                b_act, b_lp, b_adv, b_ret, b_val = (x[sl] for x in (ro.actions, ro.logprob, adv, returns, ro.values))
-            else:
-                flat = lambda x: x.reshape(T * n, *x.shape[2:])[idx]  # noqa: E731
-                mean, value = agent.evaluate(flat(ro.obs))
-                b_act, b_lp, b_adv, b_ret, b_val = (flat(x) for x in (ro.actions, ro.logprob, adv, returns, ro.values))
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=config.bf16):
+                if agent.recurrent:
+                    state0 = agent.select_state(ro.state0, idx)
+                    mean, value = agent.evaluate(ro.obs[:, idx], ro.starts[:, idx], state0)
+                    sl = (slice(None), idx)
+                    b_act, b_lp, b_adv, b_ret, b_val = (x[sl] for x in (ro.actions, ro.logprob, adv, returns, ro.values))
+                else:
+                    flat = lambda x: x.reshape(T * n, *x.shape[2:])[idx]  # noqa: E731
+                    mean, value = agent.evaluate(flat(ro.obs))
+                    b_act, b_lp, b_adv, b_ret, b_val = (flat(x) for x in (ro.actions, ro.logprob, adv, returns, ro.values))
+            mean, value = mean.float(), value.float()
             new_lp = log_prob(mean, agent.log_std, b_act)
             log_ratio = new_lp - b_lp
             ratio = log_ratio.exp()

@@ -64,7 +64,8 @@ class TrainConfig:
     rollout_steps: int = 64  # control steps per simulation per update
     chunk_k: int = 1  # actions per policy output (thesis: 4 for the unified policy); 1 = no chunking
     chunk_m: float = 0.01  # temporal-ensembling decay m, weights exp(−m·i)
-    torch_threads: int = 1  # torch intra-op threads (MuJoCo threads: env.nthread)
+    torch_threads: int = 1  # torch intra-op threads in the rollout, beside env.nthread MuJoCo threads
+    update_threads: int = 2  # torch intra-op threads of the discriminator and PPO updates (MuJoCo idles then)
     out_dir: str = "runs/train"  # parent of the run directory (relative to the repository or absolute)
     checkpoint_every: int = 25  # updates per segment (checkpoint + episode restart)
     eval_every: int = 10  # updates between evaluations (0: only at the end)
@@ -304,6 +305,7 @@ class Trainer:
     def train_update(self) -> dict[str, float]:
         c = self.config
         ro, feats, boot, info = self.rollout()
+        torch.set_num_threads(c.update_threads)
         t0 = time.perf_counter()
         T, n = ro.rewards.shape
         agent_feats = feats.reshape(T * n, -1)
@@ -319,6 +321,7 @@ class Trainer:
                 g["lr"] = frac * c.ppo.learning_rate
         p_stats = ppo_update(self.agent, self.opt, ro, c.ppo, self.gen)
         t2 = time.perf_counter()
+        torch.set_num_threads(c.torch_threads)
         self.timing["discriminator"] += t1 - t0
         self.timing["ppo"] += t2 - t1
         self.update += 1
