@@ -116,6 +116,11 @@ def _evaluation_summary(result: dict) -> dict:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
+    if args.matrix:  # the sweep's records beside the thesis's tables; nothing is evaluated
+        from exo_gait.matrix_report import matrix_report_command
+
+        print(f"wrote {matrix_report_command(args.matrix, args.out)}")
+        return 0
     from exo_gait.report import report_command
 
     path = report_command(
@@ -136,7 +141,7 @@ def cmd_up(args: argparse.Namespace) -> int:
 def cmd_sweep(args: argparse.Namespace) -> int:
     from exo_gait.sweep import sweep, table
 
-    records = sweep(args.matrix, args.address, args.results, args.cpus_per_run)
+    records = sweep(args.matrix, args.address, args.results, args.cpus_per_run, only=tuple(args.runs))
     if args.json:
         print(json.dumps(records, indent=2))
     else:
@@ -355,6 +360,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="conditions to evaluate (default: the three training conditions)")
     p.add_argument("--algorithm", default="policy", help="label of the policy in the tables")
     p.add_argument("--runs", nargs="*", default=[], help="training run folders whose eval/dtw curves to plot")
+    p.add_argument("--matrix", default=None, metavar="FILE",
+                   help="instead: the sweep's records (e.g. docs/results/matrix.json) beside the thesis's numbers, "
+                        "written to OUT/matrix.md")
     evaluation_args(p)
     p.set_defaults(func=cmd_report)
 
@@ -369,6 +377,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--address", default=None, help="an existing Ray cluster (default: start a local instance)")
     p.add_argument("--results", default=None, metavar="FILE", help="merge the records into this JSON (e.g. docs/results/matrix.json)")
     p.add_argument("--cpus-per-run", type=int, default=2, help="CPUs a run reserves (default 2)")
+    p.add_argument("--runs", nargs="+", default=[], metavar="PATTERN",
+                   help="only the runs whose names match these glob patterns, e.g. 'gail_gp_*_s0' (default: all)")
     p.add_argument("--json", action="store_true", help="print the records as JSON (default: a table)")
     p.set_defaults(func=cmd_sweep)
 

@@ -14,9 +14,13 @@ a checkpoint and no evaluation resumes its training. Each run writes its run dir
 (`<out_dir>/<name>/`: checkpoint, TensorBoard logs, config.yaml, policy.pt, evaluation.json) and
 copies its policy to `<policies_dir>/<name>.pt`, name = `<algorithm>_<condition or unified>_s<seed>`.
 The records (one per run and evaluated condition) are merged into `--results` as they land.
+`--runs PATTERN ...` runs only the runs whose names match the glob patterns (a piece of the matrix
+per sitting, e.g. `--runs 'gail_gp_*_s0'`).
 """
 from __future__ import annotations
 
+import dataclasses
+import fnmatch
 import json
 import os
 import shutil
@@ -192,13 +196,26 @@ def table(records: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def select_runs(runs: list, only: tuple[str, ...] | list[str] = ()) -> list:
+    """The runs whose name matches one of the glob patterns `only` (all runs when empty), in
+    matrix order. Raises ValueError when a pattern matches no run (the message lists the names)."""
+    if not only:
+        return list(runs)
+    unmatched = [p for p in only if not any(fnmatch.fnmatchcase(r.name, p) for r in runs)]
+    if unmatched:
+        raise ValueError(f"--runs {unmatched}: no run of the matrix matches; its runs: {[r.name for r in runs]}")
+    return [r for r in runs if any(fnmatch.fnmatchcase(r.name, p) for p in only)]
+
+
 def sweep(matrix_path: str | Path, address: str | None = None, results: str | Path | None = None,
-          cpus_per_run: int = 2, progress: bool = True) -> list[dict]:
-    """Run every run of the matrix as a Ray task (see the module docstring); returns all records."""
+          cpus_per_run: int = 2, progress: bool = True, only: tuple[str, ...] = ()) -> list[dict]:
+    """Run every run of the matrix (or those matching the glob patterns `only`) as a Ray task
+    (see the module docstring); returns their records."""
     import ray
     from tqdm import tqdm
 
     matrix = load_matrix(matrix_path)
+    matrix = dataclasses.replace(matrix, runs=tuple(select_runs(matrix.runs, only)))
     if address:
         ray.init(address=address, log_to_driver=False)
     else:

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import re
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -203,3 +204,111 @@ def test_report_has_gait_cycle_figures_with_exo_torque_and_power(tmp_path):
     for figure in ("gait_cycle_angles", "gait_cycle_exo_torque", "gait_cycle_exo_power"):
         assert f"weak_iliopsoas_{figure}.png" in text
         assert (tmp_path / "report" / "figures" / f"weak_iliopsoas_{figure}.png").stat().st_size > 10_000
+
+
+# ----------------------------------------------------------------------------------------------
+# The experiment matrix beside the thesis (exo_gait.matrix_report, `exo-gait report --matrix`)
+# ----------------------------------------------------------------------------------------------
+THESIS_TEXT = Path(__file__).resolve().parents[2] / "shared" / "reference" / "000_29ee481f9e5d6615.txt"
+PM = re.compile(r"\$([0-9.]+) \\pm ([0-9.]+)\$")
+
+
+def _record(algorithm, condition, seed, pathological, corrected, experiment="single"):
+    """A sweep record (exo_gait.sweep.evaluate_run): mse, mae rollout means; dtw {mean, std}."""
+    gait = lambda d: {"mse": d, "mae": 2 * d, "dtw": {"mean": d / 2, "std": 0.02}, "falls": 1}  # noqa: E731
+    return {"experiment": experiment, "algorithm": algorithm, "trained_on": [condition], "condition": condition,
+            "seed": seed, "rollouts": 10, "run": f"{algorithm}_{condition}_s{seed}",
+            "pathological": gait(pathological), "corrected": gait(corrected)}
+
+
+def _thesis_rows(table_id):
+    """The (mean, std) triples (MSE, MAE, DTW) printed in the rows of a thesis table, in order."""
+    lines = THESIS_TEXT.read_text(encoding="utf-8").splitlines()
+    end = next(k for k, line in enumerate(lines) if line.startswith(f"**Table {table_id}:**"))
+    rows = []
+    for line in reversed(lines[:end]):
+        found = PM.findall(line)
+        if len(found) == 3:
+            rows.append([(float(m), float(s)) for m, s in found])
+        elif rows and line.strip().startswith(("Algorithm", "Environment")):
+            break
+    return rows[::-1]
+
+
+@pytest.mark.skipif(not THESIS_TEXT.is_file(), reason="the thesis text (../shared/reference) is not here")
+def test_thesis_numbers_yaml_equals_the_tables_printed_in_the_thesis_text():
+    from exo_gait.matrix_report import load_thesis_numbers
+
+    tables = load_thesis_numbers()
+    assert [t["id"] for t in tables] == ["5.2", "A.1", "A.2", "5.3", "5.4", "5.6"]
+    for t in tables:
+        printed = _thesis_rows(t["id"])
+        ours = [[(row[kind][m]["mean"], row[kind][m]["std"]) for m in ("mse", "mae", "dtw")]
+                for row in t["rows"] for kind in ("pathological", "corrected")]
+        assert ours == printed, t["id"]
+    # two cells stated by hand: Table 5.2 GAIL+SN+GP corrected DTW 0.139 ± 0.014; Table 5.3 iliopsoas
+    # weakness corrected DTW 0.171 ± 0.048
+    assert tables[0]["rows"][3]["corrected"]["dtw"] == {"mean": 0.139, "std": 0.014}
+    assert tables[3]["rows"][2]["condition"] == "weak_iliopsoas"
+    assert tables[3]["rows"][2]["corrected"]["dtw"] == {"mean": 0.171, "std": 0.048}
+
+
+def test_matrix_tables_put_the_thesis_beside_ours_and_name_the_disagreements():
+    from exo_gait.matrix_report import load_thesis_numbers, matrix_tables
+
+    records = [_record("gail_gp", "short_hamstring", 0, 1.0, 0.4), _record("gail_gp", "short_hamstring", 1, 1.0, 0.6),
+               _record("gail_sn", "short_hamstring", 0, 1.0, 1.2),  # thesis improves (DTW .529 -> .413), ours not
+               _record("vail_gp", "short_hamstring_0.9", 0, 1.0, 0.5, "zero_shot")]
+    md = matrix_tables(records, load_thesis_numbers())
+    # two seeds: corrected MSE 0.4, 0.6 -> 0.500 ± 0.100 over seeds; DTW 0.2, 0.3 -> 0.250 ± 0.050, rollout std 0.02
+    assert ("| With gradient penalty | Pathological | 1.000 ± 0.000 | 0.909 ± 0.300 | 2.000 ± 0.000 | 1.904 ± 0.344 "
+            "| 0.500 ± 0.000 (r ± 0.020) | 0.530 ± 0.015 | 2/20 |  |  |") in md
+    assert ("|  | Corrected | 0.500 ± 0.100 | 0.995 ± 0.137 | 1.000 ± 0.200 | 1.890 ± 0.163 "
+            "| 0.250 ± 0.050 (r ± 0.020) | 0.173 ± 0.130 | 2/20 | 0.50 | 0.33 |") in md
+    assert "| Short hamstring 0.9 | Pathological | 1.000 | 0.967 ± 0.104 |" in md  # one seed: the mean alone
+    assert "### Table 5.2" in md and "### Table A.1" in md and "### Table 5.6" in md
+    diffs = md.split("## Where we differ from the thesis")[1].split("## Not run")[0]
+    assert ("Table 5.2, With spectral norm on Short hamstring, DTW: the thesis's corrected gait improves on the "
+            "pathological one and ours does not (thesis 0.529 → 0.413, ours 0.500 → 0.600)") in diffs
+    # the reverse: thesis GAIL+GP's corrected MSE (0.995) is worse than its pathological (0.909), ours better
+    assert "Table 5.2, With gradient penalty on Short hamstring, MSE: ours improves" in diffs
+    assert "Table 5.2, With gradient penalty on Short hamstring, DTW" not in diffs  # both improve
+    not_run = md.split("## Not run")[1]
+    assert "Table 5.2: Vanilla on Short hamstring (`single`, `gail`, `short_hamstring`)" in not_run
+    assert "Table 5.3: VAIL with gradient penalty on Hamstring weakness" in not_run
+    assert "With gradient penalty on Short hamstring" not in not_run
+    assert "| Vanilla | Pathological | — | 0.967 ± 0.301 | — |" in md  # not run: "—" beside the thesis
+
+
+def test_matrix_rankings_differing_from_the_thesis_are_named():
+    from exo_gait.matrix_report import load_thesis_numbers, matrix_tables
+
+    # thesis (Table 5.2, corrected DTW): SN+GP .139 < GP .173 < Vanilla .190 < SN .413; ours reversed
+    dtw = {"gail": 0.1, "gail_sn": 0.2, "gail_gp": 0.3, "gail_sn_gp": 0.4}
+    records = [_record(a, "short_hamstring", 0, 1.0, 2 * d) for a, d in dtw.items()]
+    md = matrix_tables(records, load_thesis_numbers())
+    assert ("Table 5.2, Short hamstring: the algorithms rank differently by corrected DTW (best first): thesis "
+            "With spectral norm and gradient penalty < With gradient penalty < Vanilla < With spectral norm; ours "
+            "Vanilla < With spectral norm < With gradient penalty < With spectral norm and gradient penalty.") in md
+    assert "in the thesis the GAIL variants with gradient penalty reach the lower corrected DTW on average, " \
+           "in ours those without it" in md
+
+
+def test_report_matrix_cli_writes_matrix_md_and_refuses_bad_files(tmp_path, capsys):
+    from exo_gait.cli import main
+
+    results = tmp_path / "matrix.json"
+    results.write_text(json.dumps([_record("gail_gp", "short_hamstring", 0, 1.0, 0.4)]))
+    assert main(["report", "--matrix", str(results), "--out", str(tmp_path / "out")]) == 0
+    md = (tmp_path / "out" / "matrix.md").read_text(encoding="utf-8")
+    assert "| With gradient penalty | Pathological | 1.000 | 0.909 ± 0.300 |" in md and "## Not run" in md
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    assert main(["report", "--matrix", str(bad), "--out", str(tmp_path / "o2")]) == 2
+    bad.write_text(json.dumps([{"condition": "x"}]))
+    assert main(["report", "--matrix", str(bad), "--out", str(tmp_path / "o3")]) == 2
+    capsys.readouterr()
+    assert main(["report", "--matrix", str(tmp_path / "none.json"), "--out", str(tmp_path / "o4")]) == 2
+    line, = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith("exo-gait report: error: ") and "none.json" in line
+    assert not (tmp_path / "o2").exists()

@@ -92,3 +92,14 @@ def test_exo_cost_of_a_known_torque_profile():
     assert hip["mean_abs_power_w"] == pytest.approx(np.mean(np.abs(tau[:, 0, 0])) * 2.0)
     assert hip["mean_abs_dtorque_nm"] == pytest.approx(np.abs(np.diff(tau[:, 0, 0])).mean())
     assert cost["knee_angle_l"] == {"rms_torque_nm": 0.0, "mean_abs_power_w": 0.0, "mean_abs_dtorque_nm": 0.0}
+
+
+def test_runs_are_selected_by_glob_patterns_and_an_unmatched_pattern_is_refused():
+    from exo_gait.sweep import load_matrix, select_runs
+
+    runs = load_matrix(REPO / "params/experiments/thesis.yaml").runs
+    names = [r.name for r in select_runs(runs, ["gail_gp_*_s0"])]
+    assert names == ["gail_gp_short_hamstring_s0", "gail_gp_weak_hamstring_s0", "gail_gp_weak_iliopsoas_s0"]
+    assert len(select_runs(runs, ())) == len(runs)
+    with pytest.raises(ValueError, match="no run of the matrix matches"):
+        select_runs(runs, ["gail_gp_*", "nope_*"])
