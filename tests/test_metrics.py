@@ -87,6 +87,74 @@ def test_symmetric1_normalized_distance_is_distance_per_aligned_pair(open_end):
 
 
 # ---------------------------------------------------------------------------------------------
+# The tiled kernel against the row-by-row definition
+# ---------------------------------------------------------------------------------------------
+def _row_by_row_dtw(query, reference, step_pattern):
+    """The module docstring's recursion, cell by cell in plain Python, with the same float
+    operations: returns g (N, M), aligned pairs (N, M) and each cell's predecessor."""
+    n, m = len(query), len(reference)
+    local = np.zeros((n, m))
+    for d in range(query.shape[1]):  # features added in order
+        local += (query[:, d, None] - reference[None, :, d]) ** 2
+    weight = 2.0 if step_pattern == "symmetric2" else 1.0
+    g, pairs, previous = np.empty((n, m)), np.zeros((n, m), dtype=np.int64), {}
+    for i in range(n):
+        for j in range(m):
+            c = local[i, j]
+            if i == 0 and j == 0:
+                g[0, 0], pairs[0, 0], previous[0, 0] = c, 1, None
+                continue
+            best = None
+            for a, b, w in ((i - 1, j - 1, weight), (i, j - 1, 1.0), (i - 1, j, 1.0)):  # tie order
+                if a >= 0 and b >= 0 and (best is None or g[a, b] + w * c < best[0]):
+                    best = (g[a, b] + w * c, a, b)
+            g[i, j], pairs[i, j], previous[i, j] = best[0], pairs[best[1], best[2]] + 1, best[1:]
+    return g, pairs, previous
+
+
+def _expected(g, pairs, previous, step_pattern, open_end):
+    """(distance, normalized distance, reference end, path) from the row-by-row recursion."""
+    n, m = g.shape
+    weights = n + np.arange(1, m + 1, dtype=np.float64)
+    if step_pattern == "symmetric1":
+        weights = pairs[-1].astype(np.float64)
+    objective = g[-1] / weights if step_pattern == "symmetric2" else g[-1]
+    end = int(np.argmin(objective)) if open_end else m - 1
+    path, cell = [], (n - 1, end)
+    while cell is not None:
+        path.append(cell)
+        cell = previous[cell]
+    return g[-1, end], g[-1, end] / weights[end], end, np.array(path[::-1])
+
+
+# Shapes around the kernel's tiles (64 x 512 at most; R <= C, so 40 rows for M = 40): inside one
+# tile, several down, several across, both with a last partial tile.
+TILE_SHAPES = [(1, 1), (1, 7), (9, 1), (70, 5), (130, 40), (2, 1100), (65, 513)]
+
+
+@pytest.mark.parametrize("ties", [False, True])
+@pytest.mark.parametrize("seed, shape", list(enumerate(TILE_SHAPES)))
+def test_tiled_kernel_gives_the_row_by_row_distance_end_and_path_exactly(seed, shape, ties):
+    n, m = shape
+    rng = np.random.default_rng(100 + seed)
+    if ties:  # small integers: exact cost ties everywhere
+        query, reference = (rng.integers(0, 3, size=(t, 2)).astype(float) for t in (n, m))
+    else:
+        query, reference = rng.normal(size=(n, 18)), rng.normal(size=(m, 18))
+    for step_pattern in ("symmetric2", "symmetric1"):
+        recursion = _row_by_row_dtw(query, reference, step_pattern)
+        for open_end in (True, False):
+            distance, normalized, end, path = _expected(*recursion, step_pattern, open_end)
+            got = dtw(query, reference, open_end, step_pattern)
+            assert (got.distance, got.normalized_distance, got.reference_end) == \
+                (distance, normalized, end)
+            np.testing.assert_array_equal(got.path, path)
+            without = dtw(query, reference, open_end, step_pattern, return_path=False)
+            assert (without.distance, without.normalized_distance, without.reference_end) == \
+                (distance, normalized, end)
+
+
+# ---------------------------------------------------------------------------------------------
 # Properties
 # ---------------------------------------------------------------------------------------------
 @pytest.mark.parametrize("step_pattern", ["symmetric2", "symmetric1"])

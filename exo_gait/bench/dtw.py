@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from exo_gait.metrics import dtw
+from exo_gait.metrics import _codes_start, _tile_shape, dtw
 
 DIMS = 18
 DTW_PYTHON_BUDGET_S = 10.0  # skip repeats of the dtw-python baseline if one call takes longer
@@ -33,12 +33,14 @@ def _median_ms(fn, repeats: int) -> float:
 def _memory_bytes(n: int, m: int, dims: int) -> dict:
     """Working memory of dtw() (besides the inputs) versus storing the full float64 cost matrix.
 
-    Rolling mode: one row of local costs, two cost rows (float64) and two pair-count rows (int64),
-    plus the transposed reference copy (dims * m float64). Path mode adds n * m int8 step codes.
+    Rolling mode: two cost rows (float64) and two pair-count rows (int64), one tile of local
+    costs (float64, at most 64 x 512), plus the transposed reference copy (dims * m float64).
+    Path mode adds the int8 step codes, one per cell plus the tiles' padding.
     """
-    rolling = 5 * m * 8 + dims * m * 8
+    rows, cols = _tile_shape(n, m)
+    rolling = 4 * m * 8 + (rows + rows % 2) * cols * 8 + dims * m * 8
     return {"n": n, "m": m, "rolling_rows_bytes": rolling,
-            "with_path_bytes": rolling + n * m,
+            "with_path_bytes": rolling + int(_codes_start(n, 0, n, m)),
             "full_cost_matrix_bytes": n * m * 8}
 
 
