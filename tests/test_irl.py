@@ -227,6 +227,8 @@ def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
     runner = load_policy_file(resumed["policy_file"])
     assert runner.act(np.zeros((2, 18))).shape == (2, 4)
     assert np.isfinite(straight["last"]["eval/dtw"])
+    last = straight["last"]  # the thesis's positions DTW and its ratio to the walk without exoskeleton
+    assert 0 < last["eval/dtw_positions"] < last["eval/dtw"] and 0 < last["eval/dtw_ratio"] < 10
 
 
 def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_path, expert_bag):
@@ -252,7 +254,7 @@ def test_bench_train_reports_end_to_end_env_only_and_shares(expert_bag, monkeypa
     r = bench.run(updates=2, overrides=("env.nsim=4", "env.nthread=1", "rollout_steps=8", "ppo.hidden=[16, 16]",
                                         "disc.hidden=[8, 8]", "disc.batch_size=16"))
     assert r["policy_steps"] == 2 * 8 * 4 and r["policy_steps_per_s"] > 0 and r["env_only_steps_per_s"] > 0
-    assert r["env_ratio"] == pytest.approx(r["policy_steps_per_s"] / r["env_only_steps_per_s"], rel=1e-2)
+    assert r["env_ratio"] == pytest.approx(r["policy_steps_per_s"] / r["env_only_steps_per_s"], abs=1e-3)  # rounded
     assert set(r["share"]) == {"rollout_env", "rollout_policy", "discriminator", "ppo", "other"}
     assert sum(r["share"].values()) == pytest.approx(1.0, abs=0.01)
 

@@ -19,13 +19,18 @@ a straight run as in a resumed one, so a resumed run continues the very same run
 streams, same parameters) without having to serialize MuJoCo's internal state.
 Evaluation every `eval_every` updates: one deterministic rollout per condition (exact initial
 state, `eval_seconds`), the DTW (open end, normalized) of its 18-d observation trajectory against
-the expert's; logged as eval/dtw (mean) and eval/dtw/<condition>.
+the expert's, logged as eval/dtw (mean) and eval/dtw/<condition>; the same on the thesis's features
+(the 9 positions) as eval/dtw_positions, and its ratio to the pathological walk's (the same rollout
+without exoskeleton) as eval/dtw_ratio. The first evaluation at which that ratio reaches the
+thesis's 0.173/0.530 is written to `first_thesis_ratio.json` (step, wall-clock of the sitting).
 """
 from __future__ import annotations
 
 import dataclasses
+import json
 import os
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -49,6 +54,8 @@ from exo_gait.sim import SimConfig, observation
 
 REPO = Path(__file__).resolve().parents[2]
 OBS_CLIP = 10.0
+POSITION_FEATURES = slice(0, 9)  # the thesis's features: the 9 DoF positions (pelvis_tx zeroed) of the observation
+THESIS_RATIO = 0.173 / 0.530  # corrected / pathological DTW of the thesis's GAIL+GP on short hamstring (Table 5.2)
 
 
 @dataclass(frozen=True)
@@ -188,6 +195,14 @@ def expert_bags(config: "TrainConfig") -> list[Path]:
     return [_resolve(b) for b in bags]
 
 
+def bf16_native() -> bool:
+    """Whether this CPU does bfloat16 matmuls in hardware (oneDNN with AVX-512 BF16 or AMX)."""
+    try:
+        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):
+        return False
+
+
 def _atomic_save(obj, path: Path) -> None:
     tmp = path.with_name(path.name + ".tmp")
     torch.save(obj, tmp)
@@ -198,6 +213,10 @@ class Trainer:
     """State of one run; `run()` trains to config.total_steps."""
 
     def __init__(self, config: TrainConfig, run_dir: Path):
+        if config.ppo.bf16 and not bf16_native():
+            warnings.warn("ppo.bf16: this CPU has no native bfloat16 matmuls (AVX-512 BF16 / AMX); the update "
+                          "runs in float32 instead", stacklevel=2)
+            config = dataclasses.replace(config, ppo=dataclasses.replace(config.ppo, bf16=False))
         self.config = c = config
         self.run_dir = run_dir
         torch.set_num_threads(c.torch_threads)
@@ -227,6 +246,7 @@ class Trainer:
         params = np.stack([load_params(reflex_file_for(x)) for x in eval_conds])
         self.eval_walker = Walker(eval_conds, params, WalkConfig(c.env.fall_fraction, 0.0, SimConfig(dt=c.env.dt)))
         self.eval_conditions = eval_conds
+        self.pathological_dtw: list[float] | None = None  # positions DTW of the eval walks without exo
 
     # ------------------------------------------------------------------ features & policy --
     def _norm(self, obs: np.ndarray) -> torch.Tensor:
@@ -338,23 +358,38 @@ class Trainer:
         tmp.unlink()
         return payload
 
-    def evaluate(self) -> dict[str, float]:
-        """DTW of one deterministic rollout per condition against the expert."""
-        t0 = time.perf_counter()
-        runner = PolicyRunner(self.policy_payload())
+    def _eval_walk(self, exo_policy=None) -> list[np.ndarray]:
+        """One deterministic walk per eval condition (exact initial state, eval_seconds): the
+        observation trajectories (T_i, 18), each cut at its fall."""
         w = self.eval_walker
         w.reset()
-        runner.reset(w.nsim)
-        trace = walk(w, self.config.eval_seconds, period=self.config.env.control_period, exo_policy=runner.torque,
-                     control_period=self.config.env.control_period)
+        period = self.config.env.control_period
+        trace = walk(w, self.config.eval_seconds, period=period, exo_policy=exo_policy, control_period=period)
+        return [observation(trace.q[i, :trace.walked_samples(i)], trace.qd[i, :trace.walked_samples(i)])
+                for i in range(w.nsim)]
+
+    def _dtw(self, obs: np.ndarray, features: slice = slice(None)) -> float:
+        return dtw(obs[:, features], self.expert_obs[:, features], open_end=True, return_path=False).normalized_distance
+
+    def evaluate(self) -> dict[str, float]:
+        """DTW of one deterministic rollout per condition against the expert: on the 18-d
+        observation (eval/dtw) and on the thesis's positions (eval/dtw_positions), with the
+        corrected/pathological ratio of the latter (eval/dtw_ratio; the pathological walk is the
+        same rollout without the exoskeleton)."""
+        t0 = time.perf_counter()
+        positions = POSITION_FEATURES
+        if self.pathological_dtw is None:
+            self.pathological_dtw = [self._dtw(obs, positions) for obs in self._eval_walk()]
+        runner = PolicyRunner(self.policy_payload())
+        runner.reset(self.eval_walker.nsim)
         out = {}
-        for i, cond in enumerate(self.eval_conditions):
-            end = trace.walked_samples(i)
-            obs = observation(trace.q[i, :end], trace.qd[i, :end])
-            out[f"eval/dtw/{cond}"] = dtw(obs, self.expert_obs, open_end=True, return_path=False).normalized_distance
-            out[f"eval/walk_seconds/{cond}"] = float(trace.t[end - 1])
-        out["eval/dtw"] = float(np.mean([out[f"eval/dtw/{x}"] for x in self.eval_conditions]))
-        out["eval/walk_seconds"] = float(np.mean([out[f"eval/walk_seconds/{x}"] for x in self.eval_conditions]))
+        for i, (cond, obs) in enumerate(zip(self.eval_conditions, self._eval_walk(runner.torque))):
+            out[f"eval/dtw/{cond}"] = self._dtw(obs)
+            out[f"eval/dtw_positions/{cond}"] = self._dtw(obs, positions)
+            out[f"eval/dtw_ratio/{cond}"] = out[f"eval/dtw_positions/{cond}"] / max(self.pathological_dtw[i], 1e-12)
+            out[f"eval/walk_seconds/{cond}"] = (len(obs) - 1) * self.config.env.control_period
+        for key in ("dtw", "dtw_positions", "dtw_ratio", "walk_seconds"):
+            out[f"eval/{key}"] = float(np.mean([out[f"eval/{key}/{x}"] for x in self.eval_conditions]))
         self.timing["eval"] += time.perf_counter() - t0
         return out
 
@@ -407,7 +442,7 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
         trainer.restore(ck_path)
     elif ck_path.exists():
         raise FileExistsError(f"{ck_path} exists: resume it (--resume) or choose another name/out_dir")
-    save_config(config, run_dir / "config.yaml")
+    save_config(trainer.config, run_dir / "config.yaml")  # as run (bf16 falls back on CPUs without it)
     steps_per_update = config.rollout_steps * trainer.env.nsim
     total_updates = max(1, config.total_steps // steps_per_update)
     if max_updates is not None:
@@ -418,6 +453,7 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
     stats: dict[str, float] = {}
     evals: dict[str, float] = {}
     t_start, steps_start = time.perf_counter(), trainer.global_step
+    first_ratio = None  # the first evaluation with eval/dtw_ratio <= THESIS_RATIO in this sitting
     try:
         while trainer.update < total_updates:
             t0 = time.perf_counter()
@@ -428,6 +464,11 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
             if (config.eval_every and trainer.update % config.eval_every == 0) or last:
                 evals = trainer.evaluate()
                 stats.update(evals)
+                if first_ratio is None and evals["eval/dtw_ratio"] <= THESIS_RATIO:
+                    first_ratio = {"step": trainer.global_step, "wall_s": round(time.perf_counter() - t_start, 1),
+                                   "ratio": round(evals["eval/dtw_ratio"], 4), "resumed": resume}
+                    if not (run_dir / "first_thesis_ratio.json").exists():
+                        (run_dir / "first_thesis_ratio.json").write_text(json.dumps(first_ratio) + "\n")
             for k, v in stats.items():
                 if np.isfinite(v):
                     writer.add_scalar(k, v, trainer.global_step)
@@ -447,6 +488,7 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
         "steps": trainer.global_step,
         "steps_per_s": (trainer.global_step - steps_start) / elapsed if elapsed > 0 else float("nan"),
         "timing_s": dict(trainer.timing), "last": stats,
+        "first_thesis_ratio": first_ratio,
     }
 
 
