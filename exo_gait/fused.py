@@ -40,7 +40,7 @@ from numba.core.extending import intrinsic
 from exo_gait.model import EXO_TORQUE_LIMIT, load_model
 from exo_gait.muscles import MIN_ACTIVATION
 from exo_gait.reflex.controller import update_row
-from exo_gait.sim import NDOF, NEXO, NMUSCLE, _flag_diverged, prepare_row
+from exo_gait.sim import NDOF, NEXO, NMUSCLE, prepare_row
 
 TAG = 7321.0  # userdata[0] of a simulation set up for the fused step
 FIELDS = ("qpos", "qvel", "ctrl", "qfrc_applied", "ten_length", "ten_velocity", "xipos", "sensordata", "userdata")
@@ -58,34 +58,24 @@ S_DT, S_LEG_LENGTH, S_BODY_WEIGHT, S_FALL_FRACTION, S_PUSH_DURATION = range(5)
 N_SCALARS = 5
 
 
-@intrinsic
-def _f64_ptr(typingctx, addr):
-    sig = types.CPointer(types.float64)(types.intp)
+def _pointer_from_address(element):
+    """A numba intrinsic: an integer address (intp) as a pointer to `element` values."""
 
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
+    @intrinsic
+    def as_pointer(typingctx, addr):
+        sig = types.CPointer(element)(types.intp)
 
-    return sig, codegen
+        def codegen(context, builder, signature, args):
+            return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
 
+        return sig, codegen
 
-@intrinsic
-def _i64_ptr(typingctx, addr):
-    sig = types.CPointer(types.int64)(types.intp)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-
-    return sig, codegen
+    return as_pointer
 
 
-@intrinsic
-def _bool_ptr(typingctx, addr):
-    sig = types.CPointer(types.boolean)(types.intp)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-
-    return sig, codegen
+_f64_ptr = _pointer_from_address(types.float64)
+_i64_ptr = _pointer_from_address(types.int64)
+_bool_ptr = _pointer_from_address(types.boolean)
 
 
 @cache
@@ -313,13 +303,7 @@ class FusedStep:
         of simulations that diverged; `self.fall_at` holds the time of each one's first step
         below the fall height in this call (NaN: none)."""
         sim = self.walker.sim
-        if exo_torque is None:
-            sim._torque_in[:] = 0.0
-        else:
-            sim._torque_in[:] = sim._input("exo_torque", exo_torque, NEXO)
-        bad = sim._bad
-        bad[:] = ~np.isfinite(sim._torque_in).all(axis=1)
-        sim._torque_in[bad] = 0.0
+        sim.load_inputs(None, exo_torque)
         np.clip(sim._torque_in, -EXO_TORQUE_LIMIT, EXO_TORQUE_LIMIT, out=sim.exo_torque)
         self.fall_at[:] = np.nan
         ctx = self._context()
@@ -330,18 +314,8 @@ class FusedStep:
         previous = mujoco.get_mjcb_control()
         mujoco.set_mjcb_control(self.control.ctypes)
         try:
-            ids = None if active is None else np.asarray(active)
-            expected = sim._time + nstep * sim.config.dt
-            stepped = np.ones(self.walker.nsim, dtype=np.bool_) if active is None else np.isin(
-                np.arange(self.walker.nsim), active)
-            try:
-                sim.batch.step(ids, nstep=nstep, stage=mujoco.mjtStage.mjSTAGE_VEL)
-            except mujoco.batch.SimulationError as err:
-                bad[np.asarray(err.ids, dtype=np.int64)] = True
+            return sim.run_batch(None if active is None else np.asarray(active), nstep)
         finally:
             mujoco.set_mjcb_control(previous)
             ud[:, 0] = 0.0
-        del ctx
-        _flag_diverged(sim._qpos, sim._qvel, sim._time, expected, stepped, 0.5 * sim.config.dt, bad)
-        return np.flatnonzero(bad)
 

@@ -310,13 +310,7 @@ class BatchSim:
         state, non-finite input, or reset by MuJoCo); their state is meaningless until reset().
         Inactive simulations keep their physical state (their muscle state still advances).
         """
-        self.excitation[:] = self._input("excitation", excitation, NMUSCLE)
-        if exo_torque is None:
-            self._torque_in[:] = 0.0
-        else:
-            self._torque_in[:] = self._input("exo_torque", exo_torque, NEXO)
-        bad = self._bad
-        _sanitize_inputs(self.excitation, self._torque_in, bad)
+        bad = self.load_inputs(excitation, exo_torque)
         m, p = self.muscles, self.muscles.params
         _prepare_step(
             self._ten_length, self._ten_velocity, self.excitation, self._torque_in,
@@ -326,14 +320,34 @@ class BatchSim:
         )
         self.exo_torque[:] = self._ctrl[:, NMUSCLE:]
         self._qfrc[:, self._push_dof] = self.pelvis_push
-        expected_time = self._time + self.config.dt
+        return self.run_batch(active, 1)
+
+    def load_inputs(self, excitation: np.ndarray | None, exo_torque: np.ndarray | None) -> np.ndarray:
+        """Take a step's inputs (shapes checked; excitation None: keep `self.excitation`) and flag,
+        in the returned (nsim,) bool array, the simulations with a non-finite one, whose inputs
+        are neutralized (minimal excitation, no torque)."""
+        if excitation is not None:
+            self.excitation[:] = self._input("excitation", excitation, NMUSCLE)
+        if exo_torque is None:
+            self._torque_in[:] = 0.0
+        else:
+            self._torque_in[:] = self._input("exo_torque", exo_torque, NEXO)
+        _sanitize_inputs(self.excitation, self._torque_in, self._bad)
+        return self._bad
+
+    def run_batch(self, active: np.ndarray | None, nstep: int) -> np.ndarray:
+        """`nstep` MuJoCo steps of every (or every `active`) simulation, with the inputs already
+        in ctrl and qfrc_applied (or computed by a control callback, exo_gait.fused); returns the
+        indices flagged in `load_inputs` or diverged (see `step`)."""
+        bad = self._bad
+        expected_time = self._time + nstep * self.config.dt
         if active is None:
             stepped = self._all
         else:
             stepped = np.zeros(self.nsim, dtype=np.bool_)
             stepped[active] = True
         try:
-            self.batch.step(active, stage=mujoco.mjtStage.mjSTAGE_VEL)
+            self.batch.step(active, nstep=nstep, stage=mujoco.mjtStage.mjSTAGE_VEL)
         except mujoco.batch.SimulationError as err:
             bad[np.asarray(err.ids, dtype=np.int64)] = True
         _flag_diverged(self._qpos, self._qvel, self._time, expected_time, stepped, 0.5 * self.config.dt, bad)
