@@ -219,6 +219,9 @@ def sweep(matrix_path: str | Path, address: str | None = None, results: str | Pa
     if address:
         ray.init(address=address, log_to_driver=False)
     else:
+        # Ray starts its workers at nice 15, where any other job on the machine starves a run (its
+        # MuJoCo threads wait for the slowest one): a local sweep runs them at normal priority
+        os.environ.setdefault("RAY_worker_niceness", "0")
         ray.init(num_cpus=max(cpus_per_run, os.cpu_count() or 1), include_dashboard=False, log_to_driver=False,
                  runtime_env={"env_vars": {"PYTHONPATH": str(REPO)}})
     try:
