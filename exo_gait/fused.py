@@ -24,6 +24,9 @@ int64 context array of the batch's arrays (`_context`). The mjData fields the ca
 located once per process by their byte offsets in the mjData struct, found by matching the
 addresses of a probe MjData's arrays (`mjdata_offsets`). The callback is installed only for the
 duration of the fused `Batch.step` call and then restored.
+
+The callback allocates nothing: arrays made inside it with numba's runtime (np.empty, closures)
+made it lose its writes silently; its scratch rows (sensor values) live in the context too.
 """
 from __future__ import annotations
 

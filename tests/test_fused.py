@@ -84,3 +84,19 @@ def test_walk_records_the_same_gait_fused_and_stepped(nthread):
     assert walking.sum() >= 3
     assert np.array_equal(fast.q[walking], slow.q[walking])
     assert np.array_equal(fast.exo_torque[walking], slow.exo_torque[walking])
+
+
+def test_an_unknown_mjdata_layout_falls_back_to_the_step_path_with_a_warning(monkeypatch):
+    import exo_gait.fused as fused
+
+    def unknown():
+        raise RuntimeError("fused step: mjData fields ['qpos'] not found")
+
+    monkeypatch.setattr(fused, "mjdata_offsets", unknown)
+    a, b = walker(), walker()
+    with pytest.warns(UserWarning, match="walking with Walker.step instead"):
+        a.advance(torques(0), 10)
+    for _ in range(10):
+        b.step(torques(0))
+    assert a._fused is False
+    assert np.array_equal(state(a)["qpos"], state(b)["qpos"])

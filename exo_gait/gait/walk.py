@@ -9,6 +9,7 @@ reflex controller in a node of its own.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -95,7 +96,7 @@ class Walker:
         self.state: ReflexState | None = None
         self.fallen = np.zeros(self.nsim, dtype=bool)
         self.fall_time = np.full(self.nsim, np.nan)
-        self._fused = None  # exo_gait.fused.FusedStep, made on the first advance()
+        self._fused = None  # exo_gait.fused.FusedStep, made on the first advance(); False: not available
 
     def set_params(self, reflex_params: np.ndarray, ids=None) -> None:
         """New parameter rows for simulations `ids` (all when None): the reflex gains act from the
@@ -208,7 +209,15 @@ class Walker:
         that a simulation that falls mid-period goes on to its end (its fall time is still the
         exact step); with delay jitter or a non-persistent batch it calls `step`. Returns the
         indices of simulations that fell."""
-        if self.jitter_steps or not self.sim.config.persistent:
+        if self._fused is None and not (self.jitter_steps or not self.sim.config.persistent):
+            from exo_gait.fused import FusedStep
+
+            try:
+                self._fused = FusedStep(self, PUSH_DURATION)
+            except RuntimeError as exc:  # another MuJoCo's mjData layout: the step path still works
+                warnings.warn(f"{exc}; walking with Walker.step instead", stacklevel=2)
+                self._fused = False
+        if not self._fused:
             fell = []
             for _ in range(nstep):
                 new = self.step(exo_torque, active)
@@ -218,10 +227,6 @@ class Walker:
                     if active.size == 0:
                         break
             return np.concatenate(fell) if fell else np.zeros(0, dtype=np.int64)
-        if self._fused is None:
-            from exo_gait.fused import FusedStep
-
-            self._fused = FusedStep(self, PUSH_DURATION)
         diverged = self._fused(exo_torque, nstep, active)
         fall_at = self._fused.fall_at
         fell = ~self.fallen & (np.isfinite(fall_at) | self.below_fall_height())
