@@ -8,7 +8,8 @@ One `step` is one control period (10 ms): the exoskeleton action (nsim, 4) is he
 reflex controller and the physics run 10 steps of 1 ms underneath; the exoskeleton applies
 `action_to_torque(a)` = 50·tanh(a) N·m at hip_r, knee_r, hip_l, knee_l. An episode lasts up to `episode_seconds` (10 s,
 truncation) and ends earlier when the pelvis falls below `fall_fraction` (0.85) of its initial
-height or the state turns non-finite (termination). Ended simulations restart at once (auto-reset);
+height or the state turns non-finite (termination; the control period is run to its end, as one
+compiled call, `Walker.advance`). Ended simulations restart at once (auto-reset);
 `EnvStep.final_obs` holds the observation they ended with, `EnvStep.obs` the first one of the new
 episode. No reward comes out: the reward is the discriminator's (irl/).
 

@@ -191,7 +191,13 @@ class Walker:
             on = (t >= self._push[:, 0]) & (t < self._push[:, 0] + PUSH_DURATION)
             self.sim.pelvis_push[:] = np.where(on, self._push[:, 1], 0.0)
         diverged = self.sim.step(excitation, exo_torque, active)
-        fell = ~self.fallen & self.below_fall_height()
+        return self._mark_falls(self.below_fall_height(), diverged, active, self.sim.time)
+
+    def _mark_falls(self, below: np.ndarray, diverged: np.ndarray, active: np.ndarray | None,
+                    time: np.ndarray) -> np.ndarray:
+        """Mark as fallen the (active) simulations below the fall height (`below`, (nsim,) bool) or
+        diverged (indices), at `time` (nsim,) s; returns the indices of the new falls."""
+        fell = ~self.fallen & below
         fell[diverged] = True
         if active is not None:
             mask = np.zeros(self.nsim, dtype=bool)
@@ -199,7 +205,7 @@ class Walker:
             fell &= mask
         new = np.flatnonzero(fell & ~self.fallen)
         self.fallen[new] = True
-        self.fall_time[new] = self.sim.time[new]
+        self.fall_time[new] = time[new]
         return new
 
     def advance(self, exo_torque: np.ndarray | None, nstep: int, active: np.ndarray | None = None) -> np.ndarray:
@@ -228,17 +234,9 @@ class Walker:
                         break
             return np.concatenate(fell) if fell else np.zeros(0, dtype=np.int64)
         diverged = self._fused(exo_torque, nstep, active)
-        fall_at = self._fused.fall_at
-        fell = ~self.fallen & (np.isfinite(fall_at) | self.below_fall_height())
-        fell[diverged] = True
-        if active is not None:
-            mask = np.zeros(self.nsim, dtype=bool)
-            mask[active] = True
-            fell &= mask
-        new = np.flatnonzero(fell)
-        self.fallen[new] = True
-        self.fall_time[new] = np.where(np.isfinite(fall_at[new]), fall_at[new], self.sim.time[new])
-        return new
+        fall_at = self._fused.fall_at  # the first step below the fall height within the period
+        below = np.isfinite(fall_at) | self.below_fall_height()
+        return self._mark_falls(below, diverged, active, np.where(np.isfinite(fall_at), fall_at, self.sim.time))
 
     def below_fall_height(self) -> np.ndarray:
         """(nsim,) bool: the pelvis is below `fall_fraction` of its initial height (a fall)."""
