@@ -40,7 +40,7 @@ import numpy as np
 from numba import types
 from numba.core.extending import intrinsic
 
-from exo_gait.model import EXO_TORQUE_LIMIT, load_model
+from exo_gait.model import DOF_NAMES, EXO_TORQUE_LIMIT, load_model
 from exo_gait.muscles import MIN_ACTIVATION
 from exo_gait.reflex.controller import update_row
 from exo_gait.sim import NDOF, NEXO, NMUSCLE, prepare_row
@@ -253,7 +253,7 @@ class FusedStep:
         n = walker.nsim
         self._scratch = {"dof_pos": np.zeros((n, NDOF)), "dof_vel": np.zeros((n, NDOF)),
                          "leg_load": np.zeros((n, 2)), "foot_x": np.zeros((n, 2))}  # sensors, per simulation
-        self._sizes = dict(nq=m.nq, nv=m.nv, nu=m.nu, nbody=m.nbody, nsensordata=m.nsensordata)
+        self._sizes = {C_NQ: m.nq, C_NV: m.nv, C_NU: m.nu, C_NBODY: m.nbody, C_NSENSORDATA: m.nsensordata}
         if m.nuserdata < 3 or m.ntendon < NMUSCLE:
             raise ValueError("fused step: the model needs nuserdata >= 3 (model/h0914.xml)")
 
@@ -295,9 +295,9 @@ class FusedStep:
         ctx[C_NLIMIT] = sim._limits.shape[0]
         ctx[C_PELVIS_BODY] = sim.info.pelvis_body
         ctx[C_PUSH_DOF] = sim._push_dof
-        ctx[C_PELVIS_TY] = sim._dof_qpos[2]
-        for slot, key in ((C_NQ, "nq"), (C_NV, "nv"), (C_NU, "nu"), (C_NBODY, "nbody"), (C_NSENSORDATA, "nsensordata")):
-            ctx[slot] = self._sizes[key]
+        ctx[C_PELVIS_TY] = sim._dof_qpos[DOF_NAMES.index("pelvis_ty")]
+        for slot, size in self._sizes.items():
+            ctx[slot] = size
         return _Context(ctx, list(arrays.values()))
 
     def __call__(self, exo_torque: np.ndarray | None, nstep: int, active: np.ndarray | None = None) -> np.ndarray:
