@@ -1,21 +1,33 @@
 #!/usr/bin/env bash
 # Reflex sets of the patient conditions (gait issue, DESIGN §3). The thesis's patients keep the
 # healthy low-level controller, so a condition keeps params/reflex/healthy.yaml when it walks with
-# it robustly (30 s from the exact start and for noise seeds 1-20 at 0.02 rad). Otherwise it is
-# re-optimized from the healthy gains with the patient objective (walk at all, keep the
-# impairment's shape) plus a proximity term that keeps every gain close to the healthy one:
-#   A. search: 8 s walks, exact start + one perturbed start, delay jitter, wide steps (25 %);
-#   B. robustness: 8 s walks, 9 perturbed walks per candidate (initial noise 0.025 rad drawn anew
-#      each generation, ±2 ms delay jitter, ±5 N·s pushes), scored by their 75th percentile;
-# and that set is committed as params/reflex/<condition>.yaml.
-# Usage (from the repository root): tools/patient_gaits.sh [CONDITION ...]   (NTHREAD=1 to run two at once)
+# it robustly: 30 s from the exact start and for noise seeds 1-20 at 0.02 rad. Otherwise it is
+# re-optimized with the robust patient objective: 8 s walks, 9 perturbed walks per candidate
+# (initial noise 0.025 rad drawn anew each generation, ±2 ms delay jitter, ±5 N·s pushes) scored by
+# their 75th percentile, plus a proximity term (weight 3) that keeps every gain close to the healthy
+# one, so the gait keeps the impairment's shape. The search starts from START (default: the
+# committed set of the condition, else the healthy set). A set replaces the committed one only
+# when it is robust; the CMA-ES mean is tried first (it generalizes better than the best sample).
+# Usage (from the repository root):
+#   tools/patient_gaits.sh [CONDITION[=START] ...]     (NTHREAD=2 for one run on both cores)
+# CONDITION=START continues a search from START (skipping the healthy try); the environment sets
+# TAG (run name), SEED, GENERATIONS, and AGGREGATE/VARIANTS/DURATION for a stricter stage (e.g.
+# AGGREGATE=worst VARIANTS=12 DURATION=10). A killed stage resumes from its checkpoint.
+# Histories are copied to docs/optimization/robust/patients/<condition>_<TAG>.history.jsonl.
 set -euo pipefail
 BIN=${BIN:-.venv/bin}
-NTHREAD=${NTHREAD:-2}
+NTHREAD=${NTHREAD:-1}
+SEED=${SEED:-3}
+TAG=${TAG:-r1}
+GENERATIONS=${GENERATIONS:-40}
+AGGREGATE=${AGGREGATE:-q75}
+VARIANTS=${VARIANTS:-9}
+DURATION=${DURATION:-8}
 CONDITIONS=${*:-short_hamstring weak_hamstring weak_iliopsoas short_hamstring_0.9 weak_hamstring_0.4 weak_hamstring_0.8+short_hamstring_0.9 short_iliopsoas_0.7}
-OUT=runs/reflex/patients
+OUT=runs/reflex/patients_$TAG
+HISTORY=docs/optimization/robust/patients
 HEALTHY=params/reflex/healthy.yaml
-mkdir -p "$OUT"
+mkdir -p "$OUT" "$HISTORY"
 robust() {  # $1 condition, $2 reflex file: exit 0 when the exact start and seeds 1-20 at 0.02 walk 30 s
   local exact noisy
   exact=$("$BIN/exo-gait" walk --condition "$1" --reflex "$2" --duration 30 --json)
@@ -23,22 +35,26 @@ robust() {  # $1 condition, $2 reflex file: exit 0 when the exact start and seed
   echo "$1 with $2: $(echo "$noisy" | tr -d '\n ' | grep -o '"falls":[0-9]*') of 20 noisy walks fall"
   [[ $exact == *'"fell": false'* && $noisy == *'"falls": 0,'* ]]
 }
-for c in $CONDITIONS; do
-  if robust "$c" "$HEALTHY"; then
-    echo "$c: walks with the healthy gains"
-    rm -f "params/reflex/$c.yaml"
-    continue
+for spec in $CONDITIONS; do
+  c=${spec%%=*}
+  start=${spec#*=}
+  if [[ $start == "$spec" ]]; then
+    start=params/reflex/$c.yaml
+    [[ -f $start ]] || start=$HEALTHY
+    if robust "$c" "$HEALTHY"; then
+      echo "$c: walks with the healthy gains"
+      rm -f "params/reflex/$c.yaml"
+      continue
+    fi
+    echo "$c: falls with the healthy gains"
   fi
-  echo "$c: falls with the healthy gains; re-optimizing from them"
-  "$BIN/exo-gait" optimize-reflex --condition "$c" --objective patient --init "$HEALTHY" \
-    --proximity 10 --proximity-to "$HEALTHY" \
-    --generations 25 --popsize 16 --seed 1 --duration 8 --variants 2 --init-noise 0.02 --delay-jitter 0.002 \
-    --rel-std 0.25 --nthread "$NTHREAD" --out "$OUT/$c.search.yaml"
-  "$BIN/exo-gait" optimize-reflex --condition "$c" --objective patient --init "$OUT/$c.search.yaml" \
-    --proximity 10 --proximity-to "$HEALTHY" \
-    --generations 20 --popsize 12 --seed 2 --duration 8 --variants 9 --init-noise 0.025 --delay-jitter 0.002 \
-    --push 5 --aggregate q75 --resample --rel-std 0.05 --nthread "$NTHREAD" --out "$OUT/$c.yaml"
-  # the distribution mean often generalizes better than the best sample; commit only a robust set
+  echo "$c: re-optimizing from $start"
+  "$BIN/exo-gait" optimize-reflex --condition "$c" --objective patient --init "$start" \
+    --proximity 3 --proximity-to "$HEALTHY" --generations "$GENERATIONS" --popsize 12 --seed "$SEED" \
+    --duration "$DURATION" --variants "$VARIANTS" --init-noise 0.025 --delay-jitter 0.002 --push 5 --aggregate "$AGGREGATE" \
+    --resample --rel-std 0.05 --nthread "$NTHREAD" --out "$OUT/$c.yaml"
+  cp "$OUT/$c.history.jsonl" "$HISTORY/${c}_$TAG.history.jsonl" 2>/dev/null || true
+  cp "$OUT/$c.mean.yaml" "$HISTORY/${c}_${TAG}_mean.yaml"
   if robust "$c" "$OUT/$c.mean.yaml"; then best="$OUT/$c.mean.yaml"
   elif robust "$c" "$OUT/$c.yaml"; then best="$OUT/$c.yaml"
   else echo "$c: STILL FALLS; params/reflex/$c.yaml left as it was"; continue; fi
