@@ -1,6 +1,6 @@
 """`exo-gait animate`: the healthy, pathological and corrected gaits side by side, as a video.
 
-    exo-gait animate --condition short_hamstring --policy params/policies/gail_gp_short_hamstring.pt \
+    exo-gait animate --condition short_hamstring --policy params/policies/gail_gp_short_hamstring_s0.pt \
         --duration 6 --out out/short_hamstring.mp4
 
 Each gait is walked from the exact initial state (reflex controller alone; the corrected one with

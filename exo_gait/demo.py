@@ -22,7 +22,7 @@ from exo_gait.sim import observation
 
 DEMO_CONDITIONS = ("healthy", "short_hamstring")
 REPO = Path(__file__).resolve().parents[1]
-DEMO_POLICY = REPO / "params" / "policies" / "gail_gp_short_hamstring.pt"
+DEMO_POLICY = REPO / "params" / "policies" / "gail_gp_short_hamstring_s0.pt"
 REFERENCE_BAG = REPO / "bags" / "healthy"
 
 

@@ -27,6 +27,7 @@ together with `falls` and `mean_walked_time`.
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -237,6 +238,25 @@ def walk_rollouts(condition: str, exo_policy: Policy | None = None, rollouts: in
     return gaits
 
 
+@contextmanager
+def one_torch_thread():
+    """Run the block with torch on one intra-op thread, then restore the count. A policy's matrix
+    products sum in an order that depends on the thread count, and a 10 s walk amplifies the last
+    bit, so an evaluation pins it: `exo-gait evaluate` then gives the same figures as the sweep,
+    which evaluates in its training process (torch_threads: 1). No-op without torch."""
+    try:
+        import torch
+    except ImportError:
+        yield
+        return
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(threads)
+
+
 def check_features(features: str) -> slice:
     if features not in FEATURES:
         raise ValueError(f"features {features!r}: expected one of {sorted(FEATURES)} "
@@ -305,8 +325,9 @@ def run_evaluation(condition: str, exo_policy: Policy | None = None, rollouts: i
     }
     gaits = {}
     for kind, policy in kinds.items():
-        gaits[kind] = walk_rollouts(condition, policy, rollouts, seed, duration, noise, reflex,
-                                    label=f"{kind} {condition}")
+        with one_torch_thread():
+            gaits[kind] = walk_rollouts(condition, policy, rollouts, seed, duration, noise, reflex,
+                                        label=f"{kind} {condition}")
         summary[kind] = summarize([dict(seed=seed + i, **compare(g, ref, features)) for i, g in enumerate(gaits[kind])])
     return Evaluation(summary, ref, gaits)
 

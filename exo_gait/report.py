@@ -313,7 +313,11 @@ def write_report(out_dir: str | Path, rows: Sequence[Mapping], trace_sets: Mappi
             png = plot_training_curves(
                 curves, fig_dir / "training_dtw.png", ylabel=tag, title=f"{tag} against training step")
             caption = f"{tag} against the global training step, one line per run."
-            md += [f"![{caption}]({png.relative_to(out_dir).as_posix()})", "", f"*{caption}*", ""]
+            csv = fig_dir / "training_dtw.csv"
+            csv.write_text("run,step,value\n" + "".join(
+                f"{label},{step},{value:.6g}\n" for label, (s, v) in curves.items() for step, value in zip(s, v)))
+            md += [f"![{caption}]({png.relative_to(out_dir).as_posix()})", "", f"*{caption}*", "",
+                   f"The points: [{csv.relative_to(out_dir).as_posix()}]({csv.relative_to(out_dir).as_posix()}).", ""]
             md += [f"- {label}: {len(s)} points, steps {s[0]}–{s[-1]}, last {tag} = {v[-1]:.4f}"
                    for label, (s, v) in curves.items()] + [""]
         md += [f"- not plotted: {note}" for note in notes] + ([""] if notes else [])

@@ -1,6 +1,6 @@
-name: gail_gp_short_hamstring_robust_expert
+name: gail_gp_short_hamstring_s0
 seed: 0
-total_steps: 4500000
+total_steps: 6000000
 expert_bag: bags/healthy
 algo: gail
 lstm: false
@@ -8,6 +8,7 @@ rollout_steps: 64
 chunk_k: 1
 chunk_m: 0.01
 torch_threads: 1
+update_threads: 2
 out_dir: runs/train
 checkpoint_every: 25
 eval_every: 10
@@ -39,6 +40,7 @@ ppo:
   clip_value: false
   init_log_std: -0.5
   anneal_lr: false
+  bf16: false
 disc:
   hidden:
   - 64

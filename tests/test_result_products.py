@@ -1,0 +1,81 @@
+"""The committed results are what their committed policies give: `exo-gait evaluate` with the
+recorded settings reproduces each record of docs/results/matrix.json (and of the shipped policy's
+evaluation, docs/results/<policy>.json). The normal suite re-evaluates the shipped policy; `-m
+benchmark` every matrix cell. Tolerances allow for another CPU's last-bit differences in the policy
+network, which a 10 s walk can amplify; a wrong policy file, set or reference is far outside them."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from exo_gait.evaluate import evaluate
+from exo_gait.irl.policy import load_policy_file
+
+REPO = Path(__file__).resolve().parents[1]
+MATRIX = REPO / "docs" / "results" / "matrix.json"
+SHIPPED = REPO / "docs" / "results" / "gail_gp_short_hamstring.json"
+SHIPPED_POLICY = REPO / "params" / "policies" / "gail_gp_short_hamstring_s0.pt"
+
+
+def _assert_reproduces(recorded: dict, fresh: dict, where: str) -> None:
+    for gait in ("pathological", "corrected"):
+        rec, new = recorded[gait], fresh[gait]
+        for metric in ("mse", "mae", "dtw"):
+            want = rec[metric]["mean"] if isinstance(rec[metric], dict) else rec[metric]
+            assert new[metric]["mean"] == pytest.approx(want, rel=0.1), f"{where} {gait} {metric}"
+        assert abs(new["falls"] - rec["falls"]) <= 1, f"{where} {gait} falls"
+
+
+def _evaluate_record(record: dict) -> dict:
+    return evaluate(record["condition"], exo_policy=load_policy_file(REPO / record["policy"]).torque,
+                    rollouts=record["rollouts"], seed=record["eval_seed"], duration=record["duration"],
+                    features=record["features"])
+
+
+def test_shipped_policy_evaluation_reproduces():
+    recorded = json.loads(SHIPPED.read_text())
+    fresh = evaluate(recorded["condition"], exo_policy=load_policy_file(SHIPPED_POLICY).torque,
+                     rollouts=recorded["rollouts"], seed=recorded["seeds"][0], duration=recorded["duration"],
+                     noise=recorded["noise"], features=recorded["features"])
+    _assert_reproduces(recorded, fresh, SHIPPED.name)
+
+
+def test_every_matrix_record_names_a_committed_policy_and_its_settings():
+    for record in json.loads(MATRIX.read_text()):
+        assert (REPO / record["policy"]).is_file(), record["policy"]
+        assert record["features"] == "positions" and record["rollouts"] == 10 and record["duration"] == 10.0
+        assert record["corrected"]["dtw"]["mean"] > 0 and record["pathological"]["dtw"]["mean"] > 0
+
+
+@pytest.mark.benchmark
+@pytest.mark.parametrize("index", range(len(json.loads(MATRIX.read_text()))))
+def test_matrix_record_reproduces(index):
+    record = json.loads(MATRIX.read_text())[index]
+    _assert_reproduces(record, _evaluate_record(record), f"{record['run']} on {record['condition']}")
+
+
+def test_dtw_scale_table_agrees_with_the_matrix_and_the_thesis():
+    """docs/results/dtw_scale.md (tools/dtw_scale.py): its thesis column is the mean of the
+    thesis's pathological rows, its squared-cost DTW, MSE and MAE are the pathological gaits of
+    docs/results/matrix.json (the same rollouts)."""
+    import numpy as np
+
+    from exo_gait.matrix_report import load_thesis_numbers
+
+    records = {r["condition"]: r["pathological"] for r in json.loads(MATRIX.read_text())}
+    thesis = [r for t in load_thesis_numbers() if t["experiment"] == "single" for r in t["rows"]]
+    rows = [line.split("|")[1:-1] for line in (REPO / "docs" / "results" / "dtw_scale.md").read_text().splitlines()
+            if line.startswith("| ") and not line.startswith("| condition")]
+    assert len(rows) == 3
+    for cells in rows:
+        condition = cells[0].strip()
+        number = lambda i: float(cells[i].split()[0])  # noqa: E731
+        theirs = [r["pathological"] for r in thesis if r["condition"] == condition]
+        assert number(5) == pytest.approx(np.mean([m["dtw"]["mean"] for m in theirs]), abs=5e-4)
+        assert number(1) == pytest.approx(np.mean([m["mse"]["mean"] for m in theirs]), abs=5e-4)
+        if condition in records:
+            assert number(2) == pytest.approx(records[condition]["mse"], abs=5e-4), condition
+            assert number(4) == pytest.approx(records[condition]["mae"], abs=5e-4), condition
+            assert number(6) == pytest.approx(records[condition]["dtw"]["mean"], abs=5e-4), condition

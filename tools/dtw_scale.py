@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""Where our DTW stands against the thesis's scale, and which local cost would explain the gap.
+
+The thesis (§5.1) states a squared-error local cost, symmetric weighting, open end. On its
+pathological gaits that gives DTW ≈ 0.53 (short hamstring) and ≈ 0.35 (the two weaknesses) beside
+MSE ≈ 0.9: about half the time-locked MSE. Ours, by the same definition, is 3.6–6.9× smaller.
+This walks the three training patients' pathological gaits (10 rollouts × 10 s, seeds 0–9, noise
+0.01, as `exo-gait evaluate`) and prints, beside the thesis's pathological rows (mean over its four
+algorithms' rows), our MSE/MAE and the open-end symmetric2 DTW on joint positions with three local
+costs: squared Euclidean (ours, the thesis's text), Euclidean (dtw-python's default) and city block.
+
+Usage: .venv/bin/python tools/dtw_scale.py [--out docs/results/dtw_scale.md]
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import dtw as dtw_python
+import numpy as np
+
+from exo_gait.evaluate import FEATURES, compare, load_reference, walk_rollouts
+from exo_gait.matrix_report import load_thesis_numbers
+
+CONDITIONS = ("short_hamstring", "weak_hamstring", "weak_iliopsoas")
+COSTS = {"euclidean": "euclidean", "city block": "cityblock"}
+
+
+def thesis_pathological(condition: str) -> dict:
+    """Mean over the thesis's single-environment rows of `condition`: metric -> pathological mean."""
+    rows = [r for t in load_thesis_numbers() if t["experiment"] == "single" for r in t["rows"]
+            if r["condition"] == condition]
+    return {m: float(np.mean([r["pathological"][m]["mean"] for r in rows])) for m in ("mse", "mae", "dtw")}
+
+
+def ours(condition: str) -> dict:
+    """Our pathological gait of `condition`: metric -> (mean, std) over 10 rollouts."""
+    ref = load_reference()
+    cols = FEATURES["positions"]
+    values: dict[str, list[float]] = {}
+    for gait in walk_rollouts(condition, None, rollouts=10, seed=0, duration=10.0):
+        ours_ = compare(gait, ref, "positions")
+        for m in ("mse", "mae", "dtw"):
+            values.setdefault(m, []).append(ours_[m])
+        for name, method in COSTS.items():
+            a = dtw_python.dtw(gait.observations[:, cols], ref.observations[:, cols], dist_method=method,
+                               open_end=True, step_pattern="symmetric2")
+            values.setdefault(name, []).append(a.normalizedDistance)
+    return {k: (float(np.mean(v)), float(np.std(v))) for k, v in values.items()}
+
+
+def table() -> str:
+    lines = ["| condition | thesis MSE | ours MSE | thesis MAE | ours MAE | thesis DTW | ours DTW, squared (thesis text) "
+             "| ours DTW, euclidean | ours DTW, city block |", "|---|---|---|---|---|---|---|---|---|"]
+    for c in CONDITIONS:
+        t, o = thesis_pathological(c), ours(c)
+        f = lambda k: f"{o[k][0]:.3f} ± {o[k][1]:.3f}"  # noqa: E731
+        lines.append(f"| {c} | {t['mse']:.3f} | {f('mse')} | {t['mae']:.3f} | {f('mae')} | {t['dtw']:.3f} | "
+                     f"{f('dtw')} ({t['dtw'] / o['dtw'][0]:.1f}× smaller) | {f('euclidean')} | {f('city block')} |")
+    return "\n".join(lines)
+
+
+HEADER = """# Our DTW against the thesis's scale
+
+Pathological gaits of the three training patients against the healthy reference bag, joint
+positions (pelvis_tx zeroed), 10 rollouts × 10 s, seeds 0–9, initial noise 0.01 (as `exo-gait
+evaluate`); the thesis's column is the mean of its four pathological rows per patient (Tables 5.2,
+A.1, A.2). DTW is open end, symmetric2, normalized by the path weight; the three columns differ only
+in the local cost. Made by `.venv/bin/python tools/dtw_scale.py --out docs/results/dtw_scale.md`.
+
+"""
+
+FOOTER = """
+MSE and MAE, which need no alignment, agree with the thesis's within 10 %, so the gaits differ from
+the healthy one by as much as the thesis's do. The DTW by the thesis's stated definition (squared
+error) comes out several times smaller, and the factor differs per patient, so no constant rescaling
+puts it on the thesis's scale. A Euclidean local cost, dtw-python's default, comes within a factor of
+1.3–1.9 (three patients); we keep the squared cost that the thesis's text states and compare with the thesis through the
+corrected/pathological ratio, which does not depend on the scale.
+"""
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--out", help="also write the table, with its explanation, to this Markdown file")
+    args = p.parse_args()
+    text = table()
+    print(text)
+    if args.out:
+        Path(args.out).write_text(HEADER + text + "\n" + FOOTER)
+
+
+if __name__ == "__main__":
+    main()
