@@ -103,3 +103,41 @@ def test_committed_bag_is_the_walk_of_the_committed_reflex_set(condition):
     walked = walk_conditions([condition], duration=3.0)
     n = walked.trace.t.size
     np.testing.assert_allclose(rec.q[:n], walked.trace.q[0], atol=1e-9)
+
+
+# docs/gaits.md, "Patients": the seeds of 1-20 whose 30 s walk at 0.02 rad initial noise falls,
+# under each patient's committed reflex set (`exo-gait robustness --condition C --seeds 1-20
+# --noise 0.02 --duration 30`).
+PATIENT_FALLING_SEEDS = {
+    "short_hamstring": {14},
+    "weak_hamstring": set(),
+    "weak_iliopsoas": {3, 4, 8, 14, 15},
+    "short_hamstring_0.9": {3, 13},
+    "weak_hamstring_0.4": set(),
+    "weak_hamstring_0.8+short_hamstring_0.9": {8, 13},
+    "short_iliopsoas_0.7": set(),
+}
+
+
+def _patient_falling_seeds(seeds: list[int]) -> dict[str, set[int]]:
+    conditions = [c for c in PATIENT_FALLING_SEEDS for _ in seeds]
+    walked = walk_conditions(conditions, duration=30.0, seeds=seeds * len(PATIENT_FALLING_SEEDS), noise=0.02)
+    falling: dict[str, set[int]] = {c: set() for c in PATIENT_FALLING_SEEDS}
+    for c, s, fell in zip(conditions, seeds * len(PATIENT_FALLING_SEEDS), walked.trace.fell):
+        if fell:
+            falling[c].add(s)
+    return falling
+
+
+def test_patients_fall_only_for_the_seeds_docs_gaits_md_names_few_seeds():
+    seeds = [1, 2, 3, 4]
+    falling = _patient_falling_seeds(seeds)
+    for c, expected in PATIENT_FALLING_SEEDS.items():
+        assert falling[c] == expected & set(seeds), c
+
+
+@pytest.mark.benchmark
+def test_patient_robustness_counts_of_docs_gaits_md():
+    falling = _patient_falling_seeds(list(range(1, 21)))
+    print({c: sorted(s) for c, s in falling.items()})
+    assert falling == PATIENT_FALLING_SEEDS

@@ -232,7 +232,7 @@ def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
 
 
 def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_path, expert_bag):
-    from exo_gait.irl.train import load_config
+    from exo_gait.irl.train import bf16_native, load_config
 
     cfg = load_config(REPO / "params/train/gail_gp.yaml", ["env.nsim=4", "ppo.hidden=[16, 16]", "ppo.learning_rate=1e-4",
                                                           "seed=7", f"expert_bag={expert_bag}", "total_steps=64",
@@ -244,7 +244,9 @@ def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_pa
             load_config(REPO / "params/train/gail_gp.yaml", [bad])
     result = train_config(cfg, run_dir=tmp_path / "run", progress=False)
     saved = load_config(tmp_path / "run" / "config.yaml")
-    assert saved == cfg and result["updates"] == 2
+    # the effective config: bf16 falls back to float32 on a CPU without native bfloat16
+    effective = dataclasses.replace(cfg, ppo=dataclasses.replace(cfg.ppo, bf16=cfg.ppo.bf16 and bf16_native()))
+    assert saved == effective and result["updates"] == 2
 
 
 def test_bench_train_reports_end_to_end_env_only_and_shares(expert_bag, monkeypatch):

@@ -15,7 +15,7 @@ from exo_gait.irl.policy import load_policy_file
 
 REPO = Path(__file__).resolve().parents[1]
 MATRIX = REPO / "docs" / "results" / "matrix.json"
-SHIPPED = REPO / "docs" / "results" / "gail_gp_short_hamstring.json"
+SHIPPED = REPO / "docs" / "results" / "gail_gp_short_hamstring_s0.json"
 SHIPPED_POLICY = REPO / "params" / "policies" / "gail_gp_short_hamstring_s0.pt"
 
 

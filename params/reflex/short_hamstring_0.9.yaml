@@ -1,52 +1,51 @@
-# exo_gait reflex parameters for condition 'short_hamstring_0.9', CMA-ES generation 15, score 2.1071
-# {"fall": 0.0, "speed": 0.0, "effort": 1.426, "grf": 0.2541, "knee_limit": 0.427, "asymmetry": 0.0, "ranges": 0.0, "stance": 0.0, "total": 2.1071}
-# made by: exo-gait optimize-reflex --condition short_hamstring_0.9 --objective patient --init runs/reflex/patients/short_hamstring_0.9.search.yaml --generations 20 --popsize 16 --seed 2 --duration 20 --variants 2 --rel-std 0.05 --nthread 1 --out runs/reflex/patients/short_hamstring_0.9.yaml
+# CMA-ES distribution mean after generation 40
+# made by: exo-gait optimize-reflex --condition short_hamstring_0.9 --objective patient --init docs/optimization/robust/patients/short_hamstring_0.9_r1_mean.yaml --proximity 3 --proximity-to params/reflex/healthy.yaml --generations 40 --popsize 12 --seed 4 --duration 8 --variants 9 --init-noise 0.025 --delay-jitter 0.002 --push 5 --aggregate q75 --resample --rel-std 0.05 --nthread 1 --out runs/reflex/patients_r2/short_hamstring_0.9.yaml
 reflex_controller:
   ros__parameters:
     controller: GH2010
-    source: CMA-ES from runs/reflex/patients/short_hamstring_0.9.search.yaml
+    source: CMA-ES from docs/optimization/robust/patients/short_hamstring_0.9_r1_mean.yaml
     gains:
       initial_load: 0.37920002
-      pelvis_tilt.offset: -0.05061140394066169
-      hip_flexion_r.offset: -0.013650413058113934
-      knee_angle_r.offset: -0.004405525657564371
-      ankle_angle_r.offset: 0.031097874278544393
-      hip_flexion_l.offset: 0.03856626104175273
-      knee_angle_l.offset: 0.1409517259837257
-      ankle_angle_l.offset: 0.1565911856939235
+      pelvis_tilt.offset: -0.019155595579912664
+      hip_flexion_r.offset: -0.039587078312690024
+      knee_angle_r.offset: -0.02983681852501329
+      ankle_angle_r.offset: 0.009185809474854112
+      hip_flexion_l.offset: 0.019159047164725815
+      knee_angle_l.offset: 0.184856125712923
+      ankle_angle_l.offset: 0.15650456318719108
       stance_load_threshold: 0.001
       swing_load_threshold: .nan
       late_stance_threshold: 0.0
       liftoff_threshold: -1.0
       landing_threshold: 0.0
-      S11111.tib_ant.KL: 1.6021205773808007
-      S11111.tib_ant.L0: 0.7299238664210295
-      S11111.tib_ant-soleus.KF: 0.1173851125872731
-      S00111.soleus.KF: 1.9821467458201993
-      S00111.gastroc.KF: 9.740937105553037
-      S00011.vasti.KF: 0.41678166135770395
-      S00011.vasti.C0: 0.32497397364066055
-      S00011.vasti-knee_angle.pos_max: -0.5401694279409086
-      S00011.hamstrings-pelvis_tilt.KP: 3.507293214724479
-      S00011.hamstrings-pelvis_tilt.KV: 0.17171967283903275
+      S11111.tib_ant.KL: 1.6350467974980978
+      S11111.tib_ant.L0: 0.7224631504276033
+      S11111.tib_ant-soleus.KF: 0.18742438874121858
+      S00111.soleus.KF: 2.0878326785796113
+      S00111.gastroc.KF: 7.300837408149612
+      S00011.vasti.KF: 0.3814613011499074
+      S00011.vasti.C0: 0.38211219119939444
+      S00011.vasti-knee_angle.pos_max: -0.3711631099075288
+      S00011.hamstrings-pelvis_tilt.KP: 3.0036543113186798
+      S00011.hamstrings-pelvis_tilt.KV: 0.19021639380488486
       S00011.hamstrings-pelvis_tilt.P0: -0.105
-      S00011.hamstrings-pelvis_tilt.C0: -0.000839271271258317
-      S00011.glut_max-pelvis_tilt.KP: 0.6474640715437324
-      S00011.glut_max-pelvis_tilt.KV: 0.21388092336129633
+      S00011.hamstrings-pelvis_tilt.C0: 0.0319709454120216
+      S00011.glut_max-pelvis_tilt.KP: 0.6940388221703697
+      S00011.glut_max-pelvis_tilt.KV: 0.24536519167837667
       S00011.glut_max-pelvis_tilt.P0: -0.105
-      S00011.glut_max-pelvis_tilt.C0: -0.006210304636197313
-      S00011.iliopsoas-pelvis_tilt.KP: -6.731252259513485
-      S00011.iliopsoas-pelvis_tilt.KV: -0.3210106833689046
+      S00011.glut_max-pelvis_tilt.C0: 0.05328957814118032
+      S00011.iliopsoas-pelvis_tilt.KP: -5.674619991977607
+      S00011.iliopsoas-pelvis_tilt.KV: -0.3230820358139289
       S00011.iliopsoas-pelvis_tilt.P0: -0.105
-      S00011.iliopsoas-pelvis_tilt.C0: 0.10556155839593379
-      S00100.iliopsoas.C0: 0.639150395042003
-      S00100.glut_max.C0: -0.13328929124360844
-      S11000.iliopsoas.KL: 1.032375233675512
-      S11000.iliopsoas.L0: 1.4185100268220867
-      S11000.iliopsoas-pelvis_tilt.KP: 0.1201569453215702
-      S11000.iliopsoas-pelvis_tilt.KV: 0.09607085553038211
-      S11000.iliopsoas-pelvis_tilt.P0: -0.015042024138062554
-      S11000.iliopsoas-hamstrings.KL: -0.11748203111446719
-      S11000.iliopsoas-hamstrings.L0: 1.5709540948401672
-      S11000.hamstrings.KF: 0.23364118328797542
-      S11000.glut_max.KF: 1.4221681105689414
+      S00011.iliopsoas-pelvis_tilt.C0: 0.09713919650895372
+      S00100.iliopsoas.C0: 0.5929103447789551
+      S00100.glut_max.C0: -0.1821000809970113
+      S11000.iliopsoas.KL: 1.3171687385871955
+      S11000.iliopsoas.L0: 1.371575808834736
+      S11000.iliopsoas-pelvis_tilt.KP: 0.1769561394184434
+      S11000.iliopsoas-pelvis_tilt.KV: 0.08181459136259339
+      S11000.iliopsoas-pelvis_tilt.P0: -0.03259674461289634
+      S11000.iliopsoas-hamstrings.KL: -0.16765053089222057
+      S11000.iliopsoas-hamstrings.L0: 1.529810599553358
+      S11000.hamstrings.KF: 0.22063699109782894
+      S11000.glut_max.KF: 1.258303664126123

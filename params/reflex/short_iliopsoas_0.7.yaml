@@ -1,52 +1,51 @@
-# exo_gait reflex parameters for condition 'short_iliopsoas_0.7', CMA-ES generation 12, score 2.4308
-# {"fall": 0.0, "speed": 0.0, "effort": 1.7327, "grf": 0.2926, "knee_limit": 0.4056, "asymmetry": 0.0, "ranges": 0.0, "stance": 0.0, "total": 2.4308}
-# made by: exo-gait optimize-reflex --condition short_iliopsoas_0.7 --objective patient --init runs/reflex/patients/short_iliopsoas_0.7.yaml --generations 30 --popsize 16 --seed 3 --duration 20 --variants 3 --rel-std 0.05 --nthread 1 --out runs/reflex/patients/short_iliopsoas_0.7.robust.yaml
+# CMA-ES distribution mean after generation 40
+# made by: exo-gait optimize-reflex --condition short_iliopsoas_0.7 --objective patient --init params/reflex/short_iliopsoas_0.7.yaml --proximity 3 --proximity-to params/reflex/healthy.yaml --generations 40 --popsize 12 --seed 3 --duration 8 --variants 9 --init-noise 0.025 --delay-jitter 0.002 --push 5 --aggregate q75 --resample --rel-std 0.05 --nthread 1 --out runs/reflex/patients_r1/short_iliopsoas_0.7.yaml
 reflex_controller:
   ros__parameters:
     controller: GH2010
-    source: CMA-ES from runs/reflex/patients/short_iliopsoas_0.7.yaml
+    source: CMA-ES from params/reflex/short_iliopsoas_0.7.yaml
     gains:
       initial_load: 0.37920002
-      pelvis_tilt.offset: -0.10746993955440845
-      hip_flexion_r.offset: 0.048706054332438665
-      knee_angle_r.offset: -0.011938957607605757
-      ankle_angle_r.offset: 0.03742522159934357
-      hip_flexion_l.offset: 0.056945897504769194
-      knee_angle_l.offset: 0.06585104352475461
-      ankle_angle_l.offset: 0.07818017015582504
-      stance_load_threshold: 0.001
+      pelvis_tilt.offset: -0.03892096817616089
+      hip_flexion_r.offset: -0.005857388435535155
+      knee_angle_r.offset: -0.03408559417501562
+      ankle_angle_r.offset: 0.04860907029621061
+      hip_flexion_l.offset: 0.07341603669655268
+      knee_angle_l.offset: -0.005772052329516594
+      ankle_angle_l.offset: 0.08873858506682011
+      stance_load_threshold: 0.0199066084987196
       swing_load_threshold: .nan
       late_stance_threshold: 0.0
       liftoff_threshold: -1.0
       landing_threshold: 0.0
-      S11111.tib_ant.KL: 1.1161813766296853
-      S11111.tib_ant.L0: 0.6319026524783591
-      S11111.tib_ant-soleus.KF: 0.10711503163953802
-      S00111.soleus.KF: 0.09957519309719853
-      S00111.gastroc.KF: 6.925840549773007
-      S00011.vasti.KF: 0.27528921412308466
-      S00011.vasti.C0: 0.3460915173269647
-      S00011.vasti-knee_angle.pos_max: -0.3877438274666133
-      S00011.hamstrings-pelvis_tilt.KP: 1.9418782804448635
-      S00011.hamstrings-pelvis_tilt.KV: 0.0433458664844397
+      S11111.tib_ant.KL: 1.0920714867822634
+      S11111.tib_ant.L0: 0.6602778760240503
+      S11111.tib_ant-soleus.KF: 0.10282660294166994
+      S00111.soleus.KF: 0.11940176863338037
+      S00111.gastroc.KF: 6.6084395192724905
+      S00011.vasti.KF: 0.27282879829737755
+      S00011.vasti.C0: 0.3625500145500656
+      S00011.vasti-knee_angle.pos_max: -0.28923896832789353
+      S00011.hamstrings-pelvis_tilt.KP: 2.088153993637677
+      S00011.hamstrings-pelvis_tilt.KV: -0.008839029313162015
       S00011.hamstrings-pelvis_tilt.P0: -0.105
-      S00011.hamstrings-pelvis_tilt.C0: -0.041413956591830545
-      S00011.glut_max-pelvis_tilt.KP: 3.749277635180771
-      S00011.glut_max-pelvis_tilt.KV: 0.18467376526998655
+      S00011.hamstrings-pelvis_tilt.C0: -0.009332999184932265
+      S00011.glut_max-pelvis_tilt.KP: 3.311552275621139
+      S00011.glut_max-pelvis_tilt.KV: 0.20733214502975977
       S00011.glut_max-pelvis_tilt.P0: -0.105
-      S00011.glut_max-pelvis_tilt.C0: -0.026072719893652802
-      S00011.iliopsoas-pelvis_tilt.KP: -3.5639217222586743
-      S00011.iliopsoas-pelvis_tilt.KV: -1.3704599069127144
+      S00011.glut_max-pelvis_tilt.C0: -0.011493544394015679
+      S00011.iliopsoas-pelvis_tilt.KP: -4.15704771427031
+      S00011.iliopsoas-pelvis_tilt.KV: -1.5837275647628004
       S00011.iliopsoas-pelvis_tilt.P0: -0.105
-      S00011.iliopsoas-pelvis_tilt.C0: 0.13577675792272972
-      S00100.iliopsoas.C0: 0.40614861935267205
-      S00100.glut_max.C0: -0.2218943640707564
-      S11000.iliopsoas.KL: 0.381491386519095
-      S11000.iliopsoas.L0: 1.796655024269993
-      S11000.iliopsoas-pelvis_tilt.KP: 0.1874076455333438
-      S11000.iliopsoas-pelvis_tilt.KV: 0.1997893976517679
-      S11000.iliopsoas-pelvis_tilt.P0: -0.0305915921881087
-      S11000.iliopsoas-hamstrings.KL: -0.15162681247224324
-      S11000.iliopsoas-hamstrings.L0: 1.9317200293929937
-      S11000.hamstrings.KF: 0.10808961047287133
-      S11000.glut_max.KF: 1.156975256366252
+      S00011.iliopsoas-pelvis_tilt.C0: 0.13820865519021983
+      S00100.iliopsoas.C0: 0.412377435688387
+      S00100.glut_max.C0: -0.2193750223410546
+      S11000.iliopsoas.KL: 0.30613488873416067
+      S11000.iliopsoas.L0: 1.430506836067871
+      S11000.iliopsoas-pelvis_tilt.KP: 0.17033562054568668
+      S11000.iliopsoas-pelvis_tilt.KV: 0.18148840432127336
+      S11000.iliopsoas-pelvis_tilt.P0: -0.0224277524242018
+      S11000.iliopsoas-hamstrings.KL: -0.14239403735446785
+      S11000.iliopsoas-hamstrings.L0: 1.6760942426111007
+      S11000.hamstrings.KF: 0.12117479787500371
+      S11000.glut_max.KF: 1.2236374121982434
