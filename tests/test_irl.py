@@ -259,6 +259,9 @@ def test_bench_train_reports_end_to_end_env_only_and_shares(expert_bag, monkeypa
     assert r["env_ratio"] == pytest.approx(r["policy_steps_per_s"] / r["env_only_steps_per_s"], abs=1e-3)  # rounded
     assert set(r["share"]) == {"rollout_env", "rollout_policy", "discriminator", "ppo", "other"}
     assert sum(r["share"].values()) == pytest.approx(1.0, abs=0.01)
+    from exo_gait.irl.train import bf16_native
+
+    assert r["bf16"] == bf16_native()  # what the update ran in: the config asks for bf16
 
 
 def test_discriminator_reward_outside_training_equals_the_trainers(tmp_path, expert_bag):

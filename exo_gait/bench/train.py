@@ -66,7 +66,8 @@ def run(config: str = "params/train/gail_gp.yaml", updates: int = 20, overrides:
     rate = steps / elapsed
     return {
         "config": config, "overrides": list(overrides), "nsim": cfg.env.nsim, "mujoco_threads": cfg.env.nthread,
-        "torch_threads": cfg.torch_threads, "update_threads": cfg.update_threads, "bf16": cfg.ppo.bf16,
+        "torch_threads": cfg.torch_threads, "update_threads": cfg.update_threads,
+        "bf16": trainer.config.ppo.bf16,  # effective: False where the CPU has no native bfloat16
         "rollout_steps": cfg.rollout_steps, "updates": updates, "policy_steps": steps,
         "policy_steps_per_s": round(rate, 1),
         "env_only_steps_per_s": round(env_rate, 1),
