@@ -359,7 +359,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--conditions", nargs="+", default=["short_hamstring", "weak_hamstring", "weak_iliopsoas"],
                    help="conditions to evaluate (default: the three training conditions)")
     p.add_argument("--algorithm", default="policy", help="label of the policy in the tables")
-    p.add_argument("--runs", nargs="*", default=[], help="training run folders whose eval/dtw curves to plot")
+    p.add_argument("--runs", nargs="*", default=[], help="training run folders whose eval/dtw_positions curves (the thesis's metric) to plot")
     p.add_argument("--matrix", default=None, metavar="FILE",
                    help="instead: the sweep's records (e.g. docs/results/matrix.json) beside the thesis's numbers, "
                         "written to OUT/matrix.md")

@@ -29,7 +29,7 @@ from exo_gait.plots import (
     plot_training_curves,
 )
 
-DTW_TAG = "eval/dtw"
+DTW_TAG = "eval/dtw_positions"  # the thesis's metric: DTW of the joint positions (exo_gait.irl.train)
 STRIDE_WINDOW = 1.2  # s: the stick figures span about one stride
 STICK_FRAMES = 6
 DISPLAY_NAMES = {  # the thesis's environment names (Tables 5.1, 5.5)

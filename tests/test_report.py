@@ -38,7 +38,7 @@ def _summary_writer(log_dir, points):
 
     writer = SummaryWriter(str(log_dir))
     for step, value in points:
-        writer.add_scalar("eval/dtw", value, step)
+        writer.add_scalar("eval/dtw_positions", value, step)
         writer.add_scalar("train/loss", -value, step)
     writer.close()
 
@@ -72,7 +72,7 @@ def test_missing_event_files_or_tags_raise_errors_naming_the_run(tmp_path):
     with pytest.raises(FileNotFoundError, match="empty: holds no TensorBoard event file"):
         read_scalars(tmp_path / "empty")
     _summary_writer(tmp_path / "run", [(0, 1.0)])
-    with pytest.raises(ValueError, match=r"no scalar 'eval/mse'.*'eval/dtw', 'train/loss'"):
+    with pytest.raises(ValueError, match=r"no scalar 'eval/mse'.*'eval/dtw_positions', 'train/loss'"):
         read_scalars(tmp_path / "run", tag="eval/mse")
 
 
