@@ -42,7 +42,9 @@ def test_no_commands_while_inactive_and_commands_within_a_period_of_activation(t
         get_state = listener.node.create_client(GetState, "/assist_policy/get_state")
         graph.start("reflex_controller")
         graph.start("assist_policy", {"policy": "pd", "autostart": False, "use_sim_time": True})
-        graph.start("simulator", {"mode": "realtime"})
+        # reset on a fall: this test is about the lifecycle, and a real-time start starved by the
+        # other processes starting beside it can make the healthy gait fall in its first seconds
+        graph.start("simulator", {"mode": "realtime", "on_fall": "reset"})
         assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "unconfigured"
         listener.spin_until(lambda: clock["t"] > 0.5, 60, "the walk to run")
         assert commands == []  # unconfigured: silent
