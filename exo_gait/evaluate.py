@@ -324,11 +324,12 @@ def run_evaluation(condition: str, exo_policy: Policy | None = None, rollouts: i
         "alignment": ALIGNMENT,
     }
     gaits = {}
-    for kind, policy in kinds.items():
-        with one_torch_thread():
+    with one_torch_thread():
+        for kind, policy in kinds.items():
             gaits[kind] = walk_rollouts(condition, policy, rollouts, seed, duration, noise, reflex,
                                         label=f"{kind} {condition}")
-        summary[kind] = summarize([dict(seed=seed + i, **compare(g, ref, features)) for i, g in enumerate(gaits[kind])])
+            summary[kind] = summarize([dict(seed=seed + i, **compare(g, ref, features))
+                                       for i, g in enumerate(gaits[kind])])
     return Evaluation(summary, ref, gaits)
 
 

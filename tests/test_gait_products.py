@@ -121,9 +121,10 @@ PATIENT_FALLING_SEEDS = {
 
 def _patient_falling_seeds(seeds: list[int]) -> dict[str, set[int]]:
     conditions = [c for c in PATIENT_FALLING_SEEDS for _ in seeds]
-    walked = walk_conditions(conditions, duration=30.0, seeds=seeds * len(PATIENT_FALLING_SEEDS), noise=0.02)
+    sim_seeds = seeds * len(PATIENT_FALLING_SEEDS)
+    walked = walk_conditions(conditions, duration=30.0, seeds=sim_seeds, noise=0.02)
     falling: dict[str, set[int]] = {c: set() for c in PATIENT_FALLING_SEEDS}
-    for c, s, fell in zip(conditions, seeds * len(PATIENT_FALLING_SEEDS), walked.trace.fell):
+    for c, s, fell in zip(conditions, sim_seeds, walked.trace.fell):
         if fell:
             falling[c].add(s)
     return falling

@@ -28,17 +28,15 @@ def _assert_reproduces(recorded: dict, fresh: dict, where: str) -> None:
         assert abs(new["falls"] - rec["falls"]) <= 1, f"{where} {gait} falls"
 
 
-def _evaluate_record(record: dict) -> dict:
-    return evaluate(record["condition"], exo_policy=load_policy_file(REPO / record["policy"]).torque,
-                    rollouts=record["rollouts"], seed=record["eval_seed"], duration=record["duration"],
+def _evaluate_as_recorded(record: dict, policy: Path, seed: int) -> dict:
+    return evaluate(record["condition"], exo_policy=load_policy_file(policy).torque, rollouts=record["rollouts"],
+                    seed=seed, duration=record["duration"], noise=record.get("noise", 0.01),
                     features=record["features"])
 
 
 def test_shipped_policy_evaluation_reproduces():
     recorded = json.loads(SHIPPED.read_text())
-    fresh = evaluate(recorded["condition"], exo_policy=load_policy_file(SHIPPED_POLICY).torque,
-                     rollouts=recorded["rollouts"], seed=recorded["seeds"][0], duration=recorded["duration"],
-                     noise=recorded["noise"], features=recorded["features"])
+    fresh = _evaluate_as_recorded(recorded, SHIPPED_POLICY, recorded["seeds"][0])
     _assert_reproduces(recorded, fresh, SHIPPED.name)
 
 
@@ -53,7 +51,7 @@ def test_every_matrix_record_names_a_committed_policy_and_its_settings():
 @pytest.mark.parametrize("index", range(len(json.loads(MATRIX.read_text()))))
 def test_matrix_record_reproduces(index):
     record = json.loads(MATRIX.read_text())[index]
-    _assert_reproduces(record, _evaluate_record(record), f"{record['run']} on {record['condition']}")
+    _assert_reproduces(record, _evaluate_as_recorded(record, REPO / record["policy"], record["eval_seed"]), f"{record['run']} on {record['condition']}")
 
 
 def test_dtw_scale_table_agrees_with_the_matrix_and_the_thesis():
