@@ -1,7 +1,7 @@
 """Rolling gait evaluation against a healthy reference (ROS-free; the dtw_evaluator node's core).
 
 The evaluator keeps the last `window` s of joint states and, on demand, compares them with the
-reference gait (DESIGN §5): all on the 18-d observation (positions with pelvis_tx set to 0, then
+reference gait (README, Metrics): all on the 18-d observation (positions with pelvis_tx set to 0, then
 velocities; `exo_gait.sim.observation`), radians.
 
 - DTW: `metrics.dtw(window_obs, reference_obs, open_end=True)`, normalized distance, where

@@ -258,6 +258,9 @@ class FusedStep:
             raise ValueError("fused step: the model needs nuserdata >= 3 (model/h0914.xml)")
 
     def _context(self) -> _Context:
+        # The compiled step reads and writes the simulator's, controller's and walker's own buffers
+        # in place (their private arrays included): this module is their compiled twin, not a user
+        # of their public API, and tests/test_fused.py holds the two paths bit-identical.
         w = self.walker
         sim, ctrl, state = w.sim, w.controller, w.state
         mus, par = sim.muscles, sim.muscles.params
@@ -295,7 +298,7 @@ class FusedStep:
         ctx[C_NLIMIT] = sim._limits.shape[0]
         ctx[C_PELVIS_BODY] = sim.info.pelvis_body
         ctx[C_PUSH_DOF] = sim._push_dof
-        ctx[C_PELVIS_TY] = sim._dof_qpos[DOF_NAMES.index("pelvis_ty")]
+        ctx[C_PELVIS_TY] = sim.info.dof_qpos[DOF_NAMES.index("pelvis_ty")]
         for slot, size in self._sizes.items():
             ctx[slot] = size
         return _Context(ctx, list(arrays.values()))

@@ -210,6 +210,7 @@ def test_report_has_gait_cycle_figures_with_exo_torque_and_power(tmp_path):
 # The experiment matrix beside the thesis (exo_gait.matrix_report, `exo-gait report --matrix`)
 # ----------------------------------------------------------------------------------------------
 THESIS_TEXT = Path(__file__).resolve().parents[2] / "shared" / "reference" / "000_29ee481f9e5d6615.txt"
+THESIS_TABLES = Path(__file__).resolve().parent / "data" / "thesis_tables.md"  # tools/thesis_tables.py
 PM = re.compile(r"\$([0-9.]+) \\pm ([0-9.]+)\$")
 
 
@@ -223,7 +224,7 @@ def _record(algorithm, condition, seed, pathological, corrected, experiment="sin
 
 def _thesis_rows(table_id):
     """The (mean, std) triples (MSE, MAE, DTW) printed in the rows of a thesis table, in order."""
-    lines = THESIS_TEXT.read_text(encoding="utf-8").splitlines()
+    lines = THESIS_TABLES.read_text(encoding="utf-8").splitlines()
     end = next(k for k, line in enumerate(lines) if line.startswith(f"**Table {table_id}:**"))
     rows = []
     for line in reversed(lines[:end]):
@@ -235,10 +236,16 @@ def _thesis_rows(table_id):
     return rows[::-1]
 
 
-@pytest.mark.skipif(not THESIS_TEXT.is_file(), reason="the thesis text (../shared/reference) is not here")
 def test_thesis_numbers_yaml_equals_the_tables_printed_in_the_thesis_text():
     from exo_gait.matrix_report import load_thesis_numbers
 
+    if THESIS_TEXT.is_file():  # beside ../shared: the shipped excerpt is the thesis's own lines
+        thesis = THESIS_TEXT.read_text(encoding="utf-8").splitlines()
+        excerpt = [line for line in THESIS_TABLES.read_text(encoding="utf-8").splitlines()
+                   if line and not line.startswith(("<!--", "     "))]
+        missing = [line for line in excerpt if line not in thesis]
+        assert not missing, missing[:3]
+        assert sum(line.startswith("**Table ") for line in excerpt) == 6
     tables = load_thesis_numbers()
     assert [t["id"] for t in tables] == ["5.2", "A.1", "A.2", "5.3", "5.4", "5.6"]
     for t in tables:

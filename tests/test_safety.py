@@ -41,6 +41,23 @@ def test_builtin_policies():
         load_policy("no/such/policy.pt")
 
 
+def test_pd_baseline_damps_the_exo_joints_and_the_healthy_model_walks_with_it():
+    """The node's `pd` choice is a baseline a user can run: joint damping (negative exo power at
+    every joint over the walk; the torque is held for a control period, so not at every sample), and the healthy gait keeps walking 10 s under it."""
+    from exo_gait.gait.walk import PELVIS_TX, Walker, walk
+    from exo_gait.policies import EXO_DOF
+    from exo_gait.reflex.params import HEALTHY_REFLEX, load_params
+
+    pd = load_policy("pd")
+    walker = Walker(["healthy"], load_params(HEALTHY_REFLEX))
+    walker.reset()
+    trace = walk(walker, 10.0, exo_policy=lambda obs: np.stack([pd(o) for o in obs]))
+    assert not trace.fell[0]
+    assert trace.q[0, -1, PELVIS_TX] - trace.q[0, 0, PELVIS_TX] > 6.0  # m walked in 10 s
+    power = trace.exo_torque[0] * trace.qd[0][:, EXO_DOF]  # W, (T, 4)
+    assert np.all(power.mean(axis=0) < -0.5)
+
+
 def test_assist_policy_loads_a_trained_policy_file_with_its_chunking(tmp_path):
     torch = pytest.importorskip("torch")
     from exo_gait.irl.normalization import RunningMeanStd

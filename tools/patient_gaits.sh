@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reflex sets of the patient conditions (gait issue, DESIGN §3). The thesis's patients keep the
+# Reflex sets of the patient conditions (gait issue, README, Reflex controller and gaits). The thesis's patients keep the
 # healthy low-level controller, so a condition keeps params/reflex/healthy.yaml when it walks with
 # it robustly: 30 s from the exact start and for noise seeds 1-20 at 0.02 rad. Otherwise it is
 # re-optimized with the robust patient objective: 8 s walks, 9 perturbed walks per candidate

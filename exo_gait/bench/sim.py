@@ -49,8 +49,8 @@ def _time_bare(nsim: int, nstep: int, repeats: int) -> float:
     for _ in range(repeats):
         sim.reset(qpos=q0, qvel=qd0)
         batch.reset()
-        qpos[:] = sim._qpos
-        qvel[:] = sim._qvel
+        qpos[:, sim.info.dof_qpos] = sim.q  # the same state, in MuJoCo's qpos/qvel order
+        qvel[:, sim.info.dof_qvel] = sim.qd
         ctrl[:, :14] = 50.0
         batch.forward()
         batch.step(stage=mujoco.mjtStage.mjSTAGE_VEL)

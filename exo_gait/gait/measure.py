@@ -82,8 +82,7 @@ def gait_stats(
     t = trace.t
     out = []
     for i in range(trace.q.shape[0]):
-        end_t = trace.fall_time[i] if np.isfinite(trace.fall_time[i]) else t[-1]
-        hi = int(np.searchsorted(t, end_t, side="right"))
+        hi = trace.walked_samples(i)
         lo = min(int(np.searchsorted(t, t_start)), max(hi - 1, 0))
         q = trace.q[i]
         window = slice(lo, hi)
