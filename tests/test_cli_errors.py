@@ -46,6 +46,10 @@ CASES = {
     "missing policy file": (["evaluate", "--condition", "healthy", "--policy", "no/such.pt", "--rollouts", "1",
                              "--duration", "0.1"], "evaluate", "no/such.pt"),
     "bad --set": (["train", "--config", "params/train/gail_gp.yaml", "--set", "env.nsimm=4"], "train", "nsimm"),
+    "up: unknown condition": (["up", "--condition", "foo", "--duration", "0.1"], "up", "foo"),
+    "up: missing policy file": (["up", "--policy", "no/such.pt", "--duration", "0.1"], "up", "no/such.pt"),
+    "up: existing record directory": (["up", "--record", "bags/healthy", "--duration", "0.1"], "up", "bags/healthy"),
+    "replay: topic not in the bag": (["replay", "bags/healthy", "--topics", "/nope"], "replay", "/nope"),
 }
 
 
@@ -66,6 +70,15 @@ def test_a_broken_reference_bag_is_named_in_one_line(bag, request):
     assert out.returncode == 2, out.stderr[-2000:]
     line, = out.stderr.strip().splitlines()
     assert line.startswith("exo-gait evaluate: error: ") and str(path) in line
+
+
+@pytest.mark.parametrize("bag", ["truncated_bag", "bad_metadata_bag"])
+def test_up_names_a_broken_reference_bag_in_one_line_before_any_node_starts(bag, request):
+    path = request.getfixturevalue(bag)
+    out = exo_gait("up", "--duration", "0.1", "--reference-bag", str(path))
+    assert out.returncode == 2, out.stderr[-2000:]
+    line, = out.stderr.strip().splitlines()  # no domain line, no node output: nothing started
+    assert line.startswith("exo-gait up: error: ") and str(path) in line
 
 
 def test_debug_shows_the_traceback():

@@ -163,6 +163,23 @@ class Graph:
             return None
 
 
+def check_graph_inputs(condition: str, policy: str | None, reference_bag: str | None, record: str | None,
+                       overwrite: bool) -> None:
+    """Raise the error each node would raise on these inputs (ValueError, FileNotFoundError,
+    BagError), here, before any node starts: in a node it would only reach that node's log."""
+    from exo_gait.bags import BagError, BagReader
+    from exo_gait.policies import load_policy
+    from exo_gait.reflex.params import reflex_file_for
+
+    reflex_file_for(condition)  # checks the condition too
+    if policy:
+        load_policy(str(policy))
+    if reference_bag:
+        BagReader(reference_bag)
+    if record and Path(record).exists() and not overwrite:
+        raise BagError(f"--record {record}: already exists; choose another directory or remove it")
+
+
 def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "lockstep", duration: float = 10.0,
        record: str | None = None, domain_id: int | None = None, reference_bag: str | None = None,
        run_dir: str | None = None, overwrite: bool = False, inactive: bool = False) -> dict:
@@ -175,6 +192,7 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     """
     if mode not in ("lockstep", "realtime"):
         raise ValueError(f"mode {mode!r}: expected 'lockstep' or 'realtime'")
+    check_graph_inputs(condition, policy, reference_bag, record, overwrite)
     graph = Graph(domain_id, run_dir)
     common = {"condition": condition}
     wall0 = time.perf_counter()
@@ -224,13 +242,22 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     return result
 
 
+def check_replay_inputs(bag: str, topics: list[str] | None) -> None:
+    """Raise BagError for a missing or broken bag and ValueError for topics it does not have,
+    before any process starts."""
+    from exo_gait.bags import BagReader
+
+    reader = BagReader(bag)
+    unknown = sorted(set(topics or ()) - set(reader.topics))
+    if unknown:
+        raise ValueError(f"--topics {unknown}: not in {bag}; its topics: {sorted(reader.topics)}")
+
+
 def replay(bag: str, rate: float = 1.0, topics: list[str] | None = None, loop: bool = False,
            domain_id: int | None = None, wait_for_subscribers: int = 0) -> dict:
     """`exo-gait replay`: play a rosbag2 bag onto the graph (its own process, the graph's
     transport settings), /clock included; returns the player's summary. Ctrl-C stops it."""
-    from exo_gait.bags import BagReader
-
-    BagReader(bag)  # a missing or broken bag is a clear error here, before any process starts
+    check_replay_inputs(bag, topics)
     graph = Graph(domain_id)
     LOG.info("replaying %s on ROS_DOMAIN_ID %s", bag, graph.domain_id)
     params = {"bag": str(Path(bag).resolve()), "rate": float(rate), "loop": bool(loop),
@@ -273,9 +300,11 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def run_from_args(args: argparse.Namespace) -> int:
+    policy = None if args.policy == "none" else args.policy
+    check_graph_inputs(args.condition, policy, args.reference_bag, args.record, False)  # before the domain line
     domain = environment_domain_id() if args.domain_id is None else args.domain_id
     print(f"[exo-gait up] ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True)
-    result = up(args.condition, None if args.policy == "none" else args.policy, args.mode, args.duration,
+    result = up(args.condition, policy, args.mode, args.duration,
                 args.record, args.domain_id, args.reference_bag, inactive=args.inactive)
     if args.json:
         print(json.dumps(result, indent=2, default=str))
