@@ -163,7 +163,8 @@ def cmd_replay(args: argparse.Namespace) -> int:
 def cmd_animate(args: argparse.Namespace) -> int:
     from exo_gait.animate import animate
 
-    result = animate(args.condition, args.out, args.policy, args.duration, args.fps, args.renderer)
+    result = animate(args.condition, args.out, args.policy, args.duration, args.fps, args.renderer,
+                     layout=args.layout)
     _print(result, args.json)
     return 0
 
@@ -398,7 +399,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=6.0, help="simulated seconds (default 6)")
     p.add_argument("--fps", type=int, default=25, help="frames per second (default 25)")
     p.add_argument("--renderer", choices=["auto", "mujoco", "sticks"], default="auto",
-                   help="MuJoCo's renderer where OpenGL opens (auto), or stick figures")
+                   help="MuJoCo's renderer where OpenGL opens (auto: EGL, else OSMesa), or stick figures")
+    p.add_argument("--layout", choices=["side", "overlay"], default="side",
+                   help="side: a panel per gait; overlay: stick figures in one panel after DTW alignment (default side)")
     p.add_argument("--out", required=True, help="output file, .mp4 or .gif")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_animate)

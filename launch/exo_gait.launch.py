@@ -1,6 +1,10 @@
 """ROS 2 launch of the exo_gait graph (for real ROS installs; `exo-gait up` does the same without
 launch). ros2 launch exo_gait exo_gait.launch.py condition:=healthy policy:=zero mode:=lockstep
-record:=true bag:=bags/recording"""
+record:=true bag:=bags/recording
+
+autostart:=false leaves assist_policy (a lifecycle node) unconfigured for an operator
+(`ros2 lifecycle set /assist_policy configure`, then `activate`), as `exo-gait up --inactive`;
+the simulator then does not wait for its commands. on_fall:=reset restarts a fallen walk."""
 import os
 
 from ament_index_python.packages import get_package_share_directory
@@ -22,17 +26,21 @@ def generate_launch_description():
         DeclareLaunchArgument("record", default_value="false"),
         DeclareLaunchArgument("bag", default_value="bags/recording"),
         DeclareLaunchArgument("reference_bag", default_value="bags/healthy"),
+        DeclareLaunchArgument("autostart", default_value="true"),
+        DeclareLaunchArgument("on_fall", default_value="stop"),
     ]
     nodes = [
         Node(package="exo_gait", executable="reflex_controller", parameters=[params, {"condition": condition}]),
         Node(package="exo_gait", executable="assist_policy",
-             parameters=[params, {"policy": LaunchConfiguration("policy"), "use_sim_time": True}]),
+             parameters=[params, {"policy": LaunchConfiguration("policy"), "use_sim_time": True,
+                                  "autostart": LaunchConfiguration("autostart")}]),
         Node(package="exo_gait", executable="dtw_evaluator",
              parameters=[params, {"reference_bag": LaunchConfiguration("reference_bag"), "use_sim_time": True}]),
         Node(package="exo_gait", executable="bag_recorder", condition=IfCondition(LaunchConfiguration("record")),
              parameters=[params, {"output": LaunchConfiguration("bag")}]),
         Node(package="exo_gait", executable="simulator",
              parameters=[params, {"condition": condition, "mode": LaunchConfiguration("mode"),
-                                  "duration": LaunchConfiguration("duration"), "require_policy": True}]),
+                                  "duration": LaunchConfiguration("duration"), "on_fall": LaunchConfiguration("on_fall"),
+                                  "require_policy": LaunchConfiguration("autostart")}]),
     ]
     return LaunchDescription(args + nodes)

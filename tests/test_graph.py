@@ -2,6 +2,8 @@
 and DTW; the recorded bag replays through bag_player."""
 from __future__ import annotations
 
+import json
+import signal
 
 import pytest
 from sensor_msgs.msg import JointState
@@ -86,17 +88,23 @@ def test_replay_command_plays_a_bag_that_a_separate_subscriber_hears(tmp_path):
         listener.subscribe(Clock, "/clock")
         exe = Path(sys.executable).parent / "exo-gait"
         proc = subprocess.Popen([str(exe), "replay", str(bag), "--rate", "0", "--domain-id", str(dom),
-                                 "--wait-for-subscribers", "1", "--json"], stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True)
-        listener.spin_until(lambda: len(listener.messages["/joint_states"]) >= expected or proc.poll() is not None,
-                            120, "the replayed joint states")
-        listener.spin(0.5)
+                                 "--topics", "/joint_states", "--loop", "--wait-for-subscribers", "1", "--json"],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        listener.spin_until(lambda: len(listener.messages["/joint_states"]) >= expected + 50 or proc.poll() is not None,
+                            120, "the replayed joint states, looped")
+        proc.send_signal(signal.SIGINT)  # Ctrl-C ends a looping replay
+        listener.spin_until(lambda: proc.poll() is not None, 60, "the replay to stop")
         out, err = proc.communicate(timeout=60)
     finally:
         listener.close()
     assert proc.returncode == 0, err[-2000:]
-    assert len(listener.messages["/joint_states"]) == expected
-    assert len(listener.messages["/clock"]) > 0  # the bag has no /clock: the player makes it from bag times
+    heard = listener.messages["/joint_states"]
+    assert len(heard) >= expected + 50 and json.loads(out)["passes"] >= 1
+    _, _, first = next(BagReader(bag).messages(["/joint_states"]))
+    assert list(heard[expected].position) == list(first.position)  # the second pass starts the bag again
+    # /clock was left out of --topics: the player publishes it from the bag times of what it plays
+    stamps = [c.clock.sec + 1e-9 * c.clock.nanosec for c in listener.messages["/clock"]]
+    assert len(stamps) >= expected and stamps[expected - 1] > stamps[0]
 
 
 def test_replay_of_a_missing_bag_is_a_one_line_error(tmp_path):

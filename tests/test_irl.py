@@ -280,6 +280,16 @@ def test_discriminator_reward_outside_training_equals_the_trainers(tmp_path, exp
     with pytest.raises(FileNotFoundError, match="checkpoint"):
         DiscriminatorReward.from_checkpoint(tmp_path / "none.pt")
 
+    # the gymnasium env's reward given the run's checkpoint: this discriminator's, of the obs reached
+    gym = pytest.importorskip("gymnasium")
+    import exo_gait  # noqa: F401 - registers exo_gait/Exo-v0
+
+    env = gym.make("exo_gait/Exo-v0", condition="short_hamstring", discriminator=str(tmp_path / "run" / "checkpoint.pt"))
+    env.reset(seed=0)
+    for _ in range(3):
+        next_obs, r, *_ = env.step(np.full(4, 0.2))
+        assert r == pytest.approx(float(reward(next_obs)[0]), rel=1e-6) and r > 0
+
 
 def test_expert_from_several_bags_and_from_a_foreign_bag_with_extra_joints(tmp_path, expert_bag):
     """Training reads every expert bag; any rosbag2 bag whose /joint_states carry the 9 DoF names
@@ -309,6 +319,8 @@ def test_expert_from_several_bags_and_from_a_foreign_bag_with_extra_joints(tmp_p
     ("degrees", r"must be rad; .*hip_flexion_r reaches .*degrees\?"),
     ("millimetres", r"pelvis_ty must be the pelvis height in m.*mm\?"),
     ("missing", r"lacks joints \['ankle_angle_l'\]"),
+    ("velocity in deg/s", r"velocities must be rad/s .*knee_angle_r 5[6-8]\.\d"),
+    ("velocities swapped", r"velocities must be rad/s .*hip_flexion_r .*hip_flexion_l"),
 ])
 def test_an_expert_bag_in_other_units_or_without_a_joint_is_refused_saying_what_is_wrong(tmp_path, expert_bag, fault, message):
     from exo_gait.bags import BagError, read_gait_bag, write_gait_bag
@@ -321,7 +333,13 @@ def test_an_expert_bag_in_other_units_or_without_a_joint_is_refused_saying_what_
         q[:, 3:] = np.degrees(q[:, 3:])
     elif fault == "millimetres":
         q[:, DOF_NAMES.index("pelvis_ty")] *= 1000.0
-    path = write_gait_bag(tmp_path / fault, rec.t, q, rec.qd)
+    qd = rec.qd.copy()
+    if fault == "velocity in deg/s":
+        qd[:, DOF_NAMES.index("knee_angle_r")] = np.degrees(qd[:, DOF_NAMES.index("knee_angle_r")])
+    elif fault == "velocities swapped":  # a driver that lists its velocities in another joint order
+        r, l = DOF_NAMES.index("hip_flexion_r"), DOF_NAMES.index("hip_flexion_l")
+        qd[:, [r, l]] = qd[:, [l, r]]
+    path = write_gait_bag(tmp_path / fault.replace(" ", "_").replace("/", "_"), rec.t, q, qd)
     if fault == "missing":
         from exo_gait.bags import BagWriter, T, seconds_to_ns
 

@@ -68,3 +68,48 @@ def test_no_commands_while_inactive_and_commands_within_a_period_of_activation(t
         listener.close()
     log = graph.log("simulator")
     assert "older than 0.05 s: zero exo torque" in log  # the driver's timeout took over after deactivation
+
+
+def test_up_inactive_leaves_the_trained_policy_to_an_operator_who_switches_it_on(tmp_path):
+    """`exo-gait up --inactive` with the shipped policy file: silent until an operator configures
+    and activates assist_policy through its lifecycle services; Ctrl-C then ends the graph cleanly."""
+    import signal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    dom = domain_for("lifecycle_up")
+    listener = Listener(dom)
+    commands = []
+    proc = None
+    try:
+        listener.node.create_subscription(Float64MultiArray, ma.COMMAND_TOPIC, lambda m: commands.append(list(m.data)), 100)
+        listener.subscribe(JointState, ma.JOINT_STATES_TOPIC)
+        joint_states = listener.messages[ma.JOINT_STATES_TOPIC]
+        change_state = listener.node.create_client(ChangeState, "/assist_policy/change_state")
+        get_state = listener.node.create_client(GetState, "/assist_policy/get_state")
+        proc = subprocess.Popen([str(Path(sys.executable).parent / "exo-gait"), "up", "--condition", "short_hamstring",
+                                 "--policy", str(repo / "params/policies/gail_gp_short_hamstring_s0.pt"),
+                                 "--mode", "realtime", "--duration", "0", "--on-fall", "reset", "--inactive",
+                                 "--domain-id", str(dom), "--json"], cwd=tmp_path,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        listener.spin_until(lambda: len(joint_states) >= 100 or proc.poll() is not None, 120, "the graph to walk")
+        assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "unconfigured"
+        assert commands == []
+        assert change(listener, change_state, Transition.TRANSITION_CONFIGURE)
+        assert change(listener, change_state, Transition.TRANSITION_ACTIVATE)
+        listener.spin_until(lambda: len(commands) >= 20 or proc.poll() is not None, 60, "commands after activation")
+        assert len(commands) >= 20 and any(abs(x) > 0.1 for c in commands for x in c)  # the trained policy's torques
+        proc.send_signal(signal.SIGINT)
+        listener.spin_until(lambda: proc.poll() is not None, 60, "the graph to stop")
+        out, err = proc.communicate(timeout=30)
+    finally:
+        if proc is not None and proc.poll() is None:
+            proc.kill()
+        listener.close()
+    assert proc.returncode == 0, err[-2000:]
+    import json
+
+    summary = json.loads(out)
+    assert summary["interrupted"] and summary["commands"]["accepted"] >= 20, summary

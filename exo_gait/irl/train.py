@@ -169,6 +169,25 @@ def check_expert_units(q: np.ndarray, bag) -> None:
                          f"{ty.min():.4g}..{ty.max():.4g} (mm? another frame?)")
 
 
+VELOCITY_GAIN = (0.67, 1.5)  # velocities over d(position)/dt, least squares: ~1.0-1.05 on our bags
+
+
+def check_expert_velocities(t: np.ndarray, q: np.ndarray, qd: np.ndarray, bag) -> None:
+    """The recorded velocities must be the positions' time derivatives, in rad/s and m/s: each
+    DoF's least-squares gain of velocity over the finite-difference derivative lies within
+    VELOCITY_GAIN. Raises ValueError naming the DoFs that do not (deg/s shows as ~57)."""
+    from exo_gait.model import DOF_NAMES
+
+    dq = np.gradient(q, t, axis=0)
+    power = (dq * dq).sum(axis=0)
+    gain = np.where(power > 0, (qd * dq).sum(axis=0) / np.where(power > 0, power, 1.0), 1.0)
+    bad = [f"{DOF_NAMES[i]} {g:.3g}" for i, g in enumerate(gain) if not VELOCITY_GAIN[0] <= g <= VELOCITY_GAIN[1]]
+    if bad:
+        raise ValueError(f"{bag}: /joint_states velocities must be rad/s and m/s, the positions' derivative; "
+                         f"velocity / d(position)/dt is {', '.join(bad)} (deg/s shows as ~57; another joint's "
+                         "velocity or a filtered one shows as a gain far from 1)")
+
+
 def expert_observations(bag: str | Path, control_period: float) -> np.ndarray:
     """The expert's observation trajectory (T, 18) from one gait bag, at the control period.
 
@@ -179,6 +198,7 @@ def expert_observations(bag: str | Path, control_period: float) -> np.ndarray:
     if len(rec.t) < 3:
         raise ValueError(f"{bag}: expert bag holds {len(rec.t)} samples; record a longer gait")
     check_expert_units(rec.q, bag)
+    check_expert_velocities(rec.t, rec.q, rec.qd, bag)
     dt = float(np.median(np.diff(rec.t)))
     stride = int(round(control_period / dt))
     if stride < 1 or abs(stride * dt - control_period) > 0.1 * control_period:

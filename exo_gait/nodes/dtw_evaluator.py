@@ -79,6 +79,8 @@ class DtwEvaluatorNode(Node):
             level, text = ("OK", "") if ok else ("WARN", "window too short or not covered by the reference")
         self.pub_eval.publish(ma.metrics_to_diagnostic_array(metrics, STATUS_NAME, self.last_stamp, level, text))
         self.pub_dtw.publish(ma.float_msg(metrics["dtw"]))
+        self.get_logger().info(f"t {self.last_stamp:.2f} s: " + ", ".join(
+            f"{k.upper()} {v:.4f}" for k, v in metrics.items() if k in ("dtw", "mse", "mae")))
         self.last = metrics
         self.evaluations += 1
 

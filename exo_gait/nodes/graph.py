@@ -182,16 +182,20 @@ def check_graph_inputs(condition: str, policy: str | None, reference_bag: str | 
 
 def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "lockstep", duration: float = 10.0,
        record: str | None = None, domain_id: int | None = None, reference_bag: str | None = None,
-       run_dir: str | None = None, overwrite: bool = False, inactive: bool = False) -> dict:
+       run_dir: str | None = None, overwrite: bool = False, inactive: bool = False, on_fall: str = "stop") -> dict:
     """Run the graph for `duration` s of sim time (0: until Ctrl-C); returns the summary dict.
 
     condition: patient condition. policy: "zero", "pd", a policy file, or None (no assist_policy
     node: zero torque). mode: "lockstep" or "realtime". record: bag directory to record into.
     reference_bag: healthy reference for the DTW evaluator (default: params/nodes.yaml's).
     inactive: leave the assist_policy node unconfigured for an operator to activate (lifecycle).
+    on_fall: what the simulator does when the model falls: "stop" (the graph ends), "reset" (the
+    walk restarts) or "continue".
     """
     if mode not in ("lockstep", "realtime"):
         raise ValueError(f"mode {mode!r}: expected 'lockstep' or 'realtime'")
+    if on_fall not in ("stop", "reset", "continue"):
+        raise ValueError(f"on_fall {on_fall!r}: expected 'stop', 'reset' or 'continue'")
     check_graph_inputs(condition, policy, reference_bag, record, overwrite)
     graph = Graph(domain_id, run_dir)
     common = {"condition": condition}
@@ -209,7 +213,7 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         graph.start("dtw_evaluator", evaluator)
         if record:
             graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
-        graph.start("simulator", {**common, "mode": mode, "duration": float(duration),
+        graph.start("simulator", {**common, "mode": mode, "duration": float(duration), "on_fall": on_fall,
                                   "require_policy": bool(policy) and mode == "lockstep" and not inactive,
                                   **waits["simulator"]})
         reported: set[str] = set()
@@ -291,6 +295,8 @@ def build_parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentP
     p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the graph (default: $ROS_DOMAIN_ID, else 0)")
     p.add_argument("--inactive", action="store_true",
                    help="leave the assist_policy (lifecycle) node unconfigured: an operator activates it")
+    p.add_argument("--on-fall", choices=["stop", "reset", "continue"], default="stop",
+                   help="when the model falls: stop the graph, reset the walk, or continue (default stop)")
     p.add_argument("--json", action="store_true", help="print JSON")
     return p
 
@@ -305,7 +311,7 @@ def run_from_args(args: argparse.Namespace) -> int:
     domain = environment_domain_id() if args.domain_id is None else args.domain_id
     print(f"[exo-gait up] ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True)
     result = up(args.condition, policy, args.mode, args.duration,
-                args.record, args.domain_id, args.reference_bag, inactive=args.inactive)
+                args.record, args.domain_id, args.reference_bag, inactive=args.inactive, on_fall=args.on_fall)
     if args.json:
         print(json.dumps(result, indent=2, default=str))
     else:
