@@ -416,7 +416,23 @@ def build_parser() -> argparse.ArgumentParser:
 USER_ERRORS = (ValueError, FileNotFoundError, FileExistsError, IsADirectoryError, NotADirectoryError,
                PermissionError)
 """What bad input raises in exo_gait (the message says what was wrong and what to do): reported in
-one line, as argparse reports a bad option. Any other exception is a bug and keeps its traceback."""
+one line, as argparse reports a bad option. Any other exception is a bug and keeps its traceback,
+and so does a ValueError raised outside this project's code (see `is_user_error`)."""
+OWN_CODE = tuple(str(Path(__file__).resolve().parents[1] / d) for d in ("exo_gait", "msg_adapters"))
+
+
+def is_user_error(exc: BaseException) -> bool:
+    """Whether `exc` reports bad input: a file error, or a ValueError that this project raised (its
+    checks say what was wrong). A ValueError raised inside numpy, torch or another library is a bug
+    of ours (a shape, a dtype) and keeps its traceback."""
+    if not isinstance(exc, USER_ERRORS):
+        return False
+    if not isinstance(exc, ValueError):
+        return True
+    tb = exc.__traceback__
+    while tb is not None and tb.tb_next is not None:
+        tb = tb.tb_next
+    return tb is None or tb.tb_frame.f_code.co_filename.startswith(OWN_CODE)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -427,7 +443,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except USER_ERRORS as exc:
-        if args.debug:
+        if args.debug or not is_user_error(exc):
             raise
         message = " ".join(str(exc).split()) or type(exc).__name__
         print(f"exo-gait {args.command}: error: {message}", file=sys.stderr)

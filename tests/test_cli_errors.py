@@ -84,3 +84,24 @@ def test_up_names_a_broken_reference_bag_in_one_line_before_any_node_starts(bag,
 def test_debug_shows_the_traceback():
     out = exo_gait("--debug", "walk", "--condition", "foo", "--duration", "0.1")
     assert out.returncode == 1 and "Traceback" in out.stderr and "foo" in out.stderr
+
+
+def test_a_value_error_raised_inside_a_library_is_a_bug_and_keeps_its_traceback(monkeypatch):
+    """Our checks' ValueErrors are one line and exit 2; numpy's (a shape bug of ours) propagates."""
+    import numpy as np
+
+    from exo_gait import cli
+
+    def buggy(args):
+        return np.zeros(3).reshape(2)  # ValueError raised in numpy
+
+    def checked(args):
+        from exo_gait.impairments import parse_condition
+
+        return parse_condition("hamstrings.fmax=abc")  # ValueError raised by our check
+
+    monkeypatch.setattr(cli, "cmd_walk", buggy)
+    with pytest.raises(ValueError, match="reshape"):
+        cli.main(["walk"])
+    monkeypatch.setattr(cli, "cmd_walk", checked)
+    assert cli.main(["walk"]) == 2
