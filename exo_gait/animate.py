@@ -98,12 +98,12 @@ def dtw_aligned(gaits: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     unchanged; every other gait at the sample matched to each healthy sample (the first on the
     path). Features: the positions with pelvis_tx zeroed (the thesis's); healthy is the query,
     matched completely, the other gait the open-ended reference."""
+    from exo_gait.evaluate import FEATURES
     from exo_gait.metrics import dtw
+    from exo_gait.sim import observation
 
     def features(q):
-        f = q.copy()
-        f[:, PELVIS_TX] = 0.0
-        return f
+        return observation(q, np.zeros_like(q))[:, FEATURES["positions"]]
 
     healthy = gaits["healthy"]
     out = {"healthy": healthy}
