@@ -62,7 +62,9 @@ def walk_gaits(condition: str, policy: str | None, duration: float) -> dict[str,
     return out
 
 
-def _stick_frames(gaits: dict[str, np.ndarray], every: int, size: tuple[int, int]):
+def _stick_frames(gaits: dict[str, np.ndarray], every: int, size: tuple[int, int], overlay: bool = False):
+    """Stick-figure frames: a panel per gait, or (overlay) all gaits in one panel, each drawn with
+    its own pelvis at the centre; the ground marks move with the first gait's pelvis."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -72,14 +74,17 @@ def _stick_frames(gaits: dict[str, np.ndarray], every: int, size: tuple[int, int
 
     pelvis = STICK_POINTS.index("pelvis")
     points = {k: stick_figure_points(q[::every]) for k, q in gaits.items()}
+    panels = [list(points)] if overlay else [[label] for label in points]
     w, h = size
-    fig, axes = plt.subplots(1, len(gaits), figsize=(w / 100, h / 100), dpi=100, squeeze=False)
+    fig, axes = plt.subplots(1, len(panels), figsize=(w / 100, h / 100), dpi=100, squeeze=False)
     nframe = min(len(p) for p in points.values())
     for k in range(nframe):
-        for ax, (label, pts) in zip(axes[0], points.items()):
+        for ax, labels in zip(axes[0], panels):
             ax.clear()
-            x0 = pts[k, pelvis, 0]
-            _draw_stick(ax, pts[k], COLORS.get(label, "black"), -x0)
+            for label in labels:
+                pts = points[label]
+                _draw_stick(ax, pts[k], COLORS.get(label, "black"), -pts[k, pelvis, 0], label if overlay else None)
+            x0 = points[labels[0]][k, pelvis, 0]
             ax.axhline(0.0, color="0.5", lw=0.8)
             for tick in np.arange(np.floor(x0) - 1, x0 + 2, 0.5):  # ground marks show the walking speed
                 ax.plot([tick - x0] * 2, [-0.03, 0.0], color="0.5", lw=0.8)
@@ -87,7 +92,11 @@ def _stick_frames(gaits: dict[str, np.ndarray], every: int, size: tuple[int, int
             ax.set_ylim(-0.1, 1.75)
             ax.set_aspect("equal")
             ax.axis("off")
-            ax.set_title(label, fontsize=10, color=COLORS.get(label, "black"))
+            if overlay:
+                ax.legend(loc="upper right", fontsize=9, frameon=False)
+                ax.set_title(f"overlaid after DTW alignment, healthy time {k * every * 0.01:.2f} s", fontsize=10)
+            else:
+                ax.set_title(labels[0], fontsize=10, color=COLORS.get(labels[0], "black"))
         fig.canvas.draw()
         yield np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
     plt.close(fig)
@@ -113,34 +122,6 @@ def dtw_aligned(gaits: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
             first = np.searchsorted(path[:, 0], np.arange(len(healthy)))
             out[label] = q[path[first, 1]]
     return out
-
-
-def _overlay_frames(gaits: dict[str, np.ndarray], every: int, size: tuple[int, int]):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from exo_gait.plots import STICK_POINTS, _draw_stick, stick_figure_points
-
-    pelvis = STICK_POINTS.index("pelvis")
-    points = {k: stick_figure_points(q[::every]) for k, q in dtw_aligned(gaits).items()}
-    w, h = size
-    fig, ax = plt.subplots(figsize=(w / 100, h / 100), dpi=100)
-    for k in range(len(points["healthy"])):
-        ax.clear()
-        for label, pts in points.items():
-            _draw_stick(ax, pts[k], COLORS.get(label, "black"), -pts[k, pelvis, 0], label)
-        ax.axhline(0.0, color="0.5", lw=0.8)
-        ax.set_xlim(-1.2, 1.2)
-        ax.set_ylim(-0.1, 1.75)
-        ax.set_aspect("equal")
-        ax.axis("off")
-        ax.legend(loc="upper right", fontsize=9, frameon=False)
-        ax.set_title(f"overlaid after DTW alignment, healthy time {k * every * 0.01:.2f} s", fontsize=10)
-        fig.canvas.draw()
-        yield np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
-    plt.close(fig)
 
 
 def _labelled(frame: np.ndarray, label: str) -> np.ndarray:
@@ -244,7 +225,7 @@ def animate(condition: str, out: str | Path, policy: str | None = None, duration
         select_gl_backend()  # before the walks import MuJoCo
     gaits = walk_gaits(condition, policy, duration)
     if layout == "overlay":
-        use, frames = "sticks", _overlay_frames(gaits, every, size)
+        use, frames = "sticks", _stick_frames(dtw_aligned(gaits), every, size, overlay=True)
     else:
         use = "mujoco" if renderer == "mujoco" or (renderer == "auto" and mujoco_available()) else "sticks"
         frames = (_mujoco_frames if use == "mujoco" else _stick_frames)(gaits, every, size)
