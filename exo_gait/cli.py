@@ -150,12 +150,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    from exo_gait.nodes.graph import check_replay_inputs, environment_domain_id, replay
+    from exo_gait.nodes.graph import replay
 
-    check_replay_inputs(args.bag, args.topics)  # bad input: the one-line error, before anything is printed
-    domain = environment_domain_id() if args.domain_id is None else args.domain_id
-    print(f"[exo-gait replay] {args.bag} on ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True)
-    result = replay(args.bag, args.rate, args.topics, args.loop, args.domain_id, args.wait_for_subscribers)
+    result = replay(args.bag, args.rate, args.topics, args.loop, args.domain_id, args.wait_for_subscribers,
+                    announce=lambda domain: print(f"[exo-gait replay] {args.bag} on ROS_DOMAIN_ID {domain}",
+                                                  file=sys.stderr, flush=True))
     _print(result, args.json)
     return 0
 

@@ -19,6 +19,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Callable
 
 import yaml
 
@@ -182,7 +183,8 @@ def check_graph_inputs(condition: str, policy: str | None, reference_bag: str | 
 
 def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "lockstep", duration: float = 10.0,
        record: str | None = None, domain_id: int | None = None, reference_bag: str | None = None,
-       run_dir: str | None = None, overwrite: bool = False, inactive: bool = False, on_fall: str = "stop") -> dict:
+       run_dir: str | None = None, overwrite: bool = False, inactive: bool = False, on_fall: str = "stop",
+       announce: Callable[[int], None] | None = None) -> dict:
     """Run the graph for `duration` s of sim time (0: until Ctrl-C); returns the summary dict.
 
     condition: patient condition. policy: "zero", "pd", a policy file, or None (no assist_policy
@@ -190,7 +192,8 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     reference_bag: healthy reference for the DTW evaluator (default: params/nodes.yaml's).
     inactive: leave the assist_policy node unconfigured for an operator to activate (lifecycle).
     on_fall: what the simulator does when the model falls: "stop" (the graph ends), "reset" (the
-    walk restarts) or "continue".
+    walk restarts) or "continue". announce: called with the domain in use once the input is
+    checked, before any node starts.
     """
     if mode not in ("lockstep", "realtime"):
         raise ValueError(f"mode {mode!r}: expected 'lockstep' or 'realtime'")
@@ -198,6 +201,8 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         raise ValueError(f"on_fall {on_fall!r}: expected 'stop', 'reset' or 'continue'")
     check_graph_inputs(condition, policy, reference_bag, record, overwrite)
     graph = Graph(domain_id, run_dir)
+    if announce is not None:
+        announce(graph.domain_id)
     common = {"condition": condition}
     wall0 = time.perf_counter()
     interrupted = False
@@ -258,12 +263,16 @@ def check_replay_inputs(bag: str, topics: list[str] | None) -> None:
 
 
 def replay(bag: str, rate: float = 1.0, topics: list[str] | None = None, loop: bool = False,
-           domain_id: int | None = None, wait_for_subscribers: int = 0) -> dict:
+           domain_id: int | None = None, wait_for_subscribers: int = 0,
+           announce: Callable[[int], None] | None = None) -> dict:
     """`exo-gait replay`: play a rosbag2 bag onto the graph (its own process, the graph's
-    transport settings), /clock included; returns the player's summary. Ctrl-C stops it."""
+    transport settings), /clock included; returns the player's summary. Ctrl-C stops it.
+    announce: called with the domain in use once the input is checked, before the player starts."""
     check_replay_inputs(bag, topics)
     graph = Graph(domain_id)
     LOG.info("replaying %s on ROS_DOMAIN_ID %s", bag, graph.domain_id)
+    if announce is not None:
+        announce(graph.domain_id)
     params = {"bag": str(Path(bag).resolve()), "rate": float(rate), "loop": bool(loop),
               "wait_for_subscribers": int(wait_for_subscribers), "topics": list(topics) if topics else [""]}
     try:
@@ -306,12 +315,9 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def run_from_args(args: argparse.Namespace) -> int:
-    policy = None if args.policy == "none" else args.policy
-    check_graph_inputs(args.condition, policy, args.reference_bag, args.record, False)  # before the domain line
-    domain = environment_domain_id() if args.domain_id is None else args.domain_id
-    print(f"[exo-gait up] ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True)
-    result = up(args.condition, policy, args.mode, args.duration,
-                args.record, args.domain_id, args.reference_bag, inactive=args.inactive, on_fall=args.on_fall)
+    result = up(args.condition, None if args.policy == "none" else args.policy, args.mode, args.duration,
+                args.record, args.domain_id, args.reference_bag, inactive=args.inactive, on_fall=args.on_fall,
+                announce=lambda domain: print(f"[exo-gait up] ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True))
     if args.json:
         print(json.dumps(result, indent=2, default=str))
     else:
