@@ -2,6 +2,12 @@
 through the lifecycle services, without killing a process. Driven from a separate rclpy client."""
 from __future__ import annotations
 
+import json
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
 import pytest
 from lifecycle_msgs.msg import Transition
 from lifecycle_msgs.srv import ChangeState, GetState
@@ -73,11 +79,6 @@ def test_no_commands_while_inactive_and_commands_within_a_period_of_activation(t
 def test_up_inactive_leaves_the_trained_policy_to_an_operator_who_switches_it_on(tmp_path):
     """`exo-gait up --inactive` with the shipped policy file: silent until an operator configures
     and activates assist_policy through its lifecycle services; Ctrl-C then ends the graph cleanly."""
-    import signal
-    import subprocess
-    import sys
-    from pathlib import Path
-
     repo = Path(__file__).resolve().parents[1]
     dom = domain_for("lifecycle_up")
     listener = Listener(dom)
@@ -109,7 +110,5 @@ def test_up_inactive_leaves_the_trained_policy_to_an_operator_who_switches_it_on
             proc.kill()
         listener.close()
     assert proc.returncode == 0, err[-2000:]
-    import json
-
     summary = json.loads(out)
     assert summary["interrupted"] and summary["commands"]["accepted"] >= 20, summary

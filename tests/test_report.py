@@ -222,18 +222,21 @@ def _record(algorithm, condition, seed, pathological, corrected, experiment="sin
             "pathological": gait(pathological), "corrected": gait(corrected)}
 
 
+def _table_blocks(text: str, *tables: str) -> list[list[str]]:
+    """tools/thesis_tables.py's table_blocks: the lines of each thesis table (default all six),
+    header row to caption."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("thesis_tables", THESIS_TABLES.parents[2] / "tools" / "thesis_tables.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.table_blocks(text, tables or module.TABLES)
+
+
 def _thesis_rows(table_id):
     """The (mean, std) triples (MSE, MAE, DTW) printed in the rows of a thesis table, in order."""
-    lines = THESIS_TABLES.read_text(encoding="utf-8").splitlines()
-    end = next(k for k, line in enumerate(lines) if line.startswith(f"**Table {table_id}:**"))
-    rows = []
-    for line in reversed(lines[:end]):
-        found = PM.findall(line)
-        if len(found) == 3:
-            rows.append([(float(m), float(s)) for m, s in found])
-        elif rows and line.strip().startswith(("Algorithm", "Environment")):
-            break
-    return rows[::-1]
+    block, = _table_blocks(THESIS_TABLES.read_text(encoding="utf-8"), table_id)
+    return [[(float(m), float(s)) for m, s in found] for line in block if len(found := PM.findall(line)) == 3]
 
 
 def test_thesis_numbers_yaml_equals_the_tables_printed_in_the_thesis_text():
@@ -241,8 +244,7 @@ def test_thesis_numbers_yaml_equals_the_tables_printed_in_the_thesis_text():
 
     if THESIS_TEXT.is_file():  # beside ../shared: the shipped excerpt is the thesis's own lines
         thesis = THESIS_TEXT.read_text(encoding="utf-8").splitlines()
-        excerpt = [line for line in THESIS_TABLES.read_text(encoding="utf-8").splitlines()
-                   if line and not line.startswith(("<!--", "     "))]
+        excerpt = [line for block in _table_blocks(THESIS_TABLES.read_text(encoding="utf-8")) for line in block if line]
         missing = [line for line in excerpt if line not in thesis]
         assert not missing, missing[:3]
         assert sum(line.startswith("**Table ") for line in excerpt) == 6

@@ -179,8 +179,8 @@ def check_expert_velocities(t: np.ndarray, q: np.ndarray, qd: np.ndarray, bag) -
     from exo_gait.model import DOF_NAMES
 
     dq = np.gradient(q, t, axis=0)
-    power = (dq * dq).sum(axis=0)
-    gain = np.where(power > 0, (qd * dq).sum(axis=0) / np.where(power > 0, power, 1.0), 1.0)
+    power = (dq * dq).sum(axis=0)  # 0 for a DoF that never moves: its gain counts as 1
+    gain = np.divide((qd * dq).sum(axis=0), power, out=np.ones_like(power), where=power > 0)
     bad = [f"{DOF_NAMES[i]} {g:.3g}" for i, g in enumerate(gain) if not VELOCITY_GAIN[0] <= g <= VELOCITY_GAIN[1]]
     if bad:
         raise ValueError(f"{bag}: /joint_states velocities must be rad/s and m/s, the positions' derivative; "
