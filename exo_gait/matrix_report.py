@@ -6,7 +6,15 @@ data in params/experiments/thesis_numbers.yaml), our numbers from the sweep's re
 in plain words where we differ: cells where the thesis's corrected gait improved on the
 pathological one and ours did not (or the reverse), and algorithms ranked differently.
 
-    out_dir/matrix.md           the tables, the disagreements, the cells not run
+    out_dir/matrix.md           the tables, the disagreements, the cells not run, the training curves
+    out_dir/figures/table_<id>_training.png
+                                each table's runs: training-eval DTW ratio against the global step
+
+The training curves are the runs' `<policy>.eval_curve.csv` (exo_gait.sweep.export_eval_curve,
+committed beside each policy): the trainer's evaluation every few updates (one 5 s rollout per
+condition, so noisier than the tables' 10 × 10 s). From them the report says, per cell, the first
+step at which the ratio reached the thesis's ratio of that cell and whether the run plateaued: the
+mean ratio over the last quarter of its steps against the quarter before (PLATEAU_TOLERANCE).
 
 Units: the losses of the thesis's tables (MSE and DTW in rad², MAE in rad, summed over the joint
 position features); ours are on the feature set the records name (`features`).
@@ -35,6 +43,7 @@ ALGORITHM_NAMES = {  # the thesis's row labels (Tables 5.2, A.1, A.2) and table 
 }
 MISSING = "—"
 RANK_METRIC = "dtw"  # the thesis ranks its techniques by the corrected gait's DTW (§5.2.1)
+PLATEAU_TOLERANCE = 0.05  # plateaued: the last quarter's mean ratio is less than 5 % below the quarter before
 
 
 def algorithm_name(algorithm: str) -> str:
@@ -170,7 +179,7 @@ def _cells(tables: Sequence[Mapping], records: Sequence[Mapping]) -> list[dict]:
         for row in t["rows"]:
             recs = sorted(groups.get((t["experiment"], row["algorithm"], row["condition"]), []), key=lambda r: r["seed"])
             ours = {k: {m: seed_stats(recs, k, m) for m in METRICS} for k in GAIT_KINDS} if recs else None
-            out.append({"table": t, "row": row, "ours": ours, "seeds": [r["seed"] for r in recs]})
+            out.append({"table": t, "row": row, "ours": ours, "seeds": [r["seed"] for r in recs], "records": recs})
     return out
 
 
@@ -293,6 +302,107 @@ def matrix_tables(records: Sequence[Mapping], tables: Sequence[Mapping] | None =
     return "\n".join(md) + "\n"
 
 
+# ----------------------------------------------------------------------------------------------
+# Training curves
+# ----------------------------------------------------------------------------------------------
+def load_eval_curve(path: str | Path) -> dict[str, np.ndarray]:
+    """An eval-curve CSV (exo_gait.sweep.export_eval_curve): {"step": (n,) int64, tag: (n,) float64
+    with NaN where the CSV cell is blank}. Raises ValueError on a file without a `step` column."""
+    lines = Path(path).read_text(encoding="utf-8").splitlines()
+    header = lines[0].split(",") if lines else []
+    if not header or header[0] != "step":
+        raise ValueError(f"{path}: first line is {lines[:1]}; expected `step,<tag>,...` (exo_gait.sweep.export_eval_curve)")
+    rows = [line.split(",") for line in lines[1:] if line]
+    if any(len(r) != len(header) for r in rows):
+        raise ValueError(f"{path}: a row does not have the header's {len(header)} columns")
+    out = {"step": np.array([int(r[0]) for r in rows], dtype=np.int64)}
+    for j, tag in enumerate(header[1:], start=1):
+        out[tag] = np.array([float(r[j]) if r[j] else np.nan for r in rows], dtype=np.float64)
+    return out
+
+
+def plateau(steps: np.ndarray, ratio: np.ndarray) -> dict | None:
+    """The mean ratio over the last quarter of the steps and over the quarter before, and whether
+    the run plateaued: the last quarter is less than PLATEAU_TOLERANCE (relative) below the one
+    before. None with fewer than two evaluations in either quarter."""
+    ok = np.isfinite(ratio)
+    steps, ratio = steps[ok], ratio[ok]
+    if len(steps) < 4:
+        return None
+    end = steps[-1]
+    last = ratio[steps > 0.75 * end]
+    before = ratio[(steps > 0.5 * end) & (steps <= 0.75 * end)]
+    if len(last) < 2 or len(before) < 2:
+        return None
+    a, b = float(np.mean(last)), float(np.mean(before))
+    return {"last": a, "before": b, "plateaued": a >= (1.0 - PLATEAU_TOLERANCE) * b}
+
+
+def _curve_of(record: Mapping) -> dict[str, np.ndarray] | None:
+    from exo_gait.sweep import eval_curve_path
+
+    policy = Path(record.get("policy", ""))
+    path = eval_curve_path(policy if policy.is_absolute() else REPO / policy)
+    return load_eval_curve(path) if record.get("policy") and path.is_file() else None
+
+
+def _training_row(label: str, record: Mapping, steps: np.ndarray, ratio: np.ndarray, thesis_ratio: float | None) -> str:
+    """One line of a training table: steps, wall, evaluations, the first step at which the ratio
+    reached the thesis's, and the plateau check."""
+    ok = np.isfinite(ratio)
+    reached = steps[ok & (ratio <= thesis_ratio)] if thesis_ratio is not None else steps[:0]
+    p = plateau(steps, ratio)
+    cols = [label, f"{record['steps']:,}" if isinstance(record.get("steps"), int) else MISSING,
+            _fmt(record["wall_s"] / 60, 0) if isinstance(record.get("wall_s"), (int, float)) else MISSING,
+            str(int(ok.sum())), _fmt(thesis_ratio), f"{int(reached[0]):,}" if len(reached) else "not reached",
+            _fmt(p["last"]) if p else MISSING, _fmt(p["before"]) if p else MISSING,
+            MISSING if p is None else "yes" if p["plateaued"] else "no"]
+    return "| " + " | ".join(cols) + " |"
+
+
+def training_section(records: Sequence[Mapping], tables: Sequence[Mapping], fig_dir: Path) -> list[str]:
+    """Markdown lines: per thesis table with runs, the figure of their training-eval ratio against
+    the step and a table of first-reached steps and plateau checks (see the module docstring)."""
+    from exo_gait.plots import plot_training_curves
+
+    md = ["## Training", "",
+          "The trainer's own evaluations (every 10 updates, one 5 s rollout per condition): the corrected/"
+          "pathological DTW ratio on positions against the global step. Plateau: the mean ratio over the "
+          f"last quarter of the steps is less than {PLATEAU_TOLERANCE:.0%} below the quarter before.", ""]
+    cells = _cells(tables, records)
+    for t in tables:
+        rows, curves, missing = [], {}, []
+        single = len({r["algorithm"] for r in t["rows"]}) > 1 or t["experiment"] == "single"
+        for c in (c for c in cells if c["table"] is t):
+            row = c["row"]
+            th_ratio = _ratio((row.get("corrected") or {}).get("dtw"), (row.get("pathological") or {}).get("dtw"))
+            for r in c["records"]:
+                label = (algorithm_name(row["algorithm"]) if single else display_name(row["condition"])) + f" s{r['seed']}"
+                curve = _curve_of(r)
+                column = next((k for k in (f"eval/dtw_ratio/{r['condition']}", "eval/dtw_ratio")
+                               if curve is not None and k in curve and np.isfinite(curve[k]).any()), None)
+                if column is None:
+                    missing.append(f"{label} (`{r.get('run')}`)")
+                    continue
+                curves[label] = curve["step"], curve[column]
+                rows.append(_training_row(label, r, curve["step"], curve[column], th_ratio))
+        if not rows and not missing:
+            continue
+        md += [f"### Table {t['id']}", ""]
+        if curves:
+            png = plot_training_curves(curves, fig_dir / f"table_{t['id']}_training.png",
+                                       ylabel="eval DTW corrected / pathological",
+                                       title=f"Table {t['id']}: training evaluations",
+                                       reference=(1.0, "no correction (ratio 1)"))
+            md += [f"![Table {t['id']} training curves](figures/{png.name})", ""]
+            md += ["| Run | steps | wall (min) | evaluations | thesis ratio | first reached at step | last quarter | "
+                   "quarter before | plateau |", "|---|---|---|---|---|---|---|---|---|", *rows, ""]
+        if missing:
+            md += [f"No training curve (no `.eval_curve.csv` beside the policy, or no evaluation of this condition "
+                   f"during training): {', '.join(missing)}.", ""]
+    return md
+
+
 def write_matrix_report(out_dir: str | Path, records: Sequence[Mapping], tables: Sequence[Mapping] | None = None,
                         source: str | Path | None = None) -> Path:
     """Write out_dir/matrix.md (matrix_tables under a title naming `source`). Returns its path."""
@@ -303,8 +413,9 @@ def write_matrix_report(out_dir: str | Path, records: Sequence[Mapping], tables:
     title = ["# The experiment matrix beside the thesis", "",
              f"{len(records)} record(s) from {runs} run(s){f' in `{source}`' if source else ''}; the thesis's "
              "numbers from `params/experiments/thesis_numbers.yaml`.", ""]
+    training = training_section(records, load_thesis_numbers() if tables is None else tables, out_dir / "figures")
     path = out_dir / "matrix.md"
-    path.write_text("\n".join(title) + body, encoding="utf-8")
+    path.write_text("\n".join(title) + body + "\n" + "\n".join(training), encoding="utf-8")
     return path
 
 

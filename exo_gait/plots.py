@@ -225,12 +225,16 @@ def plot_stick_overlay(
 
 def plot_training_curves(
     curves: Mapping[str, tuple[np.ndarray, np.ndarray]], path: str | Path, ylabel: str = "DTW", title: str = "",
+    reference: tuple[float, str] | None = None,
 ) -> Path:
     """Thesis Fig. 5.5: a metric (e.g. the TensorBoard scalar eval/dtw) against global training
-    step, one line per run. curves: run label -> (steps (n,), values (n,)). Returns the PNG path."""
+    step, one line per run. curves: run label -> (steps (n,), values (n,)); reference: (value,
+    label) of a dashed horizontal line. Returns the PNG path."""
     fig, ax = plt.subplots(figsize=(8, 4.2))
     for label, (steps, values) in curves.items():
         ax.plot(steps, values, marker="o" if len(steps) < 30 else None, ms=3, lw=1.4, label=label)
+    if reference is not None:
+        ax.axhline(reference[0], color="0.4", ls="--", lw=1.0, label=reference[1])
     ax.set_xlabel("training step")
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)

@@ -48,12 +48,8 @@ RunDirs = Sequence[str | Path] | Mapping[str, str | Path]
 # ----------------------------------------------------------------------------------------------
 # TensorBoard scalars
 # ----------------------------------------------------------------------------------------------
-def read_scalars(run_dir: str | Path, tag: str = DTW_TAG) -> tuple[np.ndarray, np.ndarray]:
-    """Scalar `tag` of a TensorBoard run: (global steps (n,) int64, values (n,) float64), sorted by
-    step. Reads every event file under `run_dir` (sub-folders too) with EventAccumulator, keeping
-    all events (no reservoir sampling); where several events hold the same step (a resumed or
-    re-run training writing a new event file), the most recently written one is kept. Raises FileNotFoundError when the folder or its event files
-    are missing, ValueError when no event file holds the tag (the message lists the tags found)."""
+def _scalar_events(run_dir: str | Path, tags: Sequence[str]) -> tuple[dict, set[str]]:
+    """({tag: (steps, values)} of the `tags` found, every scalar tag the event files hold)."""
     from tensorboard.backend.event_processing.event_accumulator import SCALARS, EventAccumulator
 
     run_dir = Path(run_dir)
@@ -64,20 +60,43 @@ def read_scalars(run_dir: str | Path, tag: str = DTW_TAG) -> tuple[np.ndarray, n
     if not folders:
         raise FileNotFoundError(f"{run_dir}: holds no TensorBoard event file (events.out.tfevents.*); "
                                 "expected the log_dir of a training run that logged its evaluations")
-    events, tags = [], set()
+    events: dict[str, list] = {}
+    every: set[str] = set()
     for folder in folders:
         acc = EventAccumulator(str(folder), size_guidance={SCALARS: 0})
         acc.Reload()
-        found = acc.Tags().get("scalars", [])
-        tags.update(found)
-        if tag in found:
-            events += [(e.wall_time, e.step, e.value) for e in acc.Scalars(tag)]
-    if not events:
-        raise ValueError(f"{run_dir}: its event files hold no scalar {tag!r} (scalar tags: {sorted(tags) or 'none'}); "
+        found = set(acc.Tags().get("scalars", []))
+        every |= found
+        for tag in found & set(tags):
+            events.setdefault(tag, []).extend((e.wall_time, e.step, e.value) for e in acc.Scalars(tag))
+    out = {}
+    for tag in tags:
+        if tag in events:
+            latest = {step: value for _, step, value in sorted(events[tag], key=lambda e: e[0])}
+            steps = np.array(sorted(latest), dtype=np.int64)
+            out[tag] = steps, np.array([latest[s] for s in steps], dtype=np.float64)
+    return out, every
+
+
+def read_scalar_series(run_dir: str | Path, tags: Sequence[str]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Scalars `tags` of a TensorBoard run, its event files read once: {tag: (global steps (n,)
+    int64, values (n,) float64)} sorted by step, for the tags found (a tag no event file holds is
+    left out). Reads every event file under `run_dir` (sub-folders too) with EventAccumulator,
+    keeping all events (no reservoir sampling); where several events hold the same step (a resumed
+    or re-run training writing a new event file), the most recently written one is kept. Raises
+    FileNotFoundError when the folder or its event files are missing."""
+    return _scalar_events(run_dir, tags)[0]
+
+
+def read_scalars(run_dir: str | Path, tag: str = DTW_TAG) -> tuple[np.ndarray, np.ndarray]:
+    """Scalar `tag` of a TensorBoard run (read_scalar_series of one tag): (global steps (n,) int64,
+    values (n,) float64), sorted by step. Raises FileNotFoundError when the folder or its event
+    files are missing, ValueError when no event file holds the tag (the message lists the tags found)."""
+    found, every = _scalar_events(run_dir, [tag])
+    if tag not in found:
+        raise ValueError(f"{run_dir}: its event files hold no scalar {tag!r} (scalar tags: {sorted(every) or 'none'}); "
                          f"expected the trainer to log the evaluation DTW as {tag!r} against the global step")
-    latest = {step: value for _, step, value in sorted(events, key=lambda e: e[0])}
-    steps = np.array(sorted(latest), dtype=np.int64)
-    return steps, np.array([latest[s] for s in steps], dtype=np.float64)
+    return found[tag]
 
 
 def training_curves(runs: RunDirs, tag: str = DTW_TAG) -> tuple[dict, list[str]]:

@@ -12,7 +12,10 @@ instance is started on this machine; with it, an existing cluster is used.
 Resumable: a run whose `evaluation.json` exists is skipped (its records are read back); a run with
 a checkpoint and no evaluation resumes its training. Each run writes its run directory
 (`<out_dir>/<name>/`: checkpoint, TensorBoard logs, config.yaml, policy.pt, evaluation.json) and
-copies its policy to `<policies_dir>/<name>.pt`, name = `<algorithm>_<condition or unified>_s<seed>`.
+copies into `<policies_dir>/` its policy (`<name>.pt`), its effective training config
+(`<name>.config.yaml`) and its training evaluations (`<name>.eval_curve.csv`: eval DTW and
+corrected/pathological ratio against the global step, what `exo-gait report --matrix` plots and
+checks for a plateau), name = `<algorithm>_<condition or unified>_s<seed>`.
 The records (one per run and evaluated condition) are merged into `--results` as they land.
 `--runs PATTERN ...` runs only the runs whose names match the glob patterns (a piece of the matrix
 per sitting, e.g. `--runs 'gail_gp_*_s0'`).
@@ -34,6 +37,7 @@ import yaml
 from exo_gait.irl.train import REPO
 
 GAIT_KINDS = ("pathological", "corrected")
+CURVE_TAGS = ("eval/dtw_positions", "eval/dtw_ratio")  # and eval/dtw_ratio/<condition> per trained condition
 
 
 @dataclass(frozen=True)
@@ -146,6 +150,45 @@ def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: d
     return records
 
 
+def curve_tags(conditions) -> list[str]:
+    """The TensorBoard scalars of a run's eval curve: the thesis's metric, its ratio, and the ratio per condition."""
+    return [*CURVE_TAGS, *(f"eval/dtw_ratio/{c}" for c in conditions)]
+
+
+def eval_curve_path(policy_file: str | Path) -> Path:
+    """Where a matrix policy's eval curve lies: beside it, `<name>.eval_curve.csv`."""
+    policy_file = Path(policy_file)
+    return policy_file.with_name(f"{policy_file.stem}.eval_curve.csv")
+
+
+def export_eval_curve(tb_dir: str | Path, conditions, dest: str | Path) -> Path:
+    """Write the run's training evaluations (curve_tags of `conditions`) as CSV: a `step` column
+    (global policy steps) and one column per tag found, blank where a tag has no value at a step."""
+    from exo_gait.report import read_scalar_series
+
+    series = read_scalar_series(tb_dir, curve_tags(conditions))
+    if not series:
+        raise ValueError(f"{tb_dir}: no evaluation scalars {curve_tags(conditions)}; was eval_every 0?")
+    columns = {tag: dict(zip(steps.tolist(), values.tolist())) for tag, (steps, values) in series.items()}
+    steps = sorted(set().union(*columns.values()))
+    lines = [",".join(["step", *columns])]
+    lines += [",".join([str(s), *(f"{col[s]:.6g}" if s in col else "" for col in columns.values())]) for s in steps]
+    dest = Path(dest)
+    dest.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return dest
+
+
+def export_run_products(run: Run, matrix: Matrix) -> Path:
+    """Copy a trained run's policy, config and eval curve into the policies folder; returns the policy path."""
+    run_dir = matrix.out_dir / run.name
+    matrix.policies_dir.mkdir(parents=True, exist_ok=True)
+    policy = matrix.policies_dir / f"{run.name}.pt"
+    shutil.copyfile(run_dir / "policy.pt", policy)
+    shutil.copyfile(run_dir / "config.yaml", matrix.policies_dir / f"{run.name}.config.yaml")
+    export_eval_curve(run_dir / "tb", run.trained_on, eval_curve_path(policy))
+    return policy
+
+
 def run_one(run: Run, matrix: Matrix) -> list[dict]:
     """Train (or resume) and evaluate one run; skipped when its evaluation exists."""
     from exo_gait.irl.train import load_config, train_config
@@ -153,6 +196,8 @@ def run_one(run: Run, matrix: Matrix) -> list[dict]:
     run_dir = matrix.out_dir / run.name
     done = run_dir / "evaluation.json"
     if done.exists():
+        if not eval_curve_path(matrix.policies_dir / f"{run.name}.pt").exists():
+            export_run_products(run, matrix)  # a run finished before the sweep exported its curve
         return json.loads(done.read_text())
     conditions = "[" + ", ".join(run.trained_on) + "]"
     cfg = load_config(_resolve(run.config), [*run.set, f"seed={run.seed}", f"total_steps={run.steps}",
@@ -163,9 +208,7 @@ def run_one(run: Run, matrix: Matrix) -> list[dict]:
     wall_file = run_dir / "wall_s.txt"  # training wall-clock summed over resumed sittings
     wall = (float(wall_file.read_text()) if resume and wall_file.exists() else 0.0) + time.perf_counter() - t0
     wall_file.write_text(f"{wall:.1f}\n")
-    matrix.policies_dir.mkdir(parents=True, exist_ok=True)
-    policy = matrix.policies_dir / f"{run.name}.pt"
-    shutil.copyfile(summary["policy_file"], policy)
+    policy = export_run_products(run, matrix)
     records = evaluate_run(run, policy, matrix.evaluation, {"steps": summary["steps"], "wall_s": round(wall, 1)})
     tmp = done.with_suffix(".tmp")
     tmp.write_text(json.dumps(records, indent=2) + "\n")

@@ -321,3 +321,50 @@ def test_report_matrix_cli_writes_matrix_md_and_refuses_bad_files(tmp_path, caps
     line, = capsys.readouterr().err.strip().splitlines()
     assert line.startswith("exo-gait report: error: ") and "none.json" in line
     assert not (tmp_path / "o2").exists()
+
+
+def test_plateau_compares_the_last_quarter_of_the_steps_with_the_quarter_before():
+    from exo_gait.matrix_report import plateau
+
+    steps = np.arange(1, 41) * 100
+    flat = plateau(steps, np.r_[np.linspace(1.0, 0.5, 20), np.full(20, 0.5)])
+    assert flat == {"last": pytest.approx(0.5), "before": pytest.approx(0.5), "plateaued": True}
+    falling = plateau(steps, np.linspace(1.0, 0.2, 40))  # still 20 % lower each quarter: not a plateau
+    assert falling["plateaued"] is False and falling["last"] < falling["before"]
+    assert plateau(steps[:3], np.ones(3)) is None  # too few evaluations to say
+    assert plateau(steps, np.full(40, np.nan)) is None
+
+
+def test_matrix_report_plots_each_runs_training_curve_from_its_tensorboard_export(tmp_path):
+    """A real TensorBoard log -> sweep.export_eval_curve -> the matrix report's training table
+    (first step at the thesis's ratio, plateau) and figure; a record without a curve is named."""
+    from torch.utils.tensorboard import SummaryWriter
+
+    from exo_gait.matrix_report import load_eval_curve, load_thesis_numbers, write_matrix_report
+    from exo_gait.sweep import eval_curve_path, export_eval_curve
+
+    writer = SummaryWriter(str(tmp_path / "tb"))
+    ratios = np.r_[np.linspace(1.2, 0.3, 10), np.full(10, 0.3)]
+    for k, ratio in enumerate(ratios, start=1):
+        writer.add_scalar("eval/dtw_ratio", ratio, k * 1000)
+        writer.add_scalar("eval/dtw_ratio/short_hamstring", ratio, k * 1000)
+        writer.add_scalar("eval/dtw_positions", 0.2 * ratio, k * 1000)
+        writer.add_scalar("reward/mean", 0.5, k * 1000)  # not exported
+    writer.close()
+    policy = tmp_path / "policies" / "gail_gp_short_hamstring_s0.pt"
+    policy.parent.mkdir()
+    csv = export_eval_curve(tmp_path / "tb", ["short_hamstring"], eval_curve_path(policy))
+    curve = load_eval_curve(csv)
+    assert sorted(curve) == ["eval/dtw_positions", "eval/dtw_ratio", "eval/dtw_ratio/short_hamstring", "step"]
+    assert curve["step"].tolist() == [k * 1000 for k in range(1, 21)]
+    np.testing.assert_allclose(curve["eval/dtw_ratio/short_hamstring"], ratios, rtol=1e-5)
+
+    ours = _record("gail_gp", "short_hamstring", 0, 1.0, 0.4) | {"policy": str(policy), "steps": 20000, "wall_s": 600.0}
+    other = _record("gail_sn", "short_hamstring", 0, 1.0, 0.5) | {"policy": str(tmp_path / "none.pt")}
+    md = write_matrix_report(tmp_path / "out", [ours, other], load_thesis_numbers()).read_text(encoding="utf-8")
+    training = md.split("## Training")[1]
+    # thesis GP ratio 0.173 / 0.530 = 0.33, first reached at the 10th evaluation (0.30); the last two
+    # quarters are flat at 0.30
+    assert "| With gradient penalty s0 | 20,000 | 10 | 20 | 0.33 | 10,000 | 0.30 | 0.30 | yes |" in training
+    assert "No training curve" in training and "With spectral norm s0 (`gail_sn_short_hamstring_s0`)" in training
+    assert (tmp_path / "out" / "figures" / "table_5.2_training.png").stat().st_size > 10_000

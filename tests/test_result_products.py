@@ -47,6 +47,17 @@ def test_every_matrix_record_names_a_committed_policy_and_its_settings():
         assert record["corrected"]["dtw"]["mean"] > 0 and record["pathological"]["dtw"]["mean"] > 0
 
 
+def test_committed_matrix_report_is_what_the_committed_records_and_curves_give(tmp_path):
+    """docs/results/matrix/matrix.md (tables, disagreements, training curves and plateau checks) is
+    `exo-gait report --matrix docs/results/matrix.json` of the committed records and the eval curves
+    beside their policies: no figure in it is stale."""
+    from exo_gait.matrix_report import matrix_report_command
+
+    fresh = matrix_report_command(MATRIX, tmp_path / "matrix").read_text(encoding="utf-8")
+    committed = (REPO / "docs" / "results" / "matrix" / "matrix.md").read_text(encoding="utf-8")
+    assert fresh.replace(str(MATRIX), "docs/results/matrix.json") == committed
+
+
 @pytest.mark.benchmark
 @pytest.mark.parametrize("index", range(len(json.loads(MATRIX.read_text()))))
 def test_matrix_record_reproduces(index):

@@ -38,6 +38,13 @@ def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
         assert (tmp / "runs" / name / "evaluation.json").is_file()
         assert (tmp / "runs" / name / "config.yaml").is_file()
         assert (tmp / "policies" / f"{name}.pt").is_file()
+        assert (tmp / "policies" / f"{name}.config.yaml").read_text() == (tmp / "runs" / name / "config.yaml").read_text()
+    # the training evaluations beside each policy: the last update is always evaluated
+    from exo_gait.matrix_report import load_eval_curve
+
+    curve = load_eval_curve(tmp / "policies" / "vail_gp_unified_s0.eval_curve.csv")
+    assert {"eval/dtw_ratio/short_hamstring", "eval/dtw_ratio/weak_hamstring", "eval/dtw_ratio"} <= set(curve)
+    assert np.isfinite(curve["eval/dtw_ratio/weak_hamstring"][-1])
     records = json.loads(results.read_text())
     # single: 1 condition; unified: 2 trained + 1 zero-shot
     assert sorted((r["experiment"], r["condition"]) for r in records) == [
@@ -45,6 +52,7 @@ def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
         ("zero_shot", "short_hamstring_0.9")]
     for r in records:
         assert FIELDS <= set(r), FIELDS - set(r)
+        assert load_eval_curve(Path(r["policy"]).with_name(f"{r['run']}.eval_curve.csv"))["step"][-1] == r["steps"]
         assert r["features"] == "positions" and r["steps"] >= 64
         for kind in ("pathological", "corrected"):
             assert set(r[kind]) == {"mse", "mae", "dtw", "falls"} and set(r[kind]["dtw"]) == {"mean", "std"}
