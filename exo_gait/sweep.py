@@ -48,8 +48,9 @@ class Run:
     algorithm: str  # the label in tables and file names (gail, gail_sn, gail_gp, vail_gp, ...)
     config: str  # training config (params/train/*.yaml)
     trained_on: tuple[str, ...]
-    steps: int  # policy steps to train
+    steps: int  # policy steps to train, at least
     seed: int = 0
+    max_steps: int = 0  # until the eval curve plateaus, at most this many (0: exactly `steps`)
     set: tuple[str, ...] = ()  # extra `--set` overrides of the config
     zero_shot: tuple[str, ...] = ()
 
@@ -78,7 +79,8 @@ def load_matrix(path: str | Path) -> Matrix:
     path = Path(path)
     data = yaml.safe_load(path.read_text()) or {}
     runs = []
-    known = {"experiment", "algorithm", "config", "trained_on", "steps", "seeds", "seed", "set", "zero_shot"}
+    known = {"experiment", "algorithm", "config", "trained_on", "steps", "max_steps", "seeds", "seed", "set",
+             "zero_shot"}
     for k, item in enumerate(data.get("runs") or []):
         unknown = set(item) - known
         missing = {"experiment", "algorithm", "config", "trained_on", "steps"} - set(item)
@@ -87,7 +89,8 @@ def load_matrix(path: str | Path) -> Matrix:
                              f"expected {sorted(known)}")
         for seed in item.get("seeds", [item.get("seed", 0)]):
             runs.append(Run(item["experiment"], item["algorithm"], item["config"], tuple(item["trained_on"]),
-                            int(item["steps"]), int(seed), tuple(item.get("set", ())), tuple(item.get("zero_shot", ()))))
+                            int(item["steps"]), int(seed), int(item.get("max_steps", 0)), tuple(item.get("set", ())),
+                            tuple(item.get("zero_shot", ()))))
     if not runs:
         raise ValueError(f"{path}: no runs; list them under `runs:`")
     names = [r.name for r in runs]
@@ -189,25 +192,62 @@ def export_run_products(run: Run, matrix: Matrix) -> Path:
     return policy
 
 
+def more_steps(run: Run, trained: int, per_update: int, steps: np.ndarray, ratio: np.ndarray) -> int | None:
+    """The total steps to train on to, or None when the run is done. `trained`: its policy steps so
+    far, in updates of `per_update` steps; steps, ratio: its training evaluations. Until `run.steps`
+    it trains on; past them, a run with `max_steps` whose eval ratio has not plateaued
+    (exo_gait.matrix_report.plateau) goes on by a quarter of `run.steps`, up to max_steps."""
+    from exo_gait.matrix_report import plateau
+
+    if trained + per_update <= run.steps:
+        return run.steps
+    if trained + per_update > run.max_steps:
+        return None
+    p = plateau(steps, ratio)
+    return None if p is None or p["plateaued"] else min(run.max_steps, trained + max(per_update, run.steps // 4))
+
+
+def trained_so_far(run_dir: Path) -> tuple[int, int, np.ndarray, np.ndarray]:
+    """(policy steps trained, steps per update, eval steps, eval ratios) of a run directory, from
+    its checkpoint and TensorBoard log; (0, 1, [], []) before its first checkpoint."""
+    from exo_gait.report import read_scalar_series
+
+    empty = np.zeros(0, np.int64), np.zeros(0)
+    if not (run_dir / "checkpoint.pt").exists():
+        return 0, 1, *empty
+    import torch
+
+    ck = torch.load(run_dir / "checkpoint.pt", map_location="cpu", weights_only=False)
+    steps, ratio = read_scalar_series(run_dir / "tb", ["eval/dtw_ratio"]).get("eval/dtw_ratio", empty)
+    return int(ck["global_step"]), max(1, int(ck["global_step"]) // max(1, int(ck["update"]))), steps, ratio
+
+
 def run_one(run: Run, matrix: Matrix) -> list[dict]:
-    """Train (or resume) and evaluate one run; skipped when its evaluation exists."""
+    """Train (or resume, or go on until its eval curve plateaus: more_steps) and evaluate one run;
+    skipped when its evaluation exists and it needs no more steps."""
     from exo_gait.irl.train import load_config, train_config
 
     run_dir = matrix.out_dir / run.name
     done = run_dir / "evaluation.json"
-    if done.exists():
+    progress = trained_so_far(run_dir)
+    target = more_steps(run, *progress)
+    if done.exists() and target is None:
         if not eval_curve_path(matrix.policies_dir / f"{run.name}.pt").exists():
             export_run_products(run, matrix)  # a run finished before the sweep exported its curve
         return json.loads(done.read_text())
     conditions = "[" + ", ".join(run.trained_on) + "]"
-    cfg = load_config(_resolve(run.config), [*run.set, f"seed={run.seed}", f"total_steps={run.steps}",
-                                              f"env.conditions={conditions}", f"name={run.name}"])
-    t0 = time.perf_counter()
-    resume = (run_dir / "checkpoint.pt").exists()
-    summary = train_config(cfg, resume=resume, run_dir=run_dir, progress=False)
-    wall_file = run_dir / "wall_s.txt"  # training wall-clock summed over resumed sittings
-    wall = (float(wall_file.read_text()) if resume and wall_file.exists() else 0.0) + time.perf_counter() - t0
-    wall_file.write_text(f"{wall:.1f}\n")
+    target = target or progress[0]  # trained, not evaluated: one call that only resumes and exports
+    while target is not None:
+        cfg = load_config(_resolve(run.config), [*run.set, f"seed={run.seed}", f"total_steps={target}",
+                                                  f"env.conditions={conditions}", f"name={run.name}"])
+        summary = train_config(cfg, resume=(run_dir / "checkpoint.pt").exists(), run_dir=run_dir, progress=False)
+        before, progress = progress[0], trained_so_far(run_dir)
+        target = more_steps(run, *progress)
+        if target is not None and progress[0] <= before:
+            raise RuntimeError(f"{run.name}: training to {target} steps stopped at {progress[0]}; does its config "
+                               "still give the checkpoint's steps per update?")
+    # the training wall-clock over every sitting, killed ones too: the checkpoint's timing
+    wall = sum(summary["timing_s"].values())
     policy = export_run_products(run, matrix)
     records = evaluate_run(run, policy, matrix.evaluation, {"steps": summary["steps"], "wall_s": round(wall, 1)})
     tmp = done.with_suffix(".tmp")

@@ -111,3 +111,19 @@ def test_runs_are_selected_by_glob_patterns_and_an_unmatched_pattern_is_refused(
     assert len(select_runs(runs, ())) == len(runs)
     with pytest.raises(ValueError, match="no run of the matrix matches"):
         select_runs(runs, ["gail_gp_*", "nope_*"])
+
+
+def test_a_run_goes_on_by_a_quarter_of_its_steps_until_its_eval_curve_plateaus():
+    from exo_gait.sweep import Run, more_steps
+
+    run = Run("single", "gail_gp", "params/train/gail_gp.yaml", ("short_hamstring",), steps=1000, max_steps=2000)
+    steps = np.arange(1, 21) * 50
+    falling, flat = np.linspace(1.0, 0.2, 20), np.r_[np.linspace(1.0, 0.4, 10), np.full(10, 0.4)]
+    assert more_steps(run, 0, 1, steps[:0], falling[:0]) == 1000  # not started
+    assert more_steps(run, 496, 8, steps, falling) == 1000  # short of the minimum
+    assert more_steps(run, 992, 16, steps, falling) == 1242  # within one update of it, still falling: +250
+    assert more_steps(run, 992, 16, steps, flat) is None  # plateaued
+    assert more_steps(run, 1990, 16, steps, falling) is None  # at max_steps (less than an update left)
+    assert more_steps(run, 1800, 16, steps, falling) == 2000  # the last extension stops at max_steps
+    fixed = Run("single", "gail_gp", "params/train/gail_gp.yaml", ("short_hamstring",), steps=1000)
+    assert more_steps(fixed, 992, 16, steps, falling) is None  # no max_steps: exactly `steps`

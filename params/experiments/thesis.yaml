@@ -7,19 +7,21 @@ evaluation: {rollouts: 10, duration: 10.0, seed: 0, features: positions}
 out_dir: runs/sweep/thesis          # run directories
 policies_dir: params/policies       # <algo>_<condition or unified>_s<seed>.pt
 runs:
-  # single patient (Tables 5.2, A.1, A.2): vanilla GAIL, SN, GP, SN+GP on three patients
-  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [short_hamstring], steps: 6000000}
-  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [weak_hamstring], steps: 6000000}
-  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [weak_iliopsoas], steps: 6000000}
-  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [short_hamstring], steps: 6000000}
-  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [weak_hamstring], steps: 6000000}
-  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [weak_iliopsoas], steps: 6000000}
-  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [short_hamstring], steps: 6000000, seeds: [0, 1, 2]}
-  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [weak_hamstring], steps: 6000000}
-  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [weak_iliopsoas], steps: 6000000}
-  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [short_hamstring], steps: 6000000}
-  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [weak_hamstring], steps: 6000000}
-  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [weak_iliopsoas], steps: 6000000}
+  # single patient (Tables 5.2, A.1, A.2): vanilla GAIL, SN, GP, SN+GP on three patients; at least 6e6
+  # steps, then on by 1.5e6 at a time while the training eval ratio has not plateaued (the mean of
+  # the last quarter of the steps 5 % or more below the quarter before), up to the thesis's 1.8e7
+  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [short_hamstring], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [weak_hamstring], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail, config: params/train/gail.yaml, trained_on: [weak_iliopsoas], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [short_hamstring], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [weak_hamstring], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail_sn, config: params/train/gail_sn.yaml, trained_on: [weak_iliopsoas], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [short_hamstring], steps: 6000000, max_steps: 18000000, seeds: [0, 1, 2]}
+  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [weak_hamstring], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail_gp, config: params/train/gail_gp.yaml, trained_on: [weak_iliopsoas], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [short_hamstring], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [weak_hamstring], steps: 6000000, max_steps: 18000000}
+  - {experiment: single, algorithm: gail_sn_gp, config: params/train/gail_sn_gp.yaml, trained_on: [weak_iliopsoas], steps: 6000000, max_steps: 18000000}
   # unified over the three (Tables 5.3, 5.4), chunking k = 4 with temporal ensembling, 2e7 steps;
   # each evaluated on the three and zero-shot on four unseen patients (Table 5.6)
   - experiment: unified
