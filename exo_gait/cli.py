@@ -116,10 +116,10 @@ def _evaluation_summary(result: dict) -> dict:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    if args.matrix:  # the sweep's records beside the thesis's tables; nothing is evaluated
+    if args.matrix:  # the sweep's records beside the thesis's tables; evaluated again only with --gaits
         from exo_gait.matrix_report import matrix_report_command
 
-        print(f"wrote {matrix_report_command(args.matrix, args.out)}")
+        print(f"wrote {matrix_report_command(args.matrix, args.out, gaits=args.gaits)}")
         return 0
     from exo_gait.report import report_command
 
@@ -362,6 +362,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--matrix", default=None, metavar="FILE",
                    help="instead: the sweep's records (e.g. docs/results/matrix.json) beside the thesis's numbers, "
                         "written to OUT/matrix.md")
+    p.add_argument("--gaits", action="store_true",
+                   help="with --matrix: also evaluate each condition's best cell again as recorded and draw its "
+                        "gaits (OUT/gaits/report.md; a few minutes)")
     evaluation_args(p)
     p.set_defaults(func=cmd_report)
 

@@ -9,6 +9,9 @@ pathological one and ours did not (or the reverse), and algorithms ranked differ
     out_dir/matrix.md           the tables, the disagreements, the cells not run, the training curves
     out_dir/figures/table_<id>_training.png
                                 each table's runs: training-eval DTW ratio against the global step
+    out_dir/gaits/report.md     with `--gaits`: per evaluated condition, its best cell (lowest
+                                corrected DTW) evaluated again as recorded, with the report's gait
+                                figures (trajectories, DTW matching, stick figures, gait cycles)
 
 The training curves are the runs' `<policy>.eval_curve.csv` (exo_gait.sweep.export_eval_curve,
 committed beside each policy): the trainer's evaluation every few updates (one 5 s rollout per
@@ -403,6 +406,39 @@ def training_section(records: Sequence[Mapping], tables: Sequence[Mapping], fig_
     return md
 
 
+# ----------------------------------------------------------------------------------------------
+# The best cell's gaits
+# ----------------------------------------------------------------------------------------------
+def best_cells(records: Sequence[Mapping]) -> list[Mapping]:
+    """Per evaluated condition (in the records' order), the record with the lowest corrected DTW."""
+    best: dict[str, Mapping] = {}
+    for r in records:
+        c = r["condition"]
+        if c not in best or _value(r["corrected"]["dtw"])[0] < _value(best[c]["corrected"]["dtw"])[0]:
+            best[c] = r
+    return list(best.values())
+
+
+def write_matrix_gaits(out_dir: str | Path, records: Sequence[Mapping], reference: str | Path | None = None) -> Path:
+    """out_dir/report.md (exo_gait.report.write_report): each condition's best cell (best_cells)
+    evaluated again with its recorded policy, rollouts, seeds, duration and features (so its table
+    repeats the record's numbers), and the gait figures of its first rollout. Returns the path."""
+    from exo_gait.evaluate import DEFAULT_REFERENCE, load_reference, run_evaluation
+    from exo_gait.irl.policy import load_policy_file
+    from exo_gait.report import write_report
+
+    ref = load_reference(reference or DEFAULT_REFERENCE)
+    rows, traces = [], {}
+    for r in best_cells(records):
+        policy = Path(r["policy"]) if Path(r["policy"]).is_absolute() else REPO / r["policy"]
+        ev = run_evaluation(r["condition"], load_policy_file(policy).torque, int(r["rollouts"]), int(r["eval_seed"]),
+                            float(r["duration"]), ref, float(r.get("noise", 0.01)), None, str(r["features"]))
+        ev.summary["reference"] = str(reference or DEFAULT_REFERENCE)
+        rows.append({"algorithm": f"{algorithm_name(r['algorithm'])}, {r['experiment']}, s{r['seed']}", **ev.summary})
+        traces[r["condition"]] = {"healthy": ref, **{k: v[0] for k, v in ev.gaits.items()}}
+    return write_report(out_dir, rows, traces, title="The matrix's best cell per condition: gaits")
+
+
 def write_matrix_report(out_dir: str | Path, records: Sequence[Mapping], tables: Sequence[Mapping] | None = None,
                         source: str | Path | None = None) -> Path:
     """Write out_dir/matrix.md (matrix_tables under a title naming `source`). Returns its path."""
@@ -419,6 +455,12 @@ def write_matrix_report(out_dir: str | Path, records: Sequence[Mapping], tables:
     return path
 
 
-def matrix_report_command(matrix: str | Path, out: str | Path, thesis: str | Path = THESIS_NUMBERS) -> Path:
-    """`exo-gait report --matrix FILE`: read the records and the thesis numbers, write out/matrix.md."""
-    return write_matrix_report(out, load_matrix_records(matrix), load_thesis_numbers(thesis), matrix)
+def matrix_report_command(matrix: str | Path, out: str | Path, thesis: str | Path = THESIS_NUMBERS,
+                          gaits: bool = False) -> Path:
+    """`exo-gait report --matrix FILE [--gaits]`: read the records and the thesis numbers, write
+    out/matrix.md; with gaits, also out/gaits/report.md (write_matrix_gaits: evaluates again)."""
+    records = load_matrix_records(matrix)
+    path = write_matrix_report(out, records, load_thesis_numbers(thesis), matrix)
+    if gaits:
+        write_matrix_gaits(Path(out) / "gaits", records)
+    return path

@@ -127,3 +127,28 @@ def test_a_run_goes_on_by_a_quarter_of_its_steps_until_its_eval_curve_plateaus()
     assert more_steps(run, 1800, 16, steps, falling) == 2000  # the last extension stops at max_steps
     fixed = Run("single", "gail_gp", "params/train/gail_gp.yaml", ("short_hamstring",), steps=1000)
     assert more_steps(fixed, 992, 16, steps, falling) is None  # no max_steps: exactly `steps`
+
+
+def test_report_gaits_evaluates_each_conditions_best_cell_again_as_recorded(smoke, tmp_path):
+    """`exo-gait report --matrix --gaits`: one best cell per evaluated condition, its table numbers
+    the record's (evaluated again with the recorded policy and settings), and its gait figures."""
+    from exo_gait.matrix_report import best_cells
+
+    _, _, results, _ = smoke
+    records = json.loads(results.read_text())
+    out = subprocess.run([str(BIN / "exo-gait"), "report", "--matrix", str(results), "--out", str(tmp_path), "--gaits"],
+                         capture_output=True, text=True, timeout=600, cwd=REPO)
+    assert out.returncode == 0, out.stderr[-2000:]
+    best = best_cells(records)
+    assert sorted(r["condition"] for r in best) == ["short_hamstring", "short_hamstring_0.9", "weak_hamstring"]
+    for r in best:  # short_hamstring: both runs evaluated it; the lower corrected DTW wins
+        assert r["corrected"]["dtw"]["mean"] == min(x["corrected"]["dtw"]["mean"] for x in records
+                                                     if x["condition"] == r["condition"])
+    page = (tmp_path / "gaits" / "report.md").read_text(encoding="utf-8")
+    rows = json.loads((tmp_path / "gaits" / "evaluation.json").read_text())
+    for r, row in zip(best, rows):
+        assert row["condition"] == r["condition"]
+        assert row["corrected"]["dtw"]["mean"] == pytest.approx(r["corrected"]["dtw"]["mean"], rel=1e-9)
+        assert row["pathological"]["mse"]["mean"] == pytest.approx(r["pathological"]["mse"], rel=1e-9)
+        assert f"figures/{r['condition']}_stick_figures.png" in page
+        assert (tmp_path / "gaits" / "figures" / f"{r['condition']}_trajectories.png").stat().st_size > 10_000
