@@ -9,8 +9,9 @@ jobs that already checkpoint and resume themselves, so a task per run is all the
 Tune's trial schedulers and search spaces would add nothing here). Without `--address` a local Ray
 instance is started on this machine; with it, an existing cluster is used.
 
-Resumable: a run whose `evaluation.json` exists is skipped (its records are read back); a run with
-a checkpoint and no evaluation resumes its training. Each run writes its run directory
+Resumable: a run whose `evaluation.json` exists is skipped (its records are read back) unless it
+has `max_steps` and its eval curve has not plateaued (more_steps: then it trains on and is evaluated
+again); a run with a checkpoint and no evaluation resumes its training. Each run writes its run directory
 (`<out_dir>/<name>/`: checkpoint, TensorBoard logs, config.yaml, policy.pt, evaluation.json) and
 copies into `<policies_dir>/` its policy (`<name>.pt`), its effective training config
 (`<name>.config.yaml`) and its training evaluations (`<name>.eval_curve.csv`: eval DTW and
