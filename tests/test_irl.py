@@ -231,6 +231,29 @@ def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
     assert 0 < last["eval/dtw_positions"] < last["eval/dtw"] and 0 < last["eval/dtw_ratio"] < 10
 
 
+def test_a_run_extended_on_resume_is_the_run_trained_that_long_and_other_changes_are_refused(tmp_path, expert_bag):
+    """total_steps may grow on resume (the sweep trains on until a plateau): 2 updates then 2 more
+    give the weights of 4 straight; another key, or total_steps with an annealed learning rate, is
+    refused with the keys named."""
+    straight = train_config(_tiny(expert_bag), run_dir=tmp_path / "straight", progress=False)
+    short = _tiny(expert_bag, total_steps=2 * 8 * 4)
+    assert train_config(short, run_dir=tmp_path / "extended", progress=False)["updates"] == 2
+    extended = train_config(_tiny(expert_bag), resume=True, run_dir=tmp_path / "extended", progress=False)
+    assert extended["updates"] == 4 and extended["steps"] == straight["steps"]
+    a = torch.load(tmp_path / "straight" / "checkpoint.pt", weights_only=False)
+    b = torch.load(tmp_path / "extended" / "checkpoint.pt", weights_only=False)
+    for k in a["agent"]:
+        assert torch.equal(a["agent"][k], b["agent"][k]), k
+    other = _tiny(expert_bag, ppo=PPOConfig(hidden=(16, 16), epochs=2, minibatches=2, learning_rate=1e-3))
+    with pytest.raises(ValueError, match=r"ppo\.learning_rate differ"):
+        train_config(other, resume=True, run_dir=tmp_path / "extended", progress=False)
+    annealed = _tiny(expert_bag, total_steps=2 * 8 * 4, ppo=PPOConfig(hidden=(16, 16), epochs=2, minibatches=2, anneal_lr=True))
+    train_config(annealed, run_dir=tmp_path / "annealed", progress=False)
+    with pytest.raises(ValueError, match="total_steps differ"):
+        train_config(dataclasses.replace(annealed, total_steps=4 * 8 * 4), resume=True, run_dir=tmp_path / "annealed",
+                     progress=False)
+
+
 def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_path, expert_bag):
     from exo_gait.irl.train import bf16_native, load_config
 

@@ -427,9 +427,16 @@ class Trainer:
         return path
 
     def restore(self, path: Path) -> None:
+        """Continue the run of checkpoint `path`. Its config must be this one, but for total_steps
+        (a run may be extended, as the sweep does until a plateau) unless the learning rate anneals
+        over total_steps. Raises ValueError naming the keys that differ."""
         ck = torch.load(path, weights_only=False)
-        if ck["config"] != dataclasses.asdict(self.config):
-            raise ValueError(f"{path}: checkpoint was written with another config; resume with the same YAML")
+        differ = config_differences(ck["config"], dataclasses.asdict(self.config))
+        if not self.config.ppo.anneal_lr:
+            differ = [k for k in differ if k != "total_steps"]
+        if differ:
+            raise ValueError(f"{path}: checkpoint was written with another config ({', '.join(differ)} differ); "
+                             "resume with the same YAML and overrides")
         self.update, self.global_step = ck["update"], ck["global_step"]
         self.agent.load_state_dict(ck["agent"])
         self.opt.load_state_dict(ck["opt"])
@@ -444,6 +451,18 @@ class Trainer:
     def export(self) -> Path:
         return export_policy(self.run_dir / "policy.pt", self.agent, self.normalizer, self.config.chunk_k,
                              self.config.chunk_m, self.config.env.conditions, self.config, OBS_CLIP)
+
+
+def config_differences(a: dict, b: dict, prefix: str = "") -> list[str]:
+    """The dotted keys whose values differ between two config mappings (dataclasses.asdict)."""
+    out = []
+    for key in sorted(set(a) | set(b)):
+        x, y = a.get(key), b.get(key)
+        if isinstance(x, dict) and isinstance(y, dict):
+            out += config_differences(x, y, f"{prefix}{key}.")
+        elif x != y:
+            out.append(f"{prefix}{key}")
+    return out
 
 
 def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path | None = None,
