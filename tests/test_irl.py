@@ -244,6 +244,10 @@ def test_a_run_extended_on_resume_is_the_run_trained_that_long_and_other_changes
     b = torch.load(tmp_path / "extended" / "checkpoint.pt", weights_only=False)
     for k in a["agent"]:
         assert torch.equal(a["agent"][k], b["agent"][k]), k
+    # the TensorBoard log keeps the evaluation at the checkpoint's step and adds the extension's
+    from exo_gait.report import read_scalars
+
+    assert read_scalars(tmp_path / "extended" / "tb", "eval/dtw_ratio")[0].tolist() == [2 * 8 * 4, 4 * 8 * 4]
     other = _tiny(expert_bag, ppo=PPOConfig(hidden=(16, 16), epochs=2, minibatches=2, learning_rate=1e-3))
     with pytest.raises(ValueError, match=r"ppo\.learning_rate differ"):
         train_config(other, resume=True, run_dir=tmp_path / "extended", progress=False)

@@ -486,7 +486,9 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
     total_updates = max(1, config.total_steps // steps_per_update)
     if max_updates is not None:
         total_updates = min(total_updates, trainer.update + max_updates)
-    writer = SummaryWriter(str(run_dir / "tb"), purge_step=trainer.global_step if resume else None)
+    # on resume, drop what a killed sitting logged after its last checkpoint (the checkpoint's own step
+    # was logged before it was written, so it stays)
+    writer = SummaryWriter(str(run_dir / "tb"), purge_step=trainer.global_step + 1 if resume else None)
     bar = tqdm(total=total_updates * steps_per_update, initial=trainer.global_step, unit="step",
                unit_scale=True, disable=not progress, dynamic_ncols=True)
     stats: dict[str, float] = {}
