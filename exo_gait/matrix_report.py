@@ -342,11 +342,13 @@ def plateau(steps: np.ndarray, ratio: np.ndarray) -> dict | None:
 
 
 def _curve_of(record: Mapping) -> dict[str, np.ndarray] | None:
+    from exo_gait.irl.train import repo_path
     from exo_gait.sweep import eval_curve_path
 
-    policy = Path(record.get("policy", ""))
-    path = eval_curve_path(policy if policy.is_absolute() else REPO / policy)
-    return load_eval_curve(path) if record.get("policy") and path.is_file() else None
+    if not record.get("policy"):
+        return None
+    path = eval_curve_path(repo_path(record["policy"]))
+    return load_eval_curve(path) if path.is_file() else None
 
 
 def _training_row(label: str, record: Mapping, steps: np.ndarray, ratio: np.ndarray, thesis_ratio: float | None) -> str:
@@ -425,13 +427,13 @@ def write_matrix_gaits(out_dir: str | Path, records: Sequence[Mapping], referenc
     repeats the record's numbers), and the gait figures of its first rollout. Returns the path."""
     from exo_gait.evaluate import DEFAULT_REFERENCE, load_reference, run_evaluation
     from exo_gait.irl.policy import load_policy_file
+    from exo_gait.irl.train import repo_path
     from exo_gait.report import write_report
 
     ref = load_reference(reference or DEFAULT_REFERENCE)
     rows, traces = [], {}
     for r in best_cells(records):
-        policy = Path(r["policy"]) if Path(r["policy"]).is_absolute() else REPO / r["policy"]
-        ev = run_evaluation(r["condition"], load_policy_file(policy).torque, int(r["rollouts"]), int(r["eval_seed"]),
+        ev = run_evaluation(r["condition"], load_policy_file(repo_path(r["policy"])).torque, int(r["rollouts"]), int(r["eval_seed"]),
                             float(r["duration"]), ref, float(r.get("noise", 0.01)), None, str(r["features"]))
         ev.summary["reference"] = str(reference or DEFAULT_REFERENCE)
         rows.append({"algorithm": f"{algorithm_name(r['algorithm'])}, {r['experiment']}, s{r['seed']}", **ev.summary})

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from exo_gait.irl.train import REPO
+from exo_gait.irl.train import REPO, repo_path
 
 GAIT_KINDS = ("pathological", "corrected")
 CURVE_TAGS = ("eval/dtw_positions", "eval/dtw_ratio")  # and eval/dtw_ratio/<condition> per trained condition
@@ -69,11 +69,6 @@ class Matrix:
     policies_dir: Path = REPO / "params" / "policies"
 
 
-def _resolve(p) -> Path:
-    p = Path(p)
-    return p if p.is_absolute() else REPO / p
-
-
 def load_matrix(path: str | Path) -> Matrix:
     """A matrix YAML: `runs` (each with `seeds: [...]` expanded into one Run per seed),
     `evaluation`, `out_dir`, `policies_dir`. Errors name the run and the key."""
@@ -97,8 +92,8 @@ def load_matrix(path: str | Path) -> Matrix:
     names = [r.name for r in runs]
     if len(set(names)) != len(names):
         raise ValueError(f"{path}: runs repeat {sorted({n for n in names if names.count(n) > 1})}")
-    return Matrix(tuple(runs), dict(data.get("evaluation") or {}), _resolve(data.get("out_dir", "runs/sweep")),
-                  _resolve(data.get("policies_dir", "params/policies")))
+    return Matrix(tuple(runs), dict(data.get("evaluation") or {}), repo_path(data.get("out_dir", "runs/sweep")),
+                  repo_path(data.get("policies_dir", "params/policies")))
 
 
 def exo_cost(torques: np.ndarray, velocities: np.ndarray, period: float = 0.01) -> dict:
@@ -239,7 +234,7 @@ def run_one(run: Run, matrix: Matrix) -> list[dict]:
     conditions = "[" + ", ".join(run.trained_on) + "]"
     target = target or progress[0]  # trained, not evaluated: one call that only resumes and exports
     while target is not None:
-        cfg = load_config(_resolve(run.config), [*run.set, f"seed={run.seed}", f"total_steps={target}",
+        cfg = load_config(repo_path(run.config), [*run.set, f"seed={run.seed}", f"total_steps={target}",
                                                   f"env.conditions={conditions}", f"name={run.name}"])
         summary = train_config(cfg, resume=(run_dir / "checkpoint.pt").exists(), run_dir=run_dir, progress=False)
         before, progress = progress[0], trained_so_far(run_dir)
@@ -319,7 +314,7 @@ def sweep(matrix_path: str | Path, address: str | None = None, results: str | Pa
                 got = ray.get(ready[0])
                 records += got
                 if results:
-                    merge_results(_resolve(results), got)
+                    merge_results(repo_path(results), got)
                 bar.set_postfix(last=run.name)
                 bar.update(1)
     finally:

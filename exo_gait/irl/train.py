@@ -143,7 +143,8 @@ def save_config(config: TrainConfig, path: Path) -> Path:
     return path
 
 
-def _resolve(p: str | Path) -> Path:
+def repo_path(p: str | Path) -> Path:
+    """`p` as given when absolute, else relative to the repository (configs, bags, run folders)."""
     p = Path(p)
     return p if p.is_absolute() else REPO / p
 
@@ -212,7 +213,7 @@ def expert_bags(config: "TrainConfig") -> list[Path]:
     bags = (config.expert_bag,) if isinstance(config.expert_bag, str) else tuple(config.expert_bag)
     if not bags:
         raise ValueError("expert_bag is empty; give one gait bag or a list of them")
-    return [_resolve(b) for b in bags]
+    return [repo_path(b) for b in bags]
 
 
 def bf16_native() -> bool:
@@ -471,7 +472,7 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
     from torch.utils.tensorboard import SummaryWriter
     from tqdm import tqdm
 
-    run_dir = Path(run_dir) if run_dir is not None else _resolve(config.out_dir) / config.name
+    run_dir = Path(run_dir) if run_dir is not None else repo_path(config.out_dir) / config.name
     run_dir.mkdir(parents=True, exist_ok=True)
     ck_path = run_dir / "checkpoint.pt"
     trainer = Trainer(config, run_dir)
