@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import signal
+import time
+from pathlib import Path
 
 import pytest
 from sensor_msgs.msg import JointState
@@ -83,6 +85,7 @@ def test_replay_command_plays_a_bag_that_a_separate_subscriber_hears(tmp_path):
     bag = Path(__file__).resolve().parents[1] / "bags" / "healthy"
     expected = BagReader(bag).topics["/joint_states"].count
     listener = Listener(dom)
+    proc = None
     try:
         listener.subscribe(JointState, "/joint_states")
         listener.subscribe(Clock, "/clock")
@@ -97,6 +100,8 @@ def test_replay_command_plays_a_bag_that_a_separate_subscriber_hears(tmp_path):
         out, err = proc.communicate(timeout=60)
     finally:
         listener.close()
+        if proc is not None and proc.poll() is None:
+            proc.kill()
     assert proc.returncode == 0, err[-2000:]
     heard = listener.messages["/joint_states"]
     assert len(heard) >= expected + 50 and json.loads(out)["passes"] >= 1
@@ -136,3 +141,58 @@ def test_a_recorded_run_replayed_into_the_evaluator_gives_the_live_dtw(tmp_path)
         graph.stop_all()
     again = graph.summary("dtw_evaluator")["last"]["dtw"]
     assert again == pytest.approx(live["dtw"], rel=1e-9)
+
+
+def _processes_naming(text: str) -> list[str]:
+    """Command lines of the live processes that contain `text` (Linux /proc)."""
+    found = []
+    for cmdline in Path("/proc").glob("[0-9]*/cmdline"):
+        try:
+            args = cmdline.read_bytes().replace(b"\0", b" ").decode(errors="replace")
+        except OSError:  # the process ended meanwhile
+            continue
+        if text in args:
+            found.append(args)
+    return found
+
+
+@pytest.mark.parametrize("how", ["SIGINT, ignored when it started", "SIGTERM", "SIGKILL"])
+def test_the_graph_stops_with_its_supervisor_however_it_is_stopped(tmp_path, how):
+    """`exo-gait up` started as a background shell job (SIGINT ignored from the start) still stops
+    on Ctrl-C; SIGTERM (launch, systemd, `kill`) stops it the same clean way; and a supervisor
+    killed outright takes its nodes with it: no node walks on with nobody to stop it."""
+    import os
+    import subprocess
+    import sys
+
+    dom = domain_for(f"test_stop_{how[:7]}")
+    env = dict(os.environ, TMPDIR=str(tmp_path))  # the graph's run directory, named in every node's arguments
+    ignore_sigint = (lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)) if how.startswith("SIGINT") else None
+    listener = Listener(dom)
+    proc = None
+    try:
+        listener.subscribe(JointState, "/joint_states")
+        proc = subprocess.Popen([str(Path(sys.executable).parent / "exo-gait"), "up", "--policy", "none",
+                                 "--mode", "realtime", "--duration", "0", "--on-fall", "reset",
+                                 "--domain-id", str(dom), "--json"], env=env, preexec_fn=ignore_sigint,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        listener.spin_until(lambda: len(listener.messages["/joint_states"]) >= 20 or proc.poll() is not None,
+                            120, "the graph to walk")
+        assert proc.poll() is None and len(_processes_naming(str(tmp_path))) == 3  # its nodes
+        proc.send_signal(getattr(signal, how.split(",")[0]))
+        out, err = proc.communicate(timeout=90)
+        deadline = time.perf_counter() + 30
+        while _processes_naming(str(tmp_path)) and time.perf_counter() < deadline:
+            time.sleep(0.2)
+        assert _processes_naming(str(tmp_path)) == []
+    finally:
+        listener.close()
+        if proc is not None and proc.poll() is None:
+            proc.kill()
+    if how == "SIGKILL":
+        assert proc.returncode == -signal.SIGKILL
+    else:  # a clean stop: every node finished and reported
+        assert proc.returncode == 0, err[-2000:]
+        result = json.loads(out)
+        started = {name: code for name, code in result["exit_codes"].items() if code is not None}
+        assert result["interrupted"] and list(started.values()) == [0, 0, 0], result

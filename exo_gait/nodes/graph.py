@@ -5,11 +5,15 @@ Starts reflex_controller, assist_policy, dtw_evaluator, (bag_recorder) and simul
 on one ROS_DOMAIN_ID with discovery kept on localhost, waits for the simulator to finish its
 `duration` (or for Ctrl-C), then stops every node with SIGINT — simulator first, recorder last —
 and prints a summary (sim time, real-time factor, DTW, message counts) from the nodes' own
-run summaries. A node that dies is reported; the others go on.
+run summaries. A node that dies is reported; the others go on. SIGTERM stops the graph as Ctrl-C
+does, and the nodes die with the supervisor however it ends (Linux: parent-death signal), so no
+node is left walking on its own.
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
+import ctypes
 import json
 import logging
 import os
@@ -17,6 +21,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 from typing import Callable
@@ -87,6 +92,47 @@ def publisher_waits(policy: bool, evaluator: bool, record_topics=()) -> dict[str
     }
 
 
+_PR_SET_PDEATHSIG = 1  # prctl option (linux/prctl.h)
+
+
+def _die_with_parent_hook() -> Callable[[], None] | None:
+    """A Popen preexec_fn that has the child get SIGTERM when this process dies (Linux's
+    PR_SET_PDEATHSIG; the node's StopFlag then finishes it cleanly), or None off Linux. Nodes run
+    in their own session (a terminal's Ctrl-C reaches the supervisor alone, which stops them in
+    order), so without it a supervisor killed with SIGKILL would leave the graph running."""
+    if not sys.platform.startswith("linux"):
+        return None
+    libc = ctypes.CDLL(None, use_errno=True)
+    parent = os.getpid()
+
+    def hook() -> None:
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
+        if os.getppid() != parent:  # the supervisor died before the prctl took effect
+            os.kill(os.getpid(), signal.SIGTERM)
+    return hook
+
+
+@contextlib.contextmanager
+def interrupted_by_signals():
+    """SIGINT and SIGTERM raise KeyboardInterrupt in the supervisor while inside, whatever it
+    inherited: a shell's background job starts with SIGINT ignored, and launch systems and
+    `kill` stop a process with SIGTERM. Outside the main thread (where Python cannot set
+    handlers) it changes nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum, _frame):
+        raise KeyboardInterrupt(signal.Signals(signum).name)
+
+    previous = {sig: signal.signal(sig, interrupt) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
 class Graph:
     """Node processes on one domain; logs and summaries under `run_dir`."""
 
@@ -122,7 +168,7 @@ class Graph:
         self._logs[name] = log
         self.summary_path(name).unlink(missing_ok=True)
         proc = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT, cwd=str(REPO_ROOT),
-                                start_new_session=True)
+                                start_new_session=True, preexec_fn=_die_with_parent_hook())
         self.procs[name] = proc
         return proc
 
@@ -207,28 +253,29 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     wall0 = time.perf_counter()
     interrupted = False
     try:
-        waits = publisher_waits(bool(policy), True, RECORDED_BY_DEFAULT if record else ())
-        graph.start("reflex_controller", {**common, **waits["reflex_controller"]})
-        if policy:
-            graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True, "autostart": not inactive,
-                                          **waits["assist_policy"]})
-        evaluator = {"use_sim_time": True}
-        if reference_bag:
-            evaluator["reference_bag"] = str(reference_bag)
-        graph.start("dtw_evaluator", evaluator)
-        if record:
-            graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
-        graph.start("simulator", {**common, "mode": mode, "duration": float(duration), "on_fall": on_fall,
-                                  "require_policy": bool(policy) and mode == "lockstep" and not inactive,
-                                  **waits["simulator"]})
-        reported: set[str] = set()
-        while graph.alive("simulator"):
-            for name in list(graph.procs):
-                if name != "simulator" and not graph.alive(name) and name not in reported:
-                    reported.add(name)
-                    LOG.warning("node %s exited with %s; see %s", name, graph.procs[name].returncode,
-                                graph.log_path(name))
-            time.sleep(0.1)
+        with interrupted_by_signals():
+            waits = publisher_waits(bool(policy), True, RECORDED_BY_DEFAULT if record else ())
+            graph.start("reflex_controller", {**common, **waits["reflex_controller"]})
+            if policy:
+                graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True, "autostart": not inactive,
+                                              **waits["assist_policy"]})
+            evaluator = {"use_sim_time": True}
+            if reference_bag:
+                evaluator["reference_bag"] = str(reference_bag)
+            graph.start("dtw_evaluator", evaluator)
+            if record:
+                graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
+            graph.start("simulator", {**common, "mode": mode, "duration": float(duration), "on_fall": on_fall,
+                                      "require_policy": bool(policy) and mode == "lockstep" and not inactive,
+                                      **waits["simulator"]})
+            reported: set[str] = set()
+            while graph.alive("simulator"):
+                for name in list(graph.procs):
+                    if name != "simulator" and not graph.alive(name) and name not in reported:
+                        reported.add(name)
+                        LOG.warning("node %s exited with %s; see %s", name, graph.procs[name].returncode,
+                                    graph.log_path(name))
+                time.sleep(0.1)
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -276,9 +323,10 @@ def replay(bag: str, rate: float = 1.0, topics: list[str] | None = None, loop: b
     params = {"bag": str(Path(bag).resolve()), "rate": float(rate), "loop": bool(loop),
               "wait_for_subscribers": int(wait_for_subscribers), "topics": list(topics) if topics else [""]}
     try:
-        graph.start("bag_player", params)
-        while graph.alive("bag_player"):
-            time.sleep(0.1)
+        with interrupted_by_signals():
+            graph.start("bag_player", params)
+            while graph.alive("bag_player"):
+                time.sleep(0.1)
     except KeyboardInterrupt:
         pass
     finally:
