@@ -5,12 +5,18 @@ import os
 from pathlib import Path
 
 import pytest
+import torch
 
 from exo_gait.nodes.graph import FASTDDS_TRANSPORTS
 
 # the test process's own ROS participants use the transport the node processes use
 os.environ.setdefault("FASTDDS_BUILTIN_TRANSPORTS", FASTDDS_TRANSPORTS)
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+# The tests' networks are tiny: a second intra-op thread gains nothing, and its OpenMP threads spin
+# against any other load on a 2-core machine (the point-mass PPO test: 5.7 s on one thread, 62-74 s
+# on two beside a training run). The trainer still sets its own (update_threads) for its updates.
+torch.set_num_threads(1)
 
 REPO = Path(__file__).resolve().parents[1]
 

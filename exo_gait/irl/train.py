@@ -346,11 +346,13 @@ class Trainer:
     def train_update(self) -> dict[str, float]:
         c = self.config
         ro, feats, boot, info = self.rollout()
-        torch.set_num_threads(c.update_threads)
         t0 = time.perf_counter()
+        # the LSTM encodes the expert one step at a time (batch 1): more threads only spin there
+        expert_feats = self.expert_features()
+        torch.set_num_threads(c.update_threads)
         T, n = ro.rewards.shape
         agent_feats = feats.reshape(T * n, -1)
-        d_stats = update_discriminator(self.disc, self.disc_opt, self.expert_features(), agent_feats, c.disc, self.gen)
+        d_stats = update_discriminator(self.disc, self.disc_opt, expert_feats, agent_feats, c.disc, self.gen)
         self.disc.eval()
         with torch.no_grad():
             reward = self.disc.reward(agent_feats).reshape(T, n)

@@ -10,7 +10,7 @@ runs:
     trained_on: [short_hamstring]
     steps: 64
     set: ["env.nsim=4", "env.nthread=1", "rollout_steps=8", "ppo.hidden=[16, 16]", "disc.hidden=[8, 8]",
-          "disc.batch_size=16", "eval_every=0", "eval_seconds=0.1", "checkpoint_every=2"]
+          "disc.batch_size=16", "eval_every=0", "eval_seconds=0.1", "checkpoint_every=2", "update_threads=1"]
   - experiment: unified
     algorithm: vail_gp
     config: params/train/vail_gp.yaml
@@ -18,4 +18,4 @@ runs:
     zero_shot: [short_hamstring_0.9]
     steps: 64
     set: ["env.nsim=4", "env.nthread=1", "rollout_steps=8", "ppo.hidden=[16, 16]", "disc.hidden=[8, 8]",
-          "disc.batch_size=16", "eval_every=0", "eval_seconds=0.1", "checkpoint_every=2"]
+          "disc.batch_size=16", "eval_every=0", "eval_seconds=0.1", "checkpoint_every=2", "update_threads=1"]
