@@ -4,6 +4,7 @@ Uses matplotlib's Agg backend (no display needed).
 """
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -29,10 +30,18 @@ def _gait_color(label: str) -> str | None:
 
 
 def _save(fig, path: str | Path) -> Path:
+    """Write `fig` as a 256-colour PNG at 110 dpi (line plots lose nothing visible; the files are
+    about half the size of full RGBA, which counts for figures committed with the results)."""
+    from PIL import Image
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, dpi=110)
     plt.close(fig)
+    buffer.seek(0)
+    with Image.open(buffer) as image:
+        image.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
     return path
 
 
