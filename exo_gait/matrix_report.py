@@ -384,7 +384,12 @@ def training_section(records: Sequence[Mapping], tables: Sequence[Mapping], fig_
             for r in c["records"]:
                 label = (algorithm_name(row["algorithm"]) if single else display_name(row["condition"])) + f" s{r['seed']}"
                 curve = _curve_of(r)
-                column = next((k for k in (f"eval/dtw_ratio/{r['condition']}", "eval/dtw_ratio")
+                # the run's overall ratio is this condition's only when it trained on it alone; a
+                # zero-shot condition is never evaluated during training
+                columns = [f"eval/dtw_ratio/{r['condition']}"]
+                if list(r.get("trained_on") or ()) == [r["condition"]]:
+                    columns.append("eval/dtw_ratio")
+                column = next((k for k in columns
                                if curve is not None and k in curve and np.isfinite(curve[k]).any()), None)
                 if column is None:
                     missing.append(f"{label} (`{r.get('run')}`)")

@@ -368,3 +368,29 @@ def test_matrix_report_plots_each_runs_training_curve_from_its_tensorboard_expor
     assert "| With gradient penalty s0 | 20,000 | 10 | 20 | 0.33 | 10,000 | 0.30 | 0.30 | yes |" in training
     assert "No training curve" in training and "With spectral norm s0 (`gail_sn_short_hamstring_s0`)" in training
     assert (tmp_path / "out" / "figures" / "table_5.2_training.png").stat().st_size > 10_000
+
+
+def test_a_unified_runs_training_rows_use_each_conditions_own_ratio_and_zero_shot_has_none(tmp_path):
+    """A unified run logs one ratio per training patient and their mean: each Table 5.3 row plots its
+    patient's own; a zero-shot patient was never evaluated during training, so Table 5.6 gets no
+    curve (not the training patients' mean under its name)."""
+    from exo_gait.matrix_report import load_thesis_numbers, write_matrix_report
+    from exo_gait.sweep import eval_curve_path
+
+    trained = ["short_hamstring", "weak_hamstring", "weak_iliopsoas"]
+    policy = tmp_path / "vail_gp_unified_s0.pt"
+    steps = np.arange(1, 21) * 1000
+    own = {"short_hamstring": np.full(20, 0.9), "weak_hamstring": np.full(20, 0.6), "weak_iliopsoas": np.full(20, 0.3)}
+    lines = ["step,eval/dtw_ratio," + ",".join(f"eval/dtw_ratio/{c}" for c in trained)]
+    lines += [f"{s},0.6,{own[trained[0]][k]},{own[trained[1]][k]},{own[trained[2]][k]}" for k, s in enumerate(steps)]
+    eval_curve_path(policy).write_text("\n".join(lines) + "\n")
+    unified = lambda condition, experiment: _record("vail_gp", condition, 0, 1.0, 0.5, experiment) | {  # noqa: E731
+        "trained_on": trained, "policy": str(policy), "steps": 20000, "wall_s": 600.0, "run": "vail_gp_unified_s0"}
+    records = [unified(c, "unified") for c in trained] + [unified("short_hamstring_0.9", "zero_shot")]
+    training = write_matrix_report(tmp_path / "out", records, load_thesis_numbers()).read_text(encoding="utf-8").split("## Training")[1]
+    table_5_3 = training.split("### Table 5.3")[1].split("###")[0]
+    assert "| Short hamstring s0 | 20,000 | 10 | 20 | 0.95 | 1,000 | 0.90 | 0.90 | yes |" in table_5_3
+    assert "| Iliopsoas weakness s0 | 20,000 | 10 | 20 | 0.49 | 1,000 | 0.30 | 0.30 | yes |" in table_5_3
+    table_5_6 = training.split("### Table 5.6")[1]
+    assert "| Short hamstring 0.9 s0 |" not in table_5_6
+    assert "No training curve" in table_5_6 and "Short hamstring 0.9 s0 (`vail_gp_unified_s0`)" in table_5_6
