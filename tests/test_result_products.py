@@ -88,3 +88,14 @@ def test_dtw_scale_table_agrees_with_the_matrix_and_the_thesis():
             assert number(2) == pytest.approx(records[condition]["mse"], abs=5e-4), condition
             assert number(4) == pytest.approx(records[condition]["mae"], abs=5e-4), condition
             assert number(6) == pytest.approx(records[condition]["dtw"]["mean"], abs=5e-4), condition
+
+
+def test_readme_states_the_unified_policys_dtw_on_each_patient_as_recorded():
+    """The README's unified VAIL+GP paragraph: `<condition> <pathological> → <corrected>` DTW for
+    each of its seven records in docs/results/matrix.json, to three decimals."""
+    readme = " ".join((REPO / "README.md").read_text(encoding="utf-8").split())
+    records = [r for r in json.loads(MATRIX.read_text()) if r["run"] == "vail_gp_unified_s0"]
+    assert len(records) == 7
+    for r in records:
+        claim = f"{r['condition']} {r['pathological']['dtw']['mean']:.3f} → {r['corrected']['dtw']['mean']:.3f}"
+        assert claim in readme, claim
