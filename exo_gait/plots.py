@@ -30,12 +30,16 @@ def _gait_color(label: str) -> str | None:
 
 
 def _save(fig, path: str | Path) -> Path:
-    """Write `fig` as a 256-colour PNG at 110 dpi (line plots lose nothing visible; the files are
+    """Write `fig` at 110 dpi; a .png as 256 colours (line plots lose nothing visible; the files are
     about half the size of full RGBA, which counts for figures committed with the results)."""
     from PIL import Image
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    if path.suffix.lower() != ".png":  # another format matplotlib writes itself
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        return path
     buffer = io.BytesIO()
     fig.savefig(buffer, dpi=110)
     plt.close(fig)
