@@ -387,7 +387,7 @@ def training_section(records: Sequence[Mapping], tables: Sequence[Mapping], fig_
                 # the run's overall ratio is this condition's only when it trained on it alone; a
                 # zero-shot condition is never evaluated during training
                 columns = [f"eval/dtw_ratio/{r['condition']}"]
-                if list(r.get("trained_on") or ()) == [r["condition"]]:
+                if list(r["trained_on"]) == [r["condition"]]:
                     columns.append("eval/dtw_ratio")
                 column = next((k for k in columns
                                if curve is not None and k in curve and np.isfinite(curve[k]).any()), None)

@@ -36,16 +36,14 @@ def _save(fig, path: str | Path) -> Path:
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    if path.suffix.lower() != ".png":  # another format matplotlib writes itself
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        return path
-    buffer = io.BytesIO()
-    fig.savefig(buffer, dpi=110)
+    png = path.suffix.lower() == ".png"
+    target = io.BytesIO() if png else path
+    fig.savefig(target, dpi=110, format="png" if png else None)
     plt.close(fig)
-    buffer.seek(0)
-    with Image.open(buffer) as image:
-        image.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
+    if png:
+        target.seek(0)
+        with Image.open(target) as image:
+            image.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
     return path
 
 

@@ -145,6 +145,7 @@ class Graph:
         self.procs: dict[str, subprocess.Popen] = {}
         self._logs: dict[str, object] = {}
         self.env = node_env(self.domain_id)
+        self._preexec = _die_with_parent_hook()
 
     def summary_path(self, name: str) -> Path:
         return self.run_dir / f"{name}.summary.json"
@@ -168,13 +169,30 @@ class Graph:
         self._logs[name] = log
         self.summary_path(name).unlink(missing_ok=True)
         proc = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT, cwd=str(REPO_ROOT),
-                                start_new_session=True, preexec_fn=_die_with_parent_hook())
+                                start_new_session=True, preexec_fn=self._preexec)
         self.procs[name] = proc
         return proc
 
     def alive(self, name: str) -> bool:
         proc = self.procs.get(name)
         return proc is not None and proc.poll() is None
+
+    def watch(self, name: str) -> bool:
+        """Wait while process `name` runs, reporting any other node that exits; SIGINT or SIGTERM
+        ends the wait (interrupted_by_signals). Returns whether it was interrupted."""
+        reported: set[str] = set()
+        try:
+            with interrupted_by_signals():
+                while self.alive(name):
+                    for other in list(self.procs):
+                        if other != name and not self.alive(other) and other not in reported:
+                            reported.add(other)
+                            LOG.warning("node %s exited with %s; see %s", other, self.procs[other].returncode,
+                                        self.log_path(other))
+                    time.sleep(0.1)
+        except KeyboardInterrupt:
+            return True
+        return False
 
     def stop(self, name: str, timeout: float = 10.0, sig: int = signal.SIGINT) -> int | None:
         """Signal process `name` (SIGINT: clean stop) and wait; SIGKILL after `timeout` s."""
@@ -253,30 +271,22 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     wall0 = time.perf_counter()
     interrupted = False
     try:
-        with interrupted_by_signals():
-            waits = publisher_waits(bool(policy), True, RECORDED_BY_DEFAULT if record else ())
-            graph.start("reflex_controller", {**common, **waits["reflex_controller"]})
-            if policy:
-                graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True, "autostart": not inactive,
-                                              **waits["assist_policy"]})
-            evaluator = {"use_sim_time": True}
-            if reference_bag:
-                evaluator["reference_bag"] = str(reference_bag)
-            graph.start("dtw_evaluator", evaluator)
-            if record:
-                graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
-            graph.start("simulator", {**common, "mode": mode, "duration": float(duration), "on_fall": on_fall,
-                                      "require_policy": bool(policy) and mode == "lockstep" and not inactive,
-                                      **waits["simulator"]})
-            reported: set[str] = set()
-            while graph.alive("simulator"):
-                for name in list(graph.procs):
-                    if name != "simulator" and not graph.alive(name) and name not in reported:
-                        reported.add(name)
-                        LOG.warning("node %s exited with %s; see %s", name, graph.procs[name].returncode,
-                                    graph.log_path(name))
-                time.sleep(0.1)
-    except KeyboardInterrupt:
+        waits = publisher_waits(bool(policy), True, RECORDED_BY_DEFAULT if record else ())
+        graph.start("reflex_controller", {**common, **waits["reflex_controller"]})
+        if policy:
+            graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True, "autostart": not inactive,
+                                          **waits["assist_policy"]})
+        evaluator = {"use_sim_time": True}
+        if reference_bag:
+            evaluator["reference_bag"] = str(reference_bag)
+        graph.start("dtw_evaluator", evaluator)
+        if record:
+            graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
+        graph.start("simulator", {**common, "mode": mode, "duration": float(duration), "on_fall": on_fall,
+                                  "require_policy": bool(policy) and mode == "lockstep" and not inactive,
+                                  **waits["simulator"]})
+        interrupted = graph.watch("simulator")
+    except KeyboardInterrupt:  # Ctrl-C while the nodes start
         interrupted = True
     finally:
         codes = graph.stop_all(["simulator", "assist_policy", "reflex_controller", "dtw_evaluator", "bag_recorder"])
@@ -323,11 +333,9 @@ def replay(bag: str, rate: float = 1.0, topics: list[str] | None = None, loop: b
     params = {"bag": str(Path(bag).resolve()), "rate": float(rate), "loop": bool(loop),
               "wait_for_subscribers": int(wait_for_subscribers), "topics": list(topics) if topics else [""]}
     try:
-        with interrupted_by_signals():
-            graph.start("bag_player", params)
-            while graph.alive("bag_player"):
-                time.sleep(0.1)
-    except KeyboardInterrupt:
+        graph.start("bag_player", params)
+        graph.watch("bag_player")
+    except KeyboardInterrupt:  # Ctrl-C while it starts
         pass
     finally:
         codes = graph.stop_all()
