@@ -15,7 +15,7 @@ simulator:
     command_wait: 0.25          # s wall (lockstep): longest wait for a period's command
     excitation_warn: 1.0        # s wall (lockstep): warn when the reflex controller is silent this long
     require_policy: false       # lockstep: wait at start for an assist policy
-    joint_state_subscribers: 0  # at start, wait for this many /joint_states subscribers
+    # joint_state_subscribers: [assist_policy]  # at start, wait for these nodes to subscribe /joint_states
     start_timeout: 30.0         # s wall: longest wait for peers at start
     on_fall: stop               # stop | reset | continue
     qos_depth: 1000

@@ -139,3 +139,20 @@ def test_missing_reflex_controller_pauses_lockstep(graph_and_listener):
     wait_for(lambda: "lockstep resumed" in graph.log("simulator")[log_before:], 60, "lock-step to resume")
     assert advancing(listener, clock, 15.0)
     assert graph.stop("simulator") == 0
+
+
+def test_a_publisher_waits_for_the_subscribers_it_names_not_for_any(graph_and_listener, tmp_path):
+    """A bystander's subscription (here a bag_recorder; an operator's `ros2 topic echo`) does not
+    stand in for the simulator: the first command waits until the node named simulator subscribes."""
+    from exo_gait.nodes.common import subscribed, wait_subscribers
+
+    graph, listener, _ = graph_and_listener
+    pub = listener.publisher(Float64MultiArray, ma.COMMAND_TOPIC)
+    graph.start("bag_recorder", {"output": str(tmp_path / "bag"), "topics": [ma.COMMAND_TOPIC]})
+    wait_for(lambda: pub.get_subscription_count() >= 1, 60, "the recorder to match")
+    assert not subscribed(listener.node, pub, ["simulator"])
+    assert not wait_subscribers(listener.node, pub, ["simulator"], 1.0)  # times out (and says so)
+    assert subscribed(listener.node, pub, ["bag_recorder"]) and subscribed(listener.node, pub, [])
+    graph.start("simulator")  # subscribes at start, while it waits for a reflex controller
+    assert wait_subscribers(listener.node, pub, ["simulator"], 60.0)
+    assert subscribed(listener.node, pub, ["simulator", "bag_recorder"])

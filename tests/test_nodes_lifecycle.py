@@ -41,17 +41,23 @@ def test_no_commands_while_inactive_and_commands_within_a_period_of_activation(t
     commands = []  # (sim time at arrival, torques)
     try:
         listener.node.create_subscription(Clock, ma.CLOCK_TOPIC, lambda m: clock.__setitem__("t", ma.clock_to_seconds(m)), 10)
-        listener.node.create_subscription(Float64MultiArray, ma.COMMAND_TOPIC,
-                                          lambda m: commands.append((clock["t"], list(m.data))), 100)
+        command_sub = listener.node.create_subscription(Float64MultiArray, ma.COMMAND_TOPIC,
+                                                        lambda m: commands.append((clock["t"], list(m.data))), 100)
         joint_states = listener.subscribe(JointState, ma.JOINT_STATES_TOPIC)  # noqa: F841 - keeps the walk going
         change_state = listener.node.create_client(ChangeState, "/assist_policy/change_state")
         get_state = listener.node.create_client(GetState, "/assist_policy/get_state")
         graph.start("reflex_controller")
-        graph.start("assist_policy", {"policy": "pd", "autostart": False, "use_sim_time": True})
+        graph.start("assist_policy", {"policy": "pd", "autostart": False, "use_sim_time": True,
+                                      "command_subscribers": ["simulator"]})
         # reset on a fall: this test is about the lifecycle, and a real-time start starved by the
-        # other processes starting beside it can make the healthy gait fall in its first seconds
-        graph.start("simulator", {"mode": "realtime", "on_fall": "reset"})
+        # other processes starting beside it can make the healthy gait fall in its first seconds.
+        # The walk starts once the policy takes /joint_states: CI once saw the first command 1.65 s
+        # after activation, the policy's subscription unmatched until then.
+        graph.start("simulator", {"mode": "realtime", "on_fall": "reset",
+                                  "joint_state_subscribers": ["assist_policy", "test_listener"]})
         assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "unconfigured"
+        # matched with the (inactive) command publisher: its silence is then the node's, not discovery's
+        listener.spin_until(lambda: command_sub.get_publisher_count() >= 1, 30, "the command publisher to match")
         listener.spin_until(lambda: clock["t"] > 0.5, 60, "the walk to run")
         assert commands == []  # unconfigured: silent
         assert change(listener, change_state, Transition.TRANSITION_CONFIGURE)
@@ -60,7 +66,8 @@ def test_no_commands_while_inactive_and_commands_within_a_period_of_activation(t
         assert change(listener, change_state, Transition.TRANSITION_ACTIVATE)
         activated = clock["t"]
         listener.spin_until(lambda: len(commands) >= 20, 30, "commands after activation")
-        assert commands[0][0] - activated <= 0.01 + 0.01  # within one period (and one /clock period)
+        # the command of the next control period (10 ms), both ends read on the 10 ms /clock
+        assert commands[0][0] - activated <= 0.01 + 2 * 0.01 + 1e-9
         assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "active"
         assert change(listener, change_state, Transition.TRANSITION_DEACTIVATE)
         deactivated = clock["t"]

@@ -32,7 +32,7 @@ def test_torque_limit_30_clamps_in_newton_metres_and_effort_reports_it(tmp_path)
         listener.node.create_subscription(JointState, ma.JOINT_STATES_TOPIC, answer, 100)
         graph.start("reflex_controller")
         graph.start("simulator", {"duration": 0.3, "torque_limit": 30.0, "require_policy": True,
-                                  "joint_state_subscribers": 1})
+                                  "joint_state_subscribers": ["test_listener"]})
         listener.spin_until(lambda: pub.get_subscription_count() > 0, 60, "the simulator")
         listener.spin_until(lambda: not graph.alive("simulator"), 120, "the simulator to finish")
         assert graph.stop("simulator") == 0, graph.log("simulator")

@@ -35,7 +35,7 @@ PARAMETERS = {
     "control_period": 0.01,  # s of joint-state stamps between commands
     "torch_threads": 1,  # intra-op threads of a trained policy (1: no contention with the other nodes)
     "warmup_calls": 50,  # inferences run at start, before the first command is due
-    "command_subscribers": 0,  # before the first command, wait for this many subscribers (simulator, recorder)
+    "command_subscribers": [],  # before the first command, wait for these nodes to subscribe (simulator, bag_recorder)
     "start_timeout": 30.0,  # s (wall): longest wait for them
     "autostart": True,  # configure and activate at start (False: wait for the lifecycle services)
     "qos_depth": 1000,

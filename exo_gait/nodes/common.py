@@ -13,6 +13,7 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
@@ -125,23 +126,43 @@ def waitset_for(inboxes: list[Inbox]):
     return _wait_set(inboxes[0].context, len(inboxes))
 
 
-def wait_subscribers(node: Node, publisher, count: int, timeout_s: float) -> bool:
-    """Wait (s, wall) until `publisher` is matched with `count` subscriptions, so that none of them
-    misses its first messages: a subscriber (a recorder) that has discovered this publisher is not
-    yet known to it, and a reliable writer only delivers to readers it knows. False on timeout."""
+def subscribers(node: Node, publisher) -> set[str]:
+    """Names of the nodes subscribing to `publisher`'s topic, as this node's graph knows them."""
+    return {info.node_name for info in node.get_subscriptions_info_by_topic(publisher.topic_name)}
+
+
+def subscribed(node: Node, publisher, names: list[str]) -> bool:
+    """Whether every node of `names` subscribes to `publisher`'s topic and the publisher has
+    matched at least that many subscriptions. Subscribers are named, not counted: another one (an
+    operator's `ros2 topic echo`, a test's listener) must not stand in for the simulator."""
+    return publisher.get_subscription_count() >= len(names) and set(names) <= subscribers(node, publisher)
+
+
+def wait_subscribers(node: Node, publisher, names: list[str], timeout_s: float) -> bool:
+    """Wait (s, wall) until the nodes `names` subscribe to `publisher`, so that none of them misses
+    its first messages: a subscriber (a recorder) that has discovered this publisher is not yet
+    known to it, and a reliable writer only delivers to readers it knows. False on timeout."""
     deadline = time.perf_counter() + timeout_s
-    while publisher.get_subscription_count() < count:
+    while not subscribed(node, publisher, names):
         if time.perf_counter() > deadline:
-            node.get_logger().warn(f"{publisher.topic_name}: {publisher.get_subscription_count()} of {count} "
-                                   f"subscribers after {timeout_s} s; publishing anyway")
+            missing = sorted(set(names) - subscribers(node, publisher)) or names
+            node.get_logger().warn(f"{publisher.topic_name}: no subscription of {', '.join(missing)} after "
+                                   f"{timeout_s} s; publishing anyway")
             return False
         time.sleep(0.01)
     return True
 
 
 def declare(node: Node, defaults: dict[str, Any]) -> dict[str, Any]:
-    """Declare every parameter of `defaults` (name -> default) and return their values."""
-    return {name: node.declare_parameter(name, value).value for name, value in defaults.items()}
+    """Declare every parameter of `defaults` (name -> default) and return their values. An empty
+    list default declares a string array (ROS cannot infer the type of an empty list)."""
+    values = {}
+    for name, value in defaults.items():
+        if isinstance(value, list) and not value:
+            values[name] = node.declare_parameter(name, Parameter.Type.STRING_ARRAY).value or []
+        else:
+            values[name] = node.declare_parameter(name, value).value
+    return values
 
 
 def write_summary(path: str, summary: dict) -> None:

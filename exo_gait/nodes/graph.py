@@ -78,17 +78,22 @@ RECORDED_BY_DEFAULT = ("/clock", "/joint_states", "/exo_effort_controller/comman
 
 
 def publisher_waits(policy: bool, evaluator: bool, record_topics=()) -> dict[str, dict]:
-    """Per node, the subscriber counts each of its publishers waits for before its first message
+    """Per node, the subscribing nodes each of its publishers waits for before its first message
     (node parameters): a reliable publisher only delivers to subscriptions it has matched, so
     nothing is lost to discovery — the recorder's included."""
     rec = set(record_topics)
+
+    def names(*nodes: str, recorded: str) -> list[str]:
+        return [n for n in nodes if n] + (["bag_recorder"] if recorded in rec else [])
+
     return {
-        "reflex_controller": {"excitation_subscribers": 1 + ("/muscle_excitation" in rec),
-                              "leg_state_subscribers": int("/leg_states" in rec)},
-        "assist_policy": {"command_subscribers": 1 + ("/exo_effort_controller/commands" in rec)},
-        "simulator": {"joint_state_subscribers": int(policy) + int(evaluator) + ("/joint_states" in rec),
-                      "clock_subscribers": int("/clock" in rec),
-                      "sensing_subscribers": 1 + ("/muscle_sensing" in rec)},
+        "reflex_controller": {"excitation_subscribers": names("simulator", recorded="/muscle_excitation"),
+                              "leg_state_subscribers": names(recorded="/leg_states")},
+        "assist_policy": {"command_subscribers": names("simulator", recorded="/exo_effort_controller/commands")},
+        "simulator": {"joint_state_subscribers": names("assist_policy" if policy else "",
+                                                       "dtw_evaluator" if evaluator else "", recorded="/joint_states"),
+                      "clock_subscribers": names(recorded="/clock"),
+                      "sensing_subscribers": names("reflex_controller", recorded="/muscle_sensing")},
     }
 
 

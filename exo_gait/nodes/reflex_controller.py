@@ -22,8 +22,8 @@ PARAMETERS = {
     "condition": "healthy",  # the patient: its committed reflex set
     "reflex_file": "",  # reflex gains (.yaml or .par); "" = the condition's committed set
     "leg_state_period": 0.01,  # s (in physics steps of 1 ms) between /leg_states messages
-    "excitation_subscribers": 0,  # before the first excitations, wait for this many subscribers (simulator, recorder)
-    "leg_state_subscribers": 0,  # the same for /leg_states (a recorder)
+    "excitation_subscribers": [],  # before the first excitations, wait for these nodes to subscribe (simulator, bag_recorder)
+    "leg_state_subscribers": [],  # the same for /leg_states (bag_recorder)
     "start_timeout": 30.0,  # s (wall): longest wait for them
     "qos_depth": 1000,
     "summary_path": "",

@@ -31,7 +31,7 @@ import msg_adapters as ma
 from exo_gait.gait.walk import WalkConfig, Walker, reflex_sensors
 from exo_gait.model import MUSCLE_NAMES
 from exo_gait.muscles import MIN_ACTIVATION
-from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, write_summary
+from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, subscribed, subscribers, write_summary
 from exo_gait.reflex.params import load_params, reflex_file_for
 from exo_gait.safety import DEFAULT_TIMEOUT, CommandGuard, reject
 
@@ -48,9 +48,9 @@ PARAMETERS = {
     "excitation_wait": 0.0009,  # s (wall, realtime): longest wait after a step's start for its excitations
     "excitation_warn": 1.0,  # s (wall, lockstep): warn (and re-send the sensing) after waiting this long
     "require_policy": False,  # lockstep: wait at start until an assist policy publishes commands
-    "joint_state_subscribers": 0,  # at start, wait until /joint_states has this many subscribers
-    "clock_subscribers": 0,  # ... /clock (a recorder: 1)
-    "sensing_subscribers": 1,  # ... /muscle_sensing (the reflex controller, and a recorder of it)
+    "joint_state_subscribers": [],  # at start, wait until these nodes subscribe /joint_states (assist_policy, ...)
+    "clock_subscribers": [],  # ... /clock (bag_recorder)
+    "sensing_subscribers": ["reflex_controller"],  # ... /muscle_sensing (and bag_recorder when it records it)
     "start_timeout": 30.0,  # s (wall): longest wait for the reflex controller (and policy) at start
     "on_fall": "stop",  # "stop" (exit), "reset" (restart the walk) or "continue"
     "qos_depth": 1000,
@@ -176,9 +176,9 @@ class SimulatorNode(Node):
             ctrl = self.excitation_inbox.publisher_count() > 0 and self.pub_sensing.get_subscription_count() > 0
             pol = not self.p["require_policy"] or self.p["mode"] != "lockstep" or (self.command_inbox.publisher_count() > 0
                                                    and self.pub_joints.get_subscription_count() > 0)
-            subs = (self.pub_joints.get_subscription_count() >= self.p["joint_state_subscribers"]
-                    and self.pub_clock.get_subscription_count() >= self.p["clock_subscribers"]
-                    and self.pub_sensing.get_subscription_count() >= self.p["sensing_subscribers"])
+            subs = all(subscribed(self, pub, self.p[names]) for pub, names in (
+                (self.pub_joints, "joint_state_subscribers"), (self.pub_clock, "clock_subscribers"),
+                (self.pub_sensing, "sensing_subscribers")))
             if ctrl and pol and subs:
                 break
             now = time.perf_counter()
@@ -191,10 +191,10 @@ class SimulatorNode(Node):
                 last_warn = now
                 self.get_logger().warn(
                     f"waiting to start: reflex controller {'up' if ctrl else 'missing'}, assist policy "
-                    f"{'up' if pol else 'missing'}, subscribers of /joint_states "
-                    f"{self.pub_joints.get_subscription_count()}/{self.p['joint_state_subscribers']}, /clock "
-                    f"{self.pub_clock.get_subscription_count()}/{self.p['clock_subscribers']}, /muscle_sensing "
-                    f"{self.pub_sensing.get_subscription_count()}/{self.p['sensing_subscribers']}")
+                    f"{'up' if pol else 'missing'}; subscribers of /joint_states {sorted(subscribers(self, self.pub_joints))} "
+                    f"(expected {self.p['joint_state_subscribers']}), /clock {sorted(subscribers(self, self.pub_clock))} "
+                    f"(expected {self.p['clock_subscribers']}), /muscle_sensing {sorted(subscribers(self, self.pub_sensing))} "
+                    f"(expected {self.p['sensing_subscribers']})")
             if now - t0 > self.p["start_timeout"] and not subs:
                 self.get_logger().warn("starting without every expected /joint_states subscriber")
                 break
