@@ -176,6 +176,30 @@ def test_welford_merge_equals_batch_statistics():
 
 
 # -------------------------------------------------------------------------- policy file --
+def test_reward_normalization_removes_the_reward_scale_and_restarts_returns_at_episode_ends():
+    from exo_gait.irl.normalization import ReturnNormalizer
+
+    rng = np.random.default_rng(0)
+    rewards = rng.uniform(0.0, 2.0, (64, 8))
+    dones = (rng.uniform(size=(64, 8)) < 0.05).astype(float)
+    unit, scaled = ReturnNormalizer.zeros(8, 0.99), ReturnNormalizer.zeros(8, 0.99)
+    a, b = unit(rewards, dones), scaled(100.0 * rewards, dones)
+    np.testing.assert_allclose(a, b, rtol=1e-9)  # the same rewards, however the discriminator scales them
+    # a constant reward of 1 with no episode end: G_t = (1 − γ^(t+1)) / (1 − γ), the scale their std
+    const = ReturnNormalizer.zeros(1, 0.9)
+    out = const(np.ones((20, 1)), np.zeros((20, 1)))
+    g = (1 - 0.9 ** np.arange(1, 21)) / 0.1
+    np.testing.assert_allclose(out, 1 / np.sqrt(g.var() + 1e-8))
+    # an episode's end restarts its return: after the done, the return starts again from r
+    ended = ReturnNormalizer.zeros(1, 0.9)
+    ended(np.ones((3, 1)), np.array([[0.0], [1.0], [0.0]]))
+    np.testing.assert_allclose(ended.returns, [1.0])
+    ended.restart()
+    assert ended.returns.tolist() == [0.0]
+    t = torch.ones(4, 8)  # torch in, torch out (the trainer's rewards)
+    assert isinstance(ReturnNormalizer.zeros(8, 0.99)(t, torch.zeros(4, 8)), torch.Tensor)
+
+
 def test_policy_file_acts_like_the_trained_mean(tmp_path):
     torch.manual_seed(0)
     agent = ActorCritic(18, 4, PPOConfig(hidden=(16, 16)))
@@ -210,7 +234,9 @@ def _tiny(bag, **kw) -> TrainConfig:
     return dataclasses.replace(base, **kw)
 
 
-@pytest.mark.parametrize("variant", [dict(), dict(algo="vail", chunk_k=4), dict(lstm=True)], ids=["gail_gp", "vail_chunk", "lstm"])
+@pytest.mark.parametrize("variant", [dict(), dict(algo="vail", chunk_k=4), dict(lstm=True),
+                                     dict(ppo=PPOConfig(hidden=(16, 16), epochs=2, minibatches=2, norm_reward=True))],
+                         ids=["gail_gp", "vail_chunk", "lstm", "norm_reward"])
 def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
     cfg = _tiny(expert_bag, **variant)
     straight = train_config(cfg, run_dir=tmp_path / "straight", progress=False)
@@ -223,7 +249,8 @@ def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
     for part in ("agent", "disc"):
         for k in a[part]:
             assert torch.equal(a[part][k], b[part][k]), f"{part}.{k} differs after resume"
-    assert a["normalizer"] == b["normalizer"]
+    assert a["normalizer"] == b["normalizer"] and a["return_stats"] == b["return_stats"]
+    assert (a["return_stats"]["count"] > 0) == cfg.ppo.norm_reward
     runner = load_policy_file(resumed["policy_file"])
     assert runner.act(np.zeros((2, 18))).shape == (2, 4)
     assert np.isfinite(straight["last"]["eval/dtw"])

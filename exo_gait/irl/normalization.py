@@ -56,3 +56,36 @@ class RunningMeanStd:
     @classmethod
     def from_state_dict(cls, d: dict) -> "RunningMeanStd":
         return cls(np.asarray(d["mean"], dtype=np.float64), np.asarray(d["var"], dtype=np.float64), float(d["count"]))
+
+
+class ReturnNormalizer:
+    """Rewards scaled by the running standard deviation of the discounted return (as CleanRL's
+    NormalizeReward; `ppo.norm_reward`): per simulation G ← γ·G + r, restarted after each
+    episode's end, and every G feeds the statistics. The critic then learns returns of unit scale
+    however the discriminator's reward drifts. Call `restart()` when every episode restarts."""
+
+    def __init__(self, stats: RunningMeanStd, nsim: int, gamma: float):
+        self.stats, self.gamma = stats, float(gamma)
+        self.returns = np.zeros(nsim)
+
+    @classmethod
+    def zeros(cls, nsim: int, gamma: float) -> "ReturnNormalizer":
+        return cls(RunningMeanStd.zeros(1), nsim, gamma)
+
+    def restart(self) -> None:
+        self.returns = np.zeros_like(self.returns)
+
+    def __call__(self, rewards, dones):
+        """rewards (T, nsim) (numpy or torch), dones (T, nsim) 1 where an episode ended after
+        step t → rewards / √(var(G) + 1e-8), same type, the statistics updated first."""
+        r = np.asarray(rewards, dtype=np.float64)
+        d = np.asarray(dones, dtype=np.float64)
+        seen = np.empty_like(r)
+        g = self.returns
+        for t in range(r.shape[0]):
+            g = self.gamma * g + r[t]
+            seen[t] = g
+            g = g * (1.0 - d[t])
+        self.returns = g
+        self.stats.update(seen.reshape(-1, 1))
+        return rewards / float(np.sqrt(self.stats.var[0] + 1e-8))

@@ -37,6 +37,7 @@ class PPOConfig:
     clip_value: bool = False  # clip the value update like the policy
     init_log_std: float = -0.5  # initial log σ of the Gaussian policy (pre-tanh action units)
     anneal_lr: bool = False  # linear learning-rate decay to 0 over the run
+    norm_reward: bool = False  # rewards / running std of the discounted return (CleanRL's NormalizeReward)
     bf16: bool = False  # the update's forward/backward matmuls in bfloat16 (autocast; weights, losses and Adam stay float32)
 
 

@@ -44,7 +44,7 @@ from exo_gait.env import ChunkedEnv, EnvConfig, ExoEnv
 from exo_gait.gait.walk import WalkConfig, Walker, walk
 from exo_gait.irl.gail import Discriminator, DiscriminatorConfig, update_discriminator
 from exo_gait.irl.lstm import LSTMActorCritic
-from exo_gait.irl.normalization import RunningMeanStd
+from exo_gait.irl.normalization import ReturnNormalizer, RunningMeanStd
 from exo_gait.irl.policy import PolicyRunner, as_plain, export_policy
 from exo_gait.irl.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
 from exo_gait.irl.vail import VAILConfig, VAILDiscriminator
@@ -254,6 +254,7 @@ class Trainer:
             self.disc = Discriminator(feat_dim, c.disc)
         self.disc_opt = torch.optim.Adam(self.disc.parameters(), lr=c.disc.learning_rate)
         self.normalizer = RunningMeanStd.zeros(obs_dim)
+        self.reward_scale = ReturnNormalizer.zeros(n, c.ppo.gamma)  # ppo.norm_reward
         # every bag's trajectory (the discriminator's expert samples); the first is the eval reference
         self.expert_episodes = [expert_observations(b, c.env.control_period) for b in expert_bags(c)]
         self.expert_obs = self.expert_episodes[0]
@@ -298,6 +299,7 @@ class Trainer:
             self.obs = env.reset()
             self.starts = np.ones(n, dtype=np.float32)
             self.state = agent.initial_state(n)
+            self.reward_scale.restart()
         obs_b = torch.zeros(T, n, env.obs_dim)
         act_b = torch.zeros(T, n, env.action_dim)
         lp_b, val_b, done_b, start_b = (torch.zeros(T, n) for _ in range(4))
@@ -356,7 +358,8 @@ class Trainer:
         self.disc.eval()
         with torch.no_grad():
             reward = self.disc.reward(agent_feats).reshape(T, n)
-        ro.rewards = reward + c.ppo.gamma * boot
+        scaled = self.reward_scale(reward, ro.dones) if c.ppo.norm_reward else reward
+        ro.rewards = scaled + c.ppo.gamma * boot
         t1 = time.perf_counter()
         if c.ppo.anneal_lr:
             frac = 1.0 - self.global_step / c.total_steps
@@ -423,7 +426,8 @@ class Trainer:
             "config": dataclasses.asdict(self.config), "update": self.update, "global_step": self.global_step,
             "agent": self.agent.state_dict(), "opt": self.opt.state_dict(),
             "disc": self.disc.state_dict(), "disc_opt": self.disc_opt.state_dict(),
-            "normalizer": self.normalizer.state_dict(), "gen": self.gen.get_state(),
+            "normalizer": self.normalizer.state_dict(), "return_stats": self.reward_scale.stats.state_dict(),
+            "gen": self.gen.get_state(),
             "torch_rng": torch.get_rng_state(), "env_rng": self.env.env.rng.bit_generator.state,
             "timing": self.timing,
         }, path)
@@ -434,7 +438,9 @@ class Trainer:
         (a run may be extended, as the sweep does until a plateau) unless the learning rate anneals
         over total_steps. Raises ValueError naming the keys that differ."""
         ck = torch.load(path, weights_only=False)
-        differ = config_differences(ck["config"], dataclasses.asdict(self.config))
+        # through the dataclass: a key added since the checkpoint was written counts at its default
+        written = dataclasses.asdict(config_from_dict(ck["config"], str(path)))
+        differ = config_differences(written, dataclasses.asdict(self.config))
         if not self.config.ppo.anneal_lr:
             differ = [k for k in differ if k != "total_steps"]
         if differ:
@@ -446,6 +452,8 @@ class Trainer:
         self.disc.load_state_dict(ck["disc"])
         self.disc_opt.load_state_dict(ck["disc_opt"])
         self.normalizer = RunningMeanStd.from_state_dict(ck["normalizer"])
+        if "return_stats" in ck:
+            self.reward_scale.stats = RunningMeanStd.from_state_dict(ck["return_stats"])
         self.gen.set_state(ck["gen"])
         torch.set_rng_state(ck["torch_rng"])
         self.env.env.rng.bit_generator.state = ck["env_rng"]
