@@ -1,6 +1,6 @@
 name: gail_sn_short_hamstring_s0
 seed: 0
-total_steps: 6000000
+total_steps: 10781536
 expert_bag: bags/healthy
 algo: gail
 lstm: false
