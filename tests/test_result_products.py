@@ -99,3 +99,20 @@ def test_readme_states_the_unified_policys_dtw_on_each_patient_as_recorded():
     for r in records:
         claim = f"{r['condition']} {r['pathological']['dtw']['mean']:.3f} → {r['corrected']['dtw']['mean']:.3f}"
         assert claim in readme, claim
+
+
+def test_sample_efficiency_table_is_what_the_committed_eval_curves_give(capsys, monkeypatch):
+    """docs/training_speed.md's sample-efficiency table is the output of the command it names
+    (tools/steps_to_ratio.py over committed eval curves), run again here."""
+    import re
+    import shlex
+
+    monkeypatch.syspath_prepend(str(REPO / "tools"))
+    monkeypatch.chdir(REPO)
+    import steps_to_ratio
+
+    section = (REPO / "docs" / "training_speed.md").read_text().split("## Sample efficiency")[1]
+    command = re.search(r"`python tools/steps_to_ratio\.py ([^`]+)`", section).group(1)
+    table = next(block for block in section.split("\n\n") if block.startswith("| run |"))
+    assert steps_to_ratio.main(shlex.split(command)) == 0
+    assert capsys.readouterr().out.strip() == table.strip()
