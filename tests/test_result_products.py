@@ -116,3 +116,18 @@ def test_sample_efficiency_table_is_what_the_committed_eval_curves_give(capsys, 
     table = next(block for block in section.split("\n\n") if block.startswith("| run |"))
     assert steps_to_ratio.main(shlex.split(command)) == 0
     assert capsys.readouterr().out.strip() == table.strip()
+
+
+@pytest.mark.benchmark
+def test_lever_policies_evaluate_as_docs_training_speed_states():
+    """The 10-rollout DTW of each sample-efficiency lever's committed policy, as the lever table states it."""
+    import re
+
+    section = (REPO / "docs" / "training_speed.md").read_text().split("## Sample efficiency")[1]
+    stated = re.findall(r"^\| `ppo\.(\w+)=true` .*?10 rollouts at 3·10⁶: DTW ([\d.]+) ± ([\d.]+)", section, re.M)
+    assert len(stated) >= 2, stated
+    for lever, mean, _ in stated:
+        policy = REPO / "docs" / "results" / "levers" / f"lever_{lever}.pt"
+        fresh = evaluate("short_hamstring", exo_policy=load_policy_file(policy).torque, rollouts=10, seed=0,
+                         features="positions")
+        assert fresh["corrected"]["dtw"]["mean"] == pytest.approx(float(mean), abs=5e-4 + 0.1 * float(mean)), lever
