@@ -124,9 +124,10 @@ def test_lever_policies_evaluate_as_docs_training_speed_states():
     import re
 
     section = (REPO / "docs" / "training_speed.md").read_text().split("## Sample efficiency")[1]
-    stated = re.findall(r"^\| `ppo\.(\w+)=true` .*?10 rollouts at 3·10⁶: DTW ([\d.]+) ± ([\d.]+)", section, re.M)
-    assert len(stated) >= 2, stated
-    for lever, mean, _ in stated:
+    stated = re.findall(r"^\| `ppo\.(\w+)=(\w+)` .*?10 rollouts at 3·10⁶: DTW ([\d.]+) ± ([\d.]+)", section, re.M)
+    assert len(stated) >= 3, stated
+    for key, value, mean, _ in stated:
+        lever = key if value == "true" else f"{key}_{value}"
         policy = REPO / "docs" / "results" / "levers" / f"lever_{lever}.pt"
         fresh = evaluate("short_hamstring", exo_policy=load_policy_file(policy).torque, rollouts=10, seed=0,
                          features="positions")
