@@ -13,7 +13,6 @@ machine, given, since runs that shared the cores ran slower).
 from __future__ import annotations
 
 import argparse
-import csv
 import sys
 from pathlib import Path
 
@@ -28,9 +27,10 @@ def curve(run: str) -> tuple[np.ndarray, np.ndarray]:
     """(steps, ratios) of a run folder or an eval_curve.csv."""
     path = Path(run)
     if path.suffix == ".csv":
-        with path.open() as f:
-            rows = list(csv.DictReader(f))
-        return np.array([int(float(r["step"])) for r in rows]), np.array([float(r[TAG]) for r in rows])
+        from exo_gait.matrix_report import load_eval_curve
+
+        columns = load_eval_curve(path)
+        return columns["step"], columns[TAG]
     from exo_gait.report import read_scalars
 
     return read_scalars(path / "tb" if (path / "tb").is_dir() else path, TAG)
