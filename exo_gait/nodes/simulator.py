@@ -170,15 +170,15 @@ class SimulatorNode(Node):
     # -- waiting (lockstep) ------------------------------------------------------------------
     def wait_for_peers(self, stop: StopFlag) -> None:
         """At start: the reflex controller (and, with require_policy, a policy) must be there."""
+        waits = ((self.pub_joints, "joint_state_subscribers"), (self.pub_clock, "clock_subscribers"),
+                 (self.pub_sensing, "sensing_subscribers"))
         t0 = time.perf_counter()
         last_warn = t0
         while not stop:
             ctrl = self.excitation_inbox.publisher_count() > 0 and self.pub_sensing.get_subscription_count() > 0
             pol = not self.p["require_policy"] or self.p["mode"] != "lockstep" or (self.command_inbox.publisher_count() > 0
                                                    and self.pub_joints.get_subscription_count() > 0)
-            subs = all(subscribed(self, pub, self.p[names]) for pub, names in (
-                (self.pub_joints, "joint_state_subscribers"), (self.pub_clock, "clock_subscribers"),
-                (self.pub_sensing, "sensing_subscribers")))
+            subs = all(subscribed(self, pub, self.p[names]) for pub, names in waits)
             if ctrl and pol and subs:
                 break
             now = time.perf_counter()
@@ -191,10 +191,9 @@ class SimulatorNode(Node):
                 last_warn = now
                 self.get_logger().warn(
                     f"waiting to start: reflex controller {'up' if ctrl else 'missing'}, assist policy "
-                    f"{'up' if pol else 'missing'}; subscribers of /joint_states {sorted(subscribers(self, self.pub_joints))} "
-                    f"(expected {self.p['joint_state_subscribers']}), /clock {sorted(subscribers(self, self.pub_clock))} "
-                    f"(expected {self.p['clock_subscribers']}), /muscle_sensing {sorted(subscribers(self, self.pub_sensing))} "
-                    f"(expected {self.p['sensing_subscribers']})")
+                    f"{'up' if pol else 'missing'}; subscribers " + ", ".join(
+                        f"of {pub.topic_name} {sorted(subscribers(self, pub))} (expected {self.p[names]})"
+                        for pub, names in waits))
             if now - t0 > self.p["start_timeout"] and not subs:
                 self.get_logger().warn("starting without every expected /joint_states subscriber")
                 break
