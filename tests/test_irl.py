@@ -11,7 +11,8 @@ from exo_gait.env import EnvConfig
 from exo_gait.irl.gail import Discriminator, DiscriminatorConfig, gradient_penalty, update_discriminator
 from exo_gait.irl.normalization import RunningMeanStd
 from exo_gait.irl.policy import export_policy, load_policy_file
-from exo_gait.irl.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
+from exo_gait.irl.lstm import LSTMActorCritic
+from exo_gait.irl.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update, smoothness
 from exo_gait.irl.train import REPO, TrainConfig, train_config
 from exo_gait.irl.vail import VAILConfig, VAILDiscriminator, dual_ascent
 
@@ -78,6 +79,63 @@ def test_ppo_learns_to_hold_a_point_mass_at_the_origin(bf16):
     # doing nothing returns about −6.7 per episode; driving x to 0 at full speed about −1.5
     assert before < -5.0
     assert after > -3.0, f"return {before:.2f} → {after:.2f}"
+
+
+def _smooth_rollout(T: int = 12, n: int = 6, D: int = 3, A: int = 4) -> Rollout:
+    """A rollout of random walks in observation space with zero rewards and values (so zero
+    advantages: the policy loss has no gradient), and one episode end, after step 4 of simulation 2."""
+    g = torch.Generator().manual_seed(5)
+    obs = torch.randn(T, n, D, generator=g).cumsum(0)
+    dones = torch.zeros(T, n)
+    dones[4, 2] = 1.0
+    zeros = torch.zeros(T, n)
+    return Rollout(obs, torch.randn(T, n, A, generator=g), zeros, zeros, zeros, dones, torch.zeros(T, n), None,
+                   torch.zeros(n))
+
+
+def _applied_change(agent, ro: Rollout) -> float:
+    """Penalty of the agent's mean actions along the rollout, pairs within one episode."""
+    with torch.no_grad():
+        if agent.recurrent:
+            mean = agent.evaluate(ro.obs, ro.starts, agent.initial_state(ro.obs.shape[1]))[0]
+        else:
+            mean = agent.evaluate(ro.obs)[0]
+    return float(smoothness(mean[:-1], mean[1:], 1.0 - ro.dones[:-1]))
+
+
+def test_smoothness_counts_only_pairs_within_an_episode():
+    mean = torch.zeros(3, 1, 2)
+    mean[1] = 100.0  # tanh ≈ 1: a change of 1 per joint from step 0 to 1 and back from 1 to 2
+    keep = torch.tensor([[1.0], [0.0]])  # the episode ends after step 1
+    assert float(smoothness(mean[:-1], mean[1:], keep)) == pytest.approx(2.0)
+    assert float(smoothness(mean[:-1], mean[1:], torch.zeros(2, 1))) == 0.0
+
+
+@pytest.mark.parametrize("recurrent", [False, True], ids=["mlp", "lstm"])
+def test_the_smoothness_penalty_makes_consecutive_torques_closer_and_logs_what_it_measures(recurrent):
+    ro = _smooth_rollout()
+    if recurrent:
+        ro.state0 = (torch.zeros(6, 128), torch.zeros(6, 128))
+    make = (lambda c: LSTMActorCritic(3, 4, c)) if recurrent else (lambda c: ActorCritic(3, 4, c))
+
+    def update(coef: float, lr: float):
+        torch.manual_seed(0)
+        cfg = PPOConfig(hidden=(32, 32), learning_rate=lr, epochs=20, minibatches=1, smooth_coef=coef)
+        agent = make(cfg)
+        for p in agent.actor[-1].parameters():  # larger initial actions than the 0.01-std head gives
+            torch.nn.init.normal_(p, std=1.0)
+        before = _applied_change(agent, ro)
+        stats = ppo_update(agent, torch.optim.Adam(agent.parameters(), lr=lr), ro, cfg, torch.Generator().manual_seed(0))
+        return before, _applied_change(agent, ro), stats
+
+    # with a zero learning rate the logged penalty is the penalty over the whole rollout (the
+    # flat minibatch finds each step's successor in its simulation, skipping the episode end)
+    before, after, stats = update(1.0, 0.0)
+    assert stats["loss/smooth"] == pytest.approx(before, rel=1e-5) and after == before
+    before, after, stats = update(1.0, 1e-3)
+    assert after < 0.5 * before, f"penalty {before:.4f} → {after:.4f}"
+    _, plain, stats = update(0.0, 1e-3)
+    assert "loss/smooth" not in stats and plain > 0.9 * before  # without it the actor has no gradient
 
 
 # ----------------------------------------------------------------------- discriminators --

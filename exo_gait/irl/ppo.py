@@ -32,6 +32,7 @@ class PPOConfig:
     minibatches: int = 4  # minibatches per pass
     value_coef: float = 0.5  # weight of the value loss
     entropy_coef: float = 0.0  # weight of the entropy bonus
+    smooth_coef: float = 0.0  # weight of the temporal smoothness penalty (CAPS's λ_T, Mysore et al. 2021), see `smoothness`
     max_grad_norm: float = 0.5  # global gradient-norm clip
     norm_adv: bool = True  # normalize advantages per minibatch (Algorithm 1 returns normalized GAE)
     clip_value: bool = False  # clip the value update like the policy
@@ -132,6 +133,15 @@ def gae(rewards, values, dones, next_value, gamma: float, lam: float):
     return adv, adv + values
 
 
+def smoothness(mean: torch.Tensor, mean_next: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:
+    """Temporal smoothness penalty: the mean over consecutive step pairs of one episode (keep = 1) of
+    Σ_j (tanh μ_j(s_{t+1}) − tanh μ_j(s_t))², the squared change of the applied torque per control
+    period in units of the torque limit (torque = limit·tanh(action)). mean, mean_next (..., A),
+    keep (...) 0/1; 0 where no pair is kept."""
+    sq = ((torch.tanh(mean_next) - torch.tanh(mean)) ** 2).sum(-1)
+    return (sq * keep).sum() / keep.sum().clamp(min=1.0)
+
+
 def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, config: PPOConfig,
                generator: torch.Generator) -> dict[str, float]:
     """Clipped PPO update over a rollout; returns the logged scalars (means over minibatches)."""
@@ -152,10 +162,17 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
                     mean, value = agent.evaluate(ro.obs[:, idx], ro.starts[:, idx], state0)
                     sl = (slice(None), idx)
                     b_act, b_lp, b_adv, b_ret, b_val = (x[sl] for x in (ro.actions, ro.logprob, adv, returns, ro.values))
+                    if config.smooth_coef:  # pairs (t, t+1) along each sequence
+                        smooth = smoothness(mean[:-1].float(), mean[1:].float(), 1.0 - ro.dones[:-1, idx])
                 else:
                     flat = lambda x: x.reshape(T * n, *x.shape[2:])[idx]  # noqa: E731
                     mean, value = agent.evaluate(flat(ro.obs))
                     b_act, b_lp, b_adv, b_ret, b_val = (flat(x) for x in (ro.actions, ro.logprob, adv, returns, ro.values))
+                    if config.smooth_coef:  # step idx = t·n + j is followed in its simulation by idx + n
+                        keep = (idx < (T - 1) * n).float() * (1.0 - ro.dones.reshape(-1)[idx])
+                        nxt = torch.where(idx < (T - 1) * n, idx + n, idx)
+                        mean_next = agent.actor(ro.obs.reshape(T * n, -1)[nxt])
+                        smooth = smoothness(mean.float(), mean_next.float(), keep)
             mean, value = mean.float(), value.float()
             new_lp = log_prob(mean, agent.log_std, b_act)
             log_ratio = new_lp - b_lp
@@ -170,6 +187,8 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
                 v_loss = 0.5 * ((value - b_ret) ** 2).mean()
             ent = entropy(agent.log_std)
             loss = pg_loss + config.value_coef * v_loss - config.entropy_coef * ent
+            if config.smooth_coef:
+                loss = loss + config.smooth_coef * smooth
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             nn.utils.clip_grad_norm_(agent.parameters(), config.max_grad_norm)
@@ -178,6 +197,8 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
                 stats["loss/policy"].append(pg_loss.item())
                 stats["loss/value"].append(v_loss.item())
                 stats["loss/entropy"].append(ent.item())
+                if config.smooth_coef:
+                    stats.setdefault("loss/smooth", []).append(float(smooth))
                 stats["ppo/approx_kl"].append(((ratio - 1) - log_ratio).mean().item())
                 stats["ppo/clip_fraction"].append(((ratio - 1).abs() > config.clip).float().mean().item())
     out = {k: float(np.mean(v)) for k, v in stats.items()}
