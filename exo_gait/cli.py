@@ -112,6 +112,9 @@ def _evaluation_summary(result: dict) -> dict:
         if gait in result:
             r = result[gait]
             out[gait] = ", ".join(f"{m} {r[m]['mean']:.4f} ± {r[m]['std']:.4f}" for m in ("mse", "mae", "dtw")) + f", falls {r['falls']}"
+    if "exo" in result.get("corrected", {}):  # RMS torque and mean |Δτ| per 10 ms, per joint
+        out["exo (RMS N·m, |Δτ| N·m/10 ms)"] = ", ".join(
+            f"{joint} {c['rms_torque_nm']:.1f}, {c['mean_abs_dtorque_nm']:.2f}" for joint, c in result["corrected"]["exo"].items())
     return out
 
 

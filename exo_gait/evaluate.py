@@ -283,6 +283,25 @@ def compare(gait: Gait, reference: Gait, features: str = "positions") -> dict:
     }
 
 
+def exo_cost(gaits: list[Gait]) -> dict:
+    """What the assistance costs, per exo joint (EXO_JOINTS: hip_r, knee_r, hip_l, knee_l), over the
+    rollouts' walked spans: RMS torque (N·m), mean absolute mechanical power |τ·q̇| (W: each control
+    period's torque times the joint velocity the policy saw at its start) and smoothness, the mean
+    |Δτ| between consecutive control periods of one rollout (N·m per 10 ms). A Gait's exo_torque[k]
+    is the torque applied over the period that ends at sample k (exo_torque[0] is before any)."""
+    cols = [DOF_NAMES.index(j) for j in EXO_JOINTS]
+    spans = [(g.exo_torque[1:], g.qd[:-1, cols]) for g in gaits if g.exo_torque is not None and len(g.t) > 1]
+    if not spans:
+        raise ValueError("exo_cost: no rollout with exoskeleton torques of at least one control period")
+    tau = np.concatenate([t for t, _ in spans])
+    qd = np.concatenate([v for _, v in spans])
+    dtau = np.concatenate([np.abs(np.diff(t, axis=0)) for t, _ in spans])
+    return {joint: {"rms_torque_nm": float(np.sqrt(np.mean(tau[:, j] ** 2))),
+                    "mean_abs_power_w": float(np.mean(np.abs(tau[:, j] * qd[:, j]))),
+                    "mean_abs_dtorque_nm": float(np.mean(dtau[:, j])) if len(dtau) else 0.0}
+            for j, joint in enumerate(EXO_JOINTS)}
+
+
 def summarize(per_rollout: list[dict]) -> dict:
     """Mean and std (ddof = 0) of each metric over rollouts, falls, mean walked time (s)."""
     if not per_rollout:
@@ -330,6 +349,8 @@ def run_evaluation(condition: str, exo_policy: Policy | None = None, rollouts: i
                                         label=f"{kind} {condition}")
             summary[kind] = summarize([dict(seed=seed + i, **compare(g, ref, features))
                                        for i, g in enumerate(gaits[kind])])
+            if policy is not None:
+                summary[kind]["exo"] = exo_cost(gaits[kind])
     return Evaluation(summary, ref, gaits)
 
 
@@ -345,7 +366,8 @@ def evaluate(condition: str, exo_policy: Policy | None = None, rollouts: int = 1
     reflex: reflex parameter file (default: the set committed for the condition).
     features: "positions" (the thesis's tables) or "observation" (positions and velocities).
     Returns a JSON-ready dict: settings, "pathological" and (with a policy) "corrected", each
-    {"mse"|"mae"|"dtw": {"mean", "std"}, "falls", "mean_walked_time" (s), "rollouts": [...]}.
+    {"mse"|"mae"|"dtw": {"mean", "std"}, "falls", "mean_walked_time" (s), "rollouts": [...]}, and
+    "corrected" the assistance's cost per exo joint, "exo" (see `exo_cost`).
     Units: those of the observations (rad, rad/s; m, m/s for pelvis_ty), squared for MSE and DTW.
     """
     return run_evaluation(condition, exo_policy, rollouts, seed, duration, reference, noise, reflex, features).summary

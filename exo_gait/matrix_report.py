@@ -305,6 +305,30 @@ def matrix_tables(records: Sequence[Mapping], tables: Sequence[Mapping] | None =
     return "\n".join(md) + "\n"
 
 
+def exo_section(records: Sequence[Mapping]) -> list[str]:
+    """Markdown lines: what each record's assistance costs (its `exo`, see exo_gait.evaluate.exo_cost),
+    hip and knee each the mean of the two sides, beside the corrected DTW it buys."""
+    md = ["## What the assistance costs", "",
+          "Per record, over the corrected rollouts' walked spans (`exo-gait evaluate --json`, `corrected.exo`), "
+          "hip and knee each the mean of the right and left joint: RMS torque, mean absolute mechanical power "
+          "|τ·q̇| and the mean torque change between consecutive 10 ms control periods. The thesis reports none "
+          "of these.", "",
+          "| Run | Condition | DTW corrected | Hip RMS (N·m) | Knee RMS (N·m) | Hip \|P\| (W) | Knee \|P\| (W) "
+          "| Hip \|Δτ\| (N·m/10 ms) | Knee \|Δτ\| (N·m/10 ms) |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    metrics = ("rms_torque_nm", "mean_abs_power_w", "mean_abs_dtorque_nm")
+    for r in records:
+        exo = r.get("exo")
+        if not exo:
+            continue
+        side = lambda joint, m: float(np.mean([exo[f"{joint}_{s}"][m] for s in ("r", "l")]))  # noqa: E731
+        cols = [f"{side(j, m):.1f}" if m != "mean_abs_dtorque_nm" else f"{side(j, m):.2f}"
+                for m in metrics for j in ("hip_flexion", "knee_angle")]
+        md.append(f"| {r.get('run', r['algorithm'])} | {display_name(r['condition'])} | {_value(r['corrected']['dtw'])[0]:.3f} | "
+                  + " | ".join(cols) + " |")
+    return md + [""]
+
+
 # ----------------------------------------------------------------------------------------------
 # Training curves
 # ----------------------------------------------------------------------------------------------
@@ -458,7 +482,7 @@ def write_matrix_report(out_dir: str | Path, records: Sequence[Mapping], tables:
              "numbers from `params/experiments/thesis_numbers.yaml`.", ""]
     training = training_section(records, load_thesis_numbers() if tables is None else tables, out_dir / "figures")
     path = out_dir / "matrix.md"
-    path.write_text("\n".join(title) + body + "\n" + "\n".join(training), encoding="utf-8")
+    path.write_text("\n".join(title) + body + "\n" + "\n".join(exo_section(records) + training), encoding="utf-8")
     return path
 
 

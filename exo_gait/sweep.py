@@ -96,40 +96,16 @@ def load_matrix(path: str | Path) -> Matrix:
                   repo_path(data.get("policies_dir", "params/policies")))
 
 
-def exo_cost(torques: np.ndarray, velocities: np.ndarray, period: float = 0.01) -> dict:
-    """What the assistance costs, per exo joint (hip_r, knee_r, hip_l, knee_l): RMS torque (N·m),
-    mean absolute mechanical power |τ·q̇| (W) and smoothness, mean |Δτ| per control period (N·m per
-    `period` s). torques, velocities: (T, n, 4) at the policy's calls."""
-    from exo_gait.model import EXO_JOINTS
-
-    out = {}
-    for j, joint in enumerate(EXO_JOINTS):
-        tau, qd = torques[..., j], velocities[..., j]
-        out[joint] = {"rms_torque_nm": float(np.sqrt(np.mean(tau**2))),
-                      "mean_abs_power_w": float(np.mean(np.abs(tau * qd))),
-                      "mean_abs_dtorque_nm": float(np.mean(np.abs(np.diff(tau, axis=0)))) if len(tau) > 1 else 0.0}
-    return out
-
-
 def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: dict) -> list[dict]:
     """One record per evaluated condition (trained_on, then zero_shot)."""
     from exo_gait.evaluate import evaluate
     from exo_gait.irl.policy import load_policy_file
-    from exo_gait.model import DOF_NAMES, EXO_JOINTS
 
-    vel_cols = [len(DOF_NAMES) + DOF_NAMES.index(j) for j in EXO_JOINTS]
     records = []
     for condition in (*run.trained_on, *run.zero_shot):
-        runner = load_policy_file(policy_file)
-        calls = []
-
-        def policy(obs, runner=runner, calls=calls):
-            tau = runner.torque(obs)
-            calls.append((tau.copy(), obs[:, vel_cols].copy()))
-            return tau
-
-        result = evaluate(condition, exo_policy=policy, rollouts=int(evaluation.get("rollouts", 10)),
-                          seed=int(evaluation.get("seed", 0)), duration=float(evaluation.get("duration", 10.0)),
+        result = evaluate(condition, exo_policy=load_policy_file(policy_file).torque,
+                          rollouts=int(evaluation.get("rollouts", 10)), seed=int(evaluation.get("seed", 0)),
+                          duration=float(evaluation.get("duration", 10.0)),
                           features=str(evaluation.get("features", "positions")))
         record = {
             "experiment": "zero_shot" if condition in run.zero_shot else run.experiment,
@@ -142,9 +118,7 @@ def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: d
         for kind in GAIT_KINDS:
             g = result[kind]
             record[kind] = {m: g[m]["mean"] for m in ("mse", "mae")} | {"dtw": g["dtw"], "falls": g["falls"]}
-        tau = np.stack([c[0] for c in calls])
-        qd = np.stack([c[1] for c in calls])
-        record["exo"] = exo_cost(tau, qd)
+        record["exo"] = result["corrected"]["exo"]
         records.append(record)
     return records
 

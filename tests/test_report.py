@@ -303,6 +303,17 @@ def test_matrix_rankings_differing_from_the_thesis_are_named():
            "in ours those without it" in md
 
 
+def test_matrix_report_gives_each_records_assistance_cost_as_the_mean_of_both_sides():
+    from exo_gait.matrix_report import exo_section
+
+    cost = lambda rms, dtau: {"rms_torque_nm": rms, "mean_abs_power_w": 2 * rms, "mean_abs_dtorque_nm": dtau}  # noqa: E731
+    record = _record("gail_gp", "short_hamstring", 0, 1.0, 0.4)
+    record["exo"] = {"hip_flexion_r": cost(30.0, 5.0), "hip_flexion_l": cost(20.0, 3.0),
+                     "knee_angle_r": cost(10.0, 1.0), "knee_angle_l": cost(12.0, 2.0)}
+    rows = [line for line in exo_section([record, _record("gail", "short_hamstring", 0, 1.0, 0.5)]) if line.startswith("| gail")]
+    assert rows == ["| gail_gp_short_hamstring_s0 | Short hamstring | 0.200 | 25.0 | 11.0 | 50.0 | 22.0 | 4.00 | 1.50 |"]
+
+
 def test_report_matrix_cli_writes_matrix_md_and_refuses_bad_files(tmp_path, capsys):
     from exo_gait.cli import main
 

@@ -26,6 +26,9 @@ def _assert_reproduces(recorded: dict, fresh: dict, where: str) -> None:
             want = rec[metric]["mean"] if isinstance(rec[metric], dict) else rec[metric]
             assert new[metric]["mean"] == pytest.approx(want, rel=0.1), f"{where} {gait} {metric}"
         assert abs(new["falls"] - rec["falls"]) <= 1, f"{where} {gait} falls"
+    for joint, cost in recorded.get("exo", {}).items():  # a matrix record's assistance cost
+        for metric, want in cost.items():
+            assert fresh["corrected"]["exo"][joint][metric] == pytest.approx(want, rel=0.1), f"{where} exo {joint} {metric}"
 
 
 def _evaluate_as_recorded(record: dict, policy: Path, seed: int) -> dict:

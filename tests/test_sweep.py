@@ -2,6 +2,7 @@
 its run directory, policy and evaluation; a rerun skips them; the records carry every field."""
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 import subprocess
@@ -85,21 +86,30 @@ def test_a_record_reproduces_with_exo_gait_evaluate(smoke):
     for kind in ("pathological", "corrected"):
         assert got[kind]["dtw"]["mean"] == pytest.approx(r[kind]["dtw"]["mean"], rel=1e-12)
         assert got[kind]["mse"]["mean"] == pytest.approx(r[kind]["mse"], rel=1e-12)
+    assert got["corrected"]["exo"] == r["exo"]  # the assistance's cost too
 
 
-def test_exo_cost_of_a_known_torque_profile():
-    from exo_gait.sweep import exo_cost
+def test_exo_cost_of_a_known_torque_profile_over_walked_spans():
+    from exo_gait.evaluate import Gait, exo_cost
 
-    t = np.arange(100) * 0.01
-    tau = np.zeros((100, 1, 4))
-    tau[:, 0, 0] = 10.0 * np.sign(np.sin(2 * np.pi * t))  # ±10 N·m square wave at the hip
-    qd = np.full((100, 1, 4), 2.0)  # 2 rad/s
-    cost = exo_cost(tau, qd)
+    def gait(tau_hip: np.ndarray, qd_hip: float) -> Gait:
+        T = len(tau_hip) + 1  # exo_torque[k]: the torque over the period ending at sample k
+        tau, qd = np.zeros((T, 4)), np.zeros((T, 9))
+        tau[1:, 0] = tau_hip
+        qd[:, 3] = qd_hip  # hip_flexion_r's velocity
+        return Gait(np.arange(T) * 0.01, np.zeros((T, 9)), qd, fell=False, walked_time=(T - 1) * 0.01, exo_torque=tau)
+
+    square = 10.0 * np.sign(np.sin(2 * np.pi * np.arange(100) * 0.01))  # ±10 N·m square wave at the hip
+    cost = exo_cost([gait(square, 2.0), gait(np.full(50, 4.0), -1.0)])  # a second, shorter (fallen) rollout
+    both = np.concatenate([square, np.full(50, 4.0)])
     hip = cost["hip_flexion_r"]
-    assert hip["rms_torque_nm"] == pytest.approx(np.sqrt(np.mean(tau[:, 0, 0] ** 2)))
-    assert hip["mean_abs_power_w"] == pytest.approx(np.mean(np.abs(tau[:, 0, 0])) * 2.0)
-    assert hip["mean_abs_dtorque_nm"] == pytest.approx(np.abs(np.diff(tau[:, 0, 0])).mean())
+    assert hip["rms_torque_nm"] == pytest.approx(np.sqrt(np.mean(both**2)))
+    assert hip["mean_abs_power_w"] == pytest.approx((np.abs(square).sum() * 2.0 + 50 * 4.0) / 150)
+    # no Δτ across the rollouts' boundary (10 → 4 N·m): 99 steps of the wave, 49 of the constant
+    assert hip["mean_abs_dtorque_nm"] == pytest.approx(np.abs(np.diff(square)).sum() / 148)
     assert cost["knee_angle_l"] == {"rms_torque_nm": 0.0, "mean_abs_power_w": 0.0, "mean_abs_dtorque_nm": 0.0}
+    with pytest.raises(ValueError, match="no rollout with exoskeleton torques"):
+        exo_cost([dataclasses.replace(gait(square, 0.0), exo_torque=None)])
 
 
 def test_runs_are_selected_by_glob_patterns_and_an_unmatched_pattern_is_refused():
