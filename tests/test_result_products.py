@@ -123,8 +123,11 @@ def test_sample_efficiency_table_is_what_the_committed_eval_curves_give(capsys, 
 
 @pytest.mark.benchmark
 def test_lever_policies_evaluate_as_docs_training_speed_states():
-    """The 10-rollout DTW of each sample-efficiency lever's committed policy, as the lever table states it."""
+    """The 10-rollout DTW of each sample-efficiency lever's committed policy, and its torque change
+    where stated, as the lever table states them."""
     import re
+
+    import numpy as np
 
     section = (REPO / "docs" / "training_speed.md").read_text().split("## Sample efficiency")[1]
     stated = re.findall(r"^\| `ppo\.(\w+)=(\w+)` .*?10 rollouts at 3·10⁶: DTW ([\d.]+) ± ([\d.]+)", section, re.M)
@@ -135,3 +138,10 @@ def test_lever_policies_evaluate_as_docs_training_speed_states():
         fresh = evaluate("short_hamstring", exo_policy=load_policy_file(policy).torque, rollouts=10, seed=0,
                          features="positions")
         assert fresh["corrected"]["dtw"]["mean"] == pytest.approx(float(mean), abs=5e-4 + 0.1 * float(mean)), lever
+        row = next(line for line in section.splitlines() if line.startswith(f"| `ppo.{key}={value}` "))
+        change = re.search(r"torque change hip ([\d.]+), knee ([\d.]+) N·m per 10 ms", row)
+        if change:  # the stated smoothness: mean |Δτ| of the two sides
+            exo = fresh["corrected"]["exo"]
+            for joint, want in zip(("hip_flexion", "knee_angle"), change.groups()):
+                got = np.mean([exo[f"{joint}_{side}"]["mean_abs_dtorque_nm"] for side in ("r", "l")])
+                assert got == pytest.approx(float(want), rel=0.1), f"{lever} {joint}"
