@@ -313,8 +313,8 @@ def exo_section(records: Sequence[Mapping]) -> list[str]:
           "hip and knee each the mean of the right and left joint: RMS torque, mean absolute mechanical power "
           "|τ·q̇| and the mean torque change between consecutive 10 ms control periods. The thesis reports none "
           "of these.", "",
-          "| Run | Condition | DTW corrected | Hip RMS (N·m) | Knee RMS (N·m) | Hip \|P\| (W) | Knee \|P\| (W) "
-          "| Hip \|Δτ\| (N·m/10 ms) | Knee \|Δτ\| (N·m/10 ms) |",
+          r"| Run | Condition | DTW corrected | Hip RMS (N·m) | Knee RMS (N·m) | Hip \|P\| (W) | Knee \|P\| (W) "
+          r"| Hip \|Δτ\| (N·m/10 ms) | Knee \|Δτ\| (N·m/10 ms) |",
           "|---|---|---|---|---|---|---|---|---|"]
     metrics = ("rms_torque_nm", "mean_abs_power_w", "mean_abs_dtorque_nm")
     for r in records:

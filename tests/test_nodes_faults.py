@@ -1,5 +1,5 @@
 """Safety and faults on a real multi-process graph (README, ROS 2 graph): bad commands, stale commands, a
-killed and restarted assist policy, a missing reflex controller in lock-step."""
+killed and restarted assist policy, a missing reflex controller in lock-step, a resent sample."""
 from __future__ import annotations
 
 import re
@@ -156,3 +156,29 @@ def test_a_publisher_waits_for_the_subscribers_it_names_not_for_any(graph_and_li
     graph.start("simulator")  # subscribes at start, while it waits for a reflex controller
     assert wait_subscribers(listener.node, pub, ["simulator"], 60.0)
     assert subscribed(listener.node, pub, ["simulator", "bag_recorder"])
+
+
+def test_the_reflex_controller_answers_a_resent_sample_once_even_the_first(graph_and_listener):
+    """A paused lock-step simulator resends its step's sensing (every second; at a cold start the
+    first sample, step 0); a second answer would be taken for the next step's excitations and shift
+    the walk by a step (seen once in a loaded suite: the lock-step graph 0.018 rad off the walker)."""
+    import numpy as np
+
+    from exo_gait.reflex.controller import ReflexSensors
+
+    graph, listener, _ = graph_and_listener
+    listener.subscribe(ma.topic_class(ma.EXCITATION_TOPIC), ma.EXCITATION_TOPIC, raw=True)
+    pub = listener.publisher(ma.topic_class(ma.MUSCLE_SENSING_TOPIC), ma.MUSCLE_SENSING_TOPIC)
+    graph.start("reflex_controller", {"excitation_subscribers": ["test_listener"]})
+    listener.spin_until(lambda: pub.get_subscription_count() >= 1, 60, "the controller to subscribe the sensing")
+    zeros = lambda n: np.zeros((1, n))  # noqa: E731
+    sample = ReflexSensors(force=zeros(14), length=np.ones((1, 14)), velocity=zeros(14), dof_pos=zeros(9),
+                           dof_vel=zeros(9), leg_load=zeros(2), foot_x=zeros(2))
+    codec, got = ma.SensingCodec(), listener.messages[ma.EXCITATION_TOPIC]
+    for step, sends in ((0, 3), (1, 2), (2, 1)):
+        for _ in range(sends):
+            pub.publish(codec.encode(sample, step))
+            listener.spin(0.3)
+    listener.spin_until(lambda: len(got) >= 3, 30, "the excitations of steps 0-2")
+    listener.spin(1.0)
+    assert len(got) == 3, f"{len(got)} excitations for 3 steps sent 3, 2 and 1 times"

@@ -67,8 +67,11 @@ class ReflexControllerNode(Node):
             self.get_logger().error(f"muscle sensing rejected: {exc}; no excitations for this sample",
                                     throttle_duration_sec=1.0)
             return
-        if self.state is not None and step == self.last_step and step != 0:
-            return  # the same sample again (resent by a paused simulator): answered already
+        if self.state is not None and step == self.last_step:
+            # the same sample again (resent by a paused simulator, step 0 included: a cold start's
+            # first sample is resent until the controller matches): answered already; a second
+            # answer would be taken for the next step's excitations
+            return
         self.last_step = step
         if self.state is None or step == 0:
             self.state = self.controller.init_state(1, sensors)
