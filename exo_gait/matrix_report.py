@@ -450,20 +450,31 @@ def best_cells(records: Sequence[Mapping]) -> list[Mapping]:
     return list(best.values())
 
 
+def evaluate_record(record: Mapping, reference=None):
+    """A matrix record's cell evaluated again (exo_gait.evaluate.run_evaluation) with its recorded
+    policy, condition, rollouts, seeds, duration, noise and features; `reference` a loaded Gait or a
+    bag (default: the healthy bag)."""
+    from exo_gait.evaluate import DEFAULT_REFERENCE, run_evaluation
+    from exo_gait.irl.policy import load_policy_file
+    from exo_gait.irl.train import repo_path
+
+    r = record
+    return run_evaluation(r["condition"], load_policy_file(repo_path(r["policy"])).torque, int(r["rollouts"]),
+                          int(r["eval_seed"]), float(r["duration"]), DEFAULT_REFERENCE if reference is None else reference,
+                          float(r.get("noise", 0.01)), None, str(r["features"]))
+
+
 def write_matrix_gaits(out_dir: str | Path, records: Sequence[Mapping], reference: str | Path | None = None) -> Path:
     """out_dir/report.md (exo_gait.report.write_report): each condition's best cell (best_cells)
     evaluated again with its recorded policy, rollouts, seeds, duration and features (so its table
     repeats the record's numbers), and the gait figures of its first rollout. Returns the path."""
-    from exo_gait.evaluate import DEFAULT_REFERENCE, load_reference, run_evaluation
-    from exo_gait.irl.policy import load_policy_file
-    from exo_gait.irl.train import repo_path
+    from exo_gait.evaluate import DEFAULT_REFERENCE, load_reference
     from exo_gait.report import write_report
 
     ref = load_reference(reference or DEFAULT_REFERENCE)
     rows, traces = [], {}
     for r in best_cells(records):
-        ev = run_evaluation(r["condition"], load_policy_file(repo_path(r["policy"])).torque, int(r["rollouts"]), int(r["eval_seed"]),
-                            float(r["duration"]), ref, float(r.get("noise", 0.01)), None, str(r["features"]))
+        ev = evaluate_record(r, ref)
         ev.summary["reference"] = str(reference or DEFAULT_REFERENCE)
         rows.append({"algorithm": f"{algorithm_name(r['algorithm'])}, {r['experiment']}, s{r['seed']}", **ev.summary})
         traces[r["condition"]] = {"healthy": ref, **{k: v[0] for k, v in ev.gaits.items()}}

@@ -17,8 +17,7 @@ import json
 import sys
 from pathlib import Path
 
-from exo_gait.evaluate import evaluate
-from exo_gait.irl.policy import load_policy_file
+from exo_gait.matrix_report import evaluate_record
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -33,8 +32,7 @@ def main(argv: list[str] | None = None) -> int:
     for r in records:
         if args.falls_only and not r["corrected"]["falls"]:
             continue
-        got = evaluate(r["condition"], exo_policy=load_policy_file(REPO / r["policy"]).torque, rollouts=r["rollouts"],
-                       seed=r["eval_seed"], duration=r["duration"], features=r["features"])
+        got = evaluate_record(r).summary
         if abs(got["corrected"]["dtw"]["mean"] / r["corrected"]["dtw"]["mean"] - 1) > 0.01:
             print(f"{r['run']} on {r['condition']}: corrected DTW {got['corrected']['dtw']['mean']} does not "
                   f"reproduce the record's {r['corrected']['dtw']['mean']}; nothing written", file=sys.stderr)

@@ -169,8 +169,9 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
                     mean, value = agent.evaluate(flat(ro.obs))
                     b_act, b_lp, b_adv, b_ret, b_val = (flat(x) for x in (ro.actions, ro.logprob, adv, returns, ro.values))
                     if config.smooth_coef:  # step idx = t·n + j is followed in its simulation by idx + n
-                        keep = (idx < (T - 1) * n).float() * (1.0 - ro.dones.reshape(-1)[idx])
-                        nxt = torch.where(idx < (T - 1) * n, idx + n, idx)
+                        has_next = idx < (T - 1) * n
+                        keep = has_next.float() * (1.0 - ro.dones.reshape(-1)[idx])
+                        nxt = torch.where(has_next, idx + n, idx)
                         mean_next = agent.actor(ro.obs.reshape(T * n, -1)[nxt])
                         smooth = smoothness(mean.float(), mean_next.float(), keep)
             mean, value = mean.float(), value.float()
