@@ -107,7 +107,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def _evaluation_summary(result: dict) -> dict:
-    out = {"condition": result["condition"]}
+    out = {"condition": result["condition"], "reflex": result["reflex"]}
     for gait in ("pathological", "corrected"):
         if gait in result:
             r = result[gait]

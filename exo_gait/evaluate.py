@@ -35,7 +35,7 @@ from typing import Callable
 import numpy as np
 
 from exo_gait.bags import BagError, read_gait_bag
-from exo_gait.gait.run import walk_conditions
+from exo_gait.gait.run import reflex_file, shown_path, walk_conditions
 from exo_gait.metrics import dtw, mae, mse
 from exo_gait.model import DOF_NAMES, EXO_JOINTS
 from exo_gait.sim import observation
@@ -133,6 +133,15 @@ def _check_settings(rollouts: int, duration: float, noise: float) -> None:
         raise ValueError(f"noise: got {noise!r}; expected a finite initial-state noise std >= 0 (rad)")
 
 
+def restart_memory(policy, nsim: int) -> None:
+    """Reset the object behind a bound-method policy (e.g. `PolicyRunner.torque`) for `nsim`
+    fresh rollouts, when it has a `reset(n)`: an LSTM's state or the chunking ensemble of an earlier
+    walk must not carry over into this one's first steps."""
+    owner = getattr(policy, "__self__", None)
+    if callable(getattr(owner, "reset", None)):
+        owner.reset(nsim)
+
+
 def checked_policy(policy: Policy, nsim: int) -> Policy:
     """Wrap `policy` so that a wrong action shape or a non-finite action raises a ValueError
     naming the policy, instead of reaching the simulator. Observations (nsim, 18) -> (nsim, 4)."""
@@ -219,6 +228,7 @@ def walk_rollouts(condition: str, exo_policy: Policy | None = None, rollouts: in
     diverged simulation has; the walker marks those as fallen)."""
     _check_settings(rollouts, duration, noise)
     seeds = list(range(seed, seed + rollouts))
+    restart_memory(exo_policy, rollouts)
     policy = None if exo_policy is None else checked_policy(exo_policy, rollouts)
     walked = walk_conditions([condition] * rollouts, duration=duration, seeds=seeds, noise=noise,
                              period=PERIOD, exo_policy=policy, reflex=reflex)
@@ -341,6 +351,7 @@ def run_evaluation(condition: str, exo_policy: Policy | None = None, rollouts: i
         "reference_duration": float(ref.t[-1]),
         "features": features,
         "alignment": ALIGNMENT,
+        "reflex": shown_path(reflex_file(condition, reflex)),
     }
     gaits = {}
     with one_torch_thread():
@@ -360,12 +371,13 @@ def evaluate(condition: str, exo_policy: Policy | None = None, rollouts: int = 1
     """Pathological (and, with `exo_policy`, corrected) gait of `condition` vs the healthy reference.
 
     exo_policy: callable observation (nsim, 18) -> exo torques (nsim, 4) N·m, called every
-        10 ms, or None for the pathological gait alone.
+        10 ms, or None for the pathological gait alone; a bound method of a stateful runner
+        (`PolicyRunner.torque`) has its runner reset first (`restart_memory`).
     rollouts: seeds seed .. seed+rollouts-1 of initial-state noise (std `noise`, rad).
     duration: s walked per rollout. reference: healthy gait bag directory (or a loaded Gait).
     reflex: reflex parameter file (default: the set committed for the condition).
     features: "positions" (the thesis's tables) or "observation" (positions and velocities).
-    Returns a JSON-ready dict: settings, "pathological" and (with a policy) "corrected", each
+    Returns a JSON-ready dict: settings (with "reflex", the reflex set walked), "pathological" and (with a policy) "corrected", each
     {"mse"|"mae"|"dtw": {"mean", "std"}, "falls", "mean_walked_time" (s), "rollouts": [...]}, and
     "corrected" the assistance's cost per exo joint, "exo" (see `exo_cost`).
     Units: those of the observations (rad, rad/s; m, m/s for pelvis_ty), squared for MSE and DTW.

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,6 +21,7 @@ from exo_gait.evaluate import (
 from exo_gait.gait.run import record_bag, walk_conditions
 from exo_gait.metrics import dtw, mse
 
+REPO = Path(__file__).resolve().parents[1]
 DURATION = 2.0
 
 
@@ -83,6 +85,19 @@ def test_the_policy_callable_is_used_and_a_large_constant_torque_changes_the_cor
     assert cor["mse"]["mean"] != pytest.approx(pat["mse"]["mean"], rel=0.05)
 
 
+def test_a_chunking_policy_evaluated_twice_gives_the_same_numbers(reference_bag):
+    """The unified policy's chunk ensemble (k = 4) from one evaluation must not reach the first steps
+    of the next: a tool that evaluates several conditions with one loaded runner got other numbers
+    than the matrix for the same cell."""
+    from exo_gait.irl.policy import load_policy_file
+
+    runner = load_policy_file(REPO / "params" / "policies" / "vail_gp_unified_s0.pt")
+    assert runner.k > 1, "the test needs a policy with action chunking"
+    first, again = (evaluate("weak_iliopsoas", exo_policy=runner.torque, rollouts=2, duration=1.0,
+                             reference=reference_bag)["corrected"]["rollouts"] for _ in range(2))
+    assert [r["dtw"] for r in again] == [r["dtw"] for r in first]
+
+
 def test_a_zero_policy_gives_the_same_numbers_as_no_policy(reference_bag):
     zero = lambda obs: np.zeros((obs.shape[0], 4))  # noqa: E731
     result = evaluate("healthy", exo_policy=zero, rollouts=2, duration=1.0, reference=reference_bag)
@@ -108,6 +123,7 @@ def test_fallen_rollouts_are_counted_and_compared_over_their_walked_span(referen
     ev = run_evaluation("healthy", rollouts=2, duration=DURATION, reference=reference_bag, reflex=limp_reflex)
     p = ev.summary["pathological"]
     assert p["falls"] == 2, "a model without reflexes falls"
+    assert ev.summary["reflex"] == str(limp_reflex), "the summary names the reflex set the rollouts walked"
     assert 0.0 < p["mean_walked_time"] < DURATION
     for r, g in zip(p["rollouts"], ev.gaits["pathological"]):
         assert r["fell"] and g.fell
@@ -121,6 +137,7 @@ def test_evaluation_is_json_ready_and_says_how_it_aligned(healthy_eval):
     back = json.loads(json.dumps(healthy_eval))
     assert back["condition"] == "healthy" and back["rollouts"] == 2 and back["seeds"] == [0, 1]
     assert "truncated to the shorter" in back["alignment"] and back["reference_duration"] == pytest.approx(3.0)
+    assert back["reflex"] == "params/reflex/healthy.yaml", "without --reflex: the condition's committed set"
 
 
 def test_mse_and_mae_compare_the_same_span_from_the_start_and_dtw_the_whole_walk():

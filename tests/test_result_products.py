@@ -93,6 +93,73 @@ def test_dtw_scale_table_agrees_with_the_matrix_and_the_thesis():
             assert number(6) == pytest.approx(records[condition]["dtw"]["mean"], abs=5e-4), condition
 
 
+HEALTHY_CONTROLLER = REPO / "docs" / "results" / "healthy_controller"
+
+
+@pytest.fixture
+def healthy_controller(monkeypatch):
+    """tools/healthy_controller.py, imported."""
+    monkeypatch.syspath_prepend(str(REPO / "tools"))
+    import healthy_controller
+
+    return healthy_controller
+
+
+def test_healthy_controller_table_is_its_evaluations_and_weak_iliopsoas_is_the_matrix_cell(healthy_controller):
+    """docs/results/healthy_controller.md is what its tool renders from the committed evaluation
+    JSONs, each of which walked the healthy reflex set with the tool's settings; weak_iliopsoas,
+    whose own set is the healthy one, gives the matrix's record of the same policy again."""
+    tool = healthy_controller
+    results = tool.load_results(HEALTHY_CONTROLLER)
+    for condition, r in results.items():
+        assert r["reflex"] == "params/reflex/healthy.yaml", condition
+        assert (r["rollouts"], r["seeds"][0], r["duration"], r["features"]) == (10, 0, 10.0, "positions"), condition
+    committed = HEALTHY_CONTROLLER.with_suffix(".md").read_text(encoding="utf-8")
+    assert committed == tool.render(tool.POLICY, "docs/results/healthy_controller", results)
+    record = tool.matrix_record(tool.POLICY, "weak_iliopsoas")
+    _assert_reproduces(record, results["weak_iliopsoas"], "weak_iliopsoas on the healthy set")
+
+
+def test_patients_alone_on_the_healthy_set_fall_when_the_healthy_controller_table_says(healthy_controller):
+    """The table's "alone" column, live for seed 0: each patient on the healthy reflex set falls at the
+    time its evaluation JSON recorded (one batch of 2.5 s walks)."""
+    from exo_gait.gait.run import walk_conditions
+    from exo_gait.reflex.params import HEALTHY_REFLEX
+
+    results = healthy_controller.load_results(HEALTHY_CONTROLLER)
+    falling = [c for c, r in results.items() if r["pathological"]["rollouts"][0]["walked_time"] < 2.0]
+    assert len(falling) >= 6, "six of the seven patients fall alone on the healthy set"
+    walked = walk_conditions(falling, reflex=HEALTHY_REFLEX, duration=2.5, seeds=[0] * len(falling), noise=0.01)
+    for i, condition in enumerate(falling):
+        assert walked.trace.fell[i], condition
+        want = results[condition]["pathological"]["rollouts"][0]["walked_time"]
+        assert walked.trace.fall_time[i] == pytest.approx(want, abs=0.05), condition
+
+
+def test_readme_states_the_healthy_controller_falls_and_dtw_as_evaluated(healthy_controller):
+    """The README's healthy-controller paragraph: `<condition> <falls> (<DTW>)` with the policy for
+    each patient it names, as the committed evaluations give them."""
+    readme = " ".join((REPO / "README.md").read_text(encoding="utf-8").split())
+    results = healthy_controller.load_results(HEALTHY_CONTROLLER)
+    named = [c for c in results if c not in ("healthy", "weak_hamstring")]
+    for c in named:
+        k = results[c]["corrected"]
+        claim = f"{c} {k['falls']} ({k['dtw']['mean']:.3f})"
+        assert claim in readme, claim
+    assert results["weak_hamstring"]["corrected"]["falls"] == 10
+
+
+@pytest.mark.benchmark
+@pytest.mark.parametrize("condition", ["short_hamstring", "short_hamstring_0.9", "weak_hamstring_0.8+short_hamstring_0.9",
+                                       "weak_hamstring_0.4", "short_iliopsoas_0.7"])
+def test_healthy_controller_evaluation_reproduces(healthy_controller, condition):
+    recorded = healthy_controller.load_results(HEALTHY_CONTROLLER)[condition]
+    policy = load_policy_file(REPO / healthy_controller.POLICY).torque
+    fresh = evaluate(condition, exo_policy=policy, rollouts=10, seed=0, duration=10.0, reflex=REPO / recorded["reflex"],
+                     features="positions")
+    _assert_reproduces(recorded, fresh, f"{condition} on the healthy set")
+
+
 def test_readme_states_the_unified_policys_dtw_on_each_patient_as_recorded():
     """The README's unified VAIL+GP paragraph: `<condition> <pathological> → <corrected>` DTW for
     each of its seven records in docs/results/matrix.json, to three decimals."""

@@ -44,6 +44,11 @@ class Push:
         return push
 
 
+def reflex_file(condition: str, reflex: str | Path | None = None) -> Path:
+    """The reflex set `condition` walks with: `reflex` when given, else its committed set."""
+    return Path(reflex) if reflex else reflex_file_for(condition)
+
+
 def walk_conditions(
     conditions: list[str],
     reflex: str | Path | None = None,
@@ -60,7 +65,7 @@ def walk_conditions(
     `reflex`. seeds: per simulation, None for the exact initial state or a seed of Gaussian
     initial-state noise with std `noise`. delay_jitter: s of timing noise on the reflex delays
     (Walker). pushes: per simulation, None or a Push."""
-    files = [Path(reflex) if reflex else reflex_file_for(c) for c in conditions]
+    files = [reflex_file(c, reflex) for c in conditions]
     params = np.stack([load_params(f) for f in files])
     seeds = seeds if seeds is not None else [None] * len(conditions)
     walker = Walker(list(conditions), params, WalkConfig(init_noise=noise, delay_jitter=delay_jitter,
@@ -112,7 +117,7 @@ def robustness_command(
                              delay_jitter=delay_jitter, jitter_seed=seed_list[0])
     fell = walked.trace.fell
     result = {
-        "condition": condition, "reflex": _shown(walked.reflex_file), "duration": duration, "noise": noise,
+        "condition": condition, "reflex": shown_path(walked.reflex_file), "duration": duration, "noise": noise,
         "delay_jitter_s": delay_jitter, "seeds": seeds, "walks": len(seed_list), "falls": int(fell.sum()),
         "fall_times": {str(s): round(float(t), 3) for s, t, f in zip(seed_list, walked.trace.fall_time, fell) if f},
         "mean_speed_walked": round(float(np.mean([s.mean_speed for s in walked.stats if not s.fell])), 4)
@@ -132,7 +137,7 @@ def robustness_command(
     return result
 
 
-def _shown(path: Path) -> str:
+def shown_path(path: Path) -> str:
     """A path as shown to people: relative to the repository when inside it."""
     try:
         return str(Path(path).resolve().relative_to(PARAMS_DIR.parents[1]))
@@ -151,7 +156,7 @@ def walk_command(
     s = walked.stats[0]
     result = {
         "condition": condition,
-        "reflex": _shown(walked.reflex_file),
+        "reflex": shown_path(walked.reflex_file),
         "duration": duration,
         "fell": s.fell,
         "fall_time": s.fall_time if s.fell else None,

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""A trained policy on the thesis's patients as the thesis builds them: on the healthy reflex set.
+
+The thesis's patients keep the healthy low-level controller (its Fig. 5.1). Ours mostly cannot walk
+that way (docs/gaits.md: six of seven fall within 0.7-1.9 s), so each walks the matrix on a reflex set
+re-optimized for it. This evaluates one policy (default: the unified VAIL+GP policy of seed 0) on
+every condition with the healthy set instead, as
+
+    exo-gait evaluate --condition C --reflex params/reflex/healthy.yaml --policy P --rollouts 10 \
+        --seed 0 --features positions --out OUT/C.json
+
+and writes those JSONs and OUT.md: per condition, the falls of the patient alone and with the policy
+on the healthy set, beside the matrix's record of the same policy on the condition's own set.
+
+Usage: .venv/bin/python tools/healthy_controller.py [--policy P] [--out docs/results/healthy_controller]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from exo_gait.evaluate import evaluate
+from exo_gait.irl.policy import load_policy_file
+from exo_gait.reflex.params import HEALTHY_REFLEX
+
+REPO = Path(__file__).resolve().parents[1]
+POLICY = "params/policies/vail_gp_unified_s0.pt"
+CONDITIONS = ("healthy", "short_hamstring", "weak_hamstring", "weak_iliopsoas", "short_hamstring_0.9",
+              "weak_hamstring_0.4", "weak_hamstring_0.8+short_hamstring_0.9", "short_iliopsoas_0.7")
+SETTINGS = dict(rollouts=10, seed=0, duration=10.0, features="positions")
+
+
+def evaluate_all(policy: str, out: Path) -> dict[str, dict]:
+    """condition -> evaluation JSON on the healthy set (written to OUT/<condition>.json)."""
+    out.mkdir(parents=True, exist_ok=True)
+    torque = load_policy_file(REPO / policy).torque
+    results = {}
+    for c in CONDITIONS:
+        results[c] = evaluate(c, exo_policy=torque, reflex=HEALTHY_REFLEX, **SETTINGS)
+        (out / f"{c}.json").write_text(json.dumps(results[c], indent=2))
+    return results
+
+
+def matrix_record(policy: str, condition: str) -> dict | None:
+    """The matrix's record of `policy` on `condition` (its own reflex set), if there is one."""
+    for r in json.loads((REPO / "docs" / "results" / "matrix.json").read_text()):
+        if r["policy"] == policy and r["condition"] == condition:
+            return r
+    return None
+
+
+def table(policy: str, results: dict[str, dict]) -> str:
+    lines = ["| condition | alone on the healthy set: falls of 10 (mean walked s) | with the policy on the healthy set: "
+             "falls (walked s), DTW | the matrix, own set: DTW alone → with the policy, falls |",
+             "|---|---|---|---|"]
+    for c, r in results.items():
+        p, k = r["pathological"], r["corrected"]
+        rec = matrix_record(policy, c)
+        own = "—" if rec is None else (
+            f"{rec['pathological']['dtw']['mean']:.3f} → {rec['corrected']['dtw']['mean']:.3f}, "
+            f"{rec['pathological']['falls']} → {rec['corrected']['falls']}")
+        lines.append(f"| {c} | {p['falls']} ({p['mean_walked_time']:.1f}) | {k['falls']} ({k['mean_walked_time']:.1f}), "
+                     f"{k['dtw']['mean']:.3f} ± {k['dtw']['std']:.3f} | {own} |")
+    return "\n".join(lines)
+
+
+def load_results(out: Path) -> dict[str, dict]:
+    """condition -> the committed evaluation JSON of OUT/<condition>.json."""
+    return {c: json.loads((out / f"{c}.json").read_text()) for c in CONDITIONS}
+
+
+def render(policy: str, out_arg: str, results: dict[str, dict]) -> str:
+    """OUT.md: what was evaluated, by which command, and the table."""
+    return (f"`{policy}` on every condition with the healthy reflex set "
+            f"(`python tools/healthy_controller.py --policy {policy} --out {out_arg}`; 10 rollouts × 10 s, "
+            "seeds 0–9, positions; the JSONs beside this file).\n\n" + table(policy, results) + "\n")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--policy", default=POLICY, help=f"policy file, relative to the repository (default {POLICY})")
+    ap.add_argument("--out", default="docs/results/healthy_controller",
+                    help="directory of the evaluation JSONs; the table goes to OUT.md")
+    args = ap.parse_args()
+    out = REPO / args.out
+    text = render(args.policy, args.out, evaluate_all(args.policy, out))
+    out.with_suffix(".md").write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
