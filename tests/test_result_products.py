@@ -197,15 +197,17 @@ def test_lever_policies_evaluate_as_docs_training_speed_states():
     import numpy as np
 
     section = (REPO / "docs" / "training_speed.md").read_text().split("## Sample efficiency")[1]
-    stated = re.findall(r"^\| `ppo\.(\w+)=(\w+)` .*?10 rollouts at 3·10⁶: DTW ([\d.]+) ± ([\d.]+)", section, re.M)
+    stated = re.findall(r"^\| `ppo\.(\w+)=(\w+)`(?:, seed (\d+))? .*?10 rollouts at 3·10⁶: DTW ([\d.]+) ± ([\d.]+)",
+                        section, re.M)
     assert len(stated) >= 3, stated
-    for key, value, mean, _ in stated:
-        lever = key if value == "true" else f"{key}_{value}"
+    for key, value, seed, mean, _ in stated:  # a row of another seed than 0: lever_<key>_<value>_s<seed>.pt
+        lever = (key if value == "true" else f"{key}_{value}") + (f"_s{seed}" if seed else "")
         policy = REPO / "docs" / "results" / "levers" / f"lever_{lever}.pt"
         fresh = evaluate("short_hamstring", exo_policy=load_policy_file(policy).torque, rollouts=10, seed=0,
                          features="positions")
         assert fresh["corrected"]["dtw"]["mean"] == pytest.approx(float(mean), abs=5e-4 + 0.1 * float(mean)), lever
-        row = next(line for line in section.splitlines() if line.startswith(f"| `ppo.{key}={value}` "))
+        row = next(line for line in section.splitlines()
+                   if line.startswith(f"| `ppo.{key}={value}`" + (f", seed {seed} " if seed else " ")))
         change = re.search(r"torque change hip ([\d.]+), knee ([\d.]+) N·m per 10 ms", row)
         if change:  # the stated smoothness: mean |Δτ| of the two sides
             exo = fresh["corrected"]["exo"]
