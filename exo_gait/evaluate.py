@@ -377,9 +377,10 @@ def evaluate(condition: str, exo_policy: Policy | None = None, rollouts: int = 1
     duration: s walked per rollout. reference: healthy gait bag directory (or a loaded Gait).
     reflex: reflex parameter file (default: the set committed for the condition).
     features: "positions" (the thesis's tables) or "observation" (positions and velocities).
-    Returns a JSON-ready dict: settings (with "reflex", the reflex set walked), "pathological" and (with a policy) "corrected", each
-    {"mse"|"mae"|"dtw": {"mean", "std"}, "falls", "mean_walked_time" (s), "rollouts": [...]}, and
-    "corrected" the assistance's cost per exo joint, "exo" (see `exo_cost`).
+    Returns a JSON-ready dict: settings (with "reflex", the reflex set walked), "pathological" and
+    (with a policy) "corrected", each {"mse"|"mae"|"dtw": {"mean", "std"}, "falls",
+    "mean_walked_time" (s), "rollouts": [...]}, and "corrected" the assistance's cost per exo joint,
+    "exo" (see `exo_cost`).
     Units: those of the observations (rad, rad/s; m, m/s for pelvis_ty), squared for MSE and DTW.
     """
     return run_evaluation(condition, exo_policy, rollouts, seed, duration, reference, noise, reflex, features).summary
