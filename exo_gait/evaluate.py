@@ -35,9 +35,10 @@ from typing import Callable
 import numpy as np
 
 from exo_gait.bags import BagError, read_gait_bag
-from exo_gait.gait.run import reflex_file, shown_path, walk_conditions
+from exo_gait.gait.run import shown_path, walk_conditions
 from exo_gait.metrics import dtw, mae, mse
 from exo_gait.model import DOF_NAMES, EXO_JOINTS
+from exo_gait.reflex.params import reflex_file_for
 from exo_gait.sim import observation
 
 PERIOD = 0.01  # s: the walk's recording and control period, the trajectories' sampling period
@@ -351,7 +352,7 @@ def run_evaluation(condition: str, exo_policy: Policy | None = None, rollouts: i
         "reference_duration": float(ref.t[-1]),
         "features": features,
         "alignment": ALIGNMENT,
-        "reflex": shown_path(reflex_file(condition, reflex)),
+        "reflex": shown_path(reflex_file_for(condition, reflex)),
     }
     gaits = {}
     with one_torch_thread():

@@ -116,7 +116,7 @@ def test_healthy_controller_table_is_its_evaluations_and_weak_iliopsoas_is_the_m
         assert (r["rollouts"], r["seeds"][0], r["duration"], r["features"]) == (10, 0, 10.0, "positions"), condition
     committed = HEALTHY_CONTROLLER.with_suffix(".md").read_text(encoding="utf-8")
     assert committed == tool.render(tool.POLICY, "docs/results/healthy_controller", results)
-    record = tool.matrix_record(tool.POLICY, "weak_iliopsoas")
+    record = tool.matrix_records(tool.POLICY)["weak_iliopsoas"]
     _assert_reproduces(record, results["weak_iliopsoas"], "weak_iliopsoas on the healthy set")
 
 

@@ -42,21 +42,20 @@ def evaluate_all(policy: str, out: Path) -> dict[str, dict]:
     return results
 
 
-def matrix_record(policy: str, condition: str) -> dict | None:
-    """The matrix's record of `policy` on `condition` (its own reflex set), if there is one."""
-    for r in json.loads((REPO / "docs" / "results" / "matrix.json").read_text()):
-        if r["policy"] == policy and r["condition"] == condition:
-            return r
-    return None
+def matrix_records(policy: str) -> dict[str, dict]:
+    """condition -> the matrix's record of `policy` on it (on the condition's own reflex set)."""
+    return {r["condition"]: r for r in json.loads((REPO / "docs" / "results" / "matrix.json").read_text())
+            if r["policy"] == policy}
 
 
 def table(policy: str, results: dict[str, dict]) -> str:
     lines = ["| condition | alone on the healthy set: falls of 10 (mean walked s) | with the policy on the healthy set: "
              "falls (walked s), DTW | the matrix, own set: DTW alone → with the policy, falls |",
              "|---|---|---|---|"]
+    records = matrix_records(policy)
     for c, r in results.items():
         p, k = r["pathological"], r["corrected"]
-        rec = matrix_record(policy, c)
+        rec = records.get(c)
         own = "—" if rec is None else (
             f"{rec['pathological']['dtw']['mean']:.3f} → {rec['corrected']['dtw']['mean']:.3f}, "
             f"{rec['pathological']['falls']} → {rec['corrected']['falls']}")
@@ -73,8 +72,9 @@ def load_results(out: Path) -> dict[str, dict]:
 def render(policy: str, out_arg: str, results: dict[str, dict]) -> str:
     """OUT.md: what was evaluated, by which command, and the table."""
     return (f"`{policy}` on every condition with the healthy reflex set "
-            f"(`python tools/healthy_controller.py --policy {policy} --out {out_arg}`; 10 rollouts × 10 s, "
-            "seeds 0–9, positions; the JSONs beside this file).\n\n" + table(policy, results) + "\n")
+            f"(`python tools/healthy_controller.py --policy {policy} --out {out_arg}`; {SETTINGS['rollouts']} "
+            f"rollouts × {SETTINGS['duration']:g} s, seeds {SETTINGS['seed']}–{SETTINGS['seed'] + SETTINGS['rollouts'] - 1}, "
+            f"{SETTINGS['features']}; the JSONs beside this file).\n\n" + table(policy, results) + "\n")
 
 
 def main() -> None:

@@ -44,11 +44,6 @@ class Push:
         return push
 
 
-def reflex_file(condition: str, reflex: str | Path | None = None) -> Path:
-    """The reflex set `condition` walks with: `reflex` when given, else its committed set."""
-    return Path(reflex) if reflex else reflex_file_for(condition)
-
-
 def walk_conditions(
     conditions: list[str],
     reflex: str | Path | None = None,
@@ -65,7 +60,7 @@ def walk_conditions(
     `reflex`. seeds: per simulation, None for the exact initial state or a seed of Gaussian
     initial-state noise with std `noise`. delay_jitter: s of timing noise on the reflex delays
     (Walker). pushes: per simulation, None or a Push."""
-    files = [reflex_file(c, reflex) for c in conditions]
+    files = [reflex_file_for(c, reflex) for c in conditions]
     params = np.stack([load_params(f) for f in files])
     seeds = seeds if seeds is not None else [None] * len(conditions)
     walker = Walker(list(conditions), params, WalkConfig(init_noise=noise, delay_jitter=delay_jitter,

@@ -35,7 +35,7 @@ class ReflexControllerNode(Node):
         super().__init__("reflex_controller")
         p = declare(self, PARAMETERS)
         self.p = p
-        reflex = p["reflex_file"] or str(reflex_file_for(p["condition"]))
+        reflex = str(reflex_file_for(p["condition"], p["reflex_file"]))
         self.controller = ReflexController(load_params(reflex), leg_length=leg_length(load_init_state().positions))
         self.state = None
         self.last_step = -1

@@ -67,7 +67,7 @@ class SimulatorNode(Node):
             raise ValueError(f"parameter mode is {p['mode']!r}; expected 'lockstep' or 'realtime'")
         if p["on_fall"] not in ("stop", "reset", "continue"):
             raise ValueError(f"parameter on_fall is {p['on_fall']!r}; expected 'stop', 'reset' or 'continue'")
-        reflex = p["reflex_file"] or str(reflex_file_for(p["condition"]))
+        reflex = str(reflex_file_for(p["condition"], p["reflex_file"]))
         self.walker = Walker([p["condition"]], load_params(reflex), WalkConfig())
         self.walker.reset()
         self.sim = self.walker.sim

@@ -450,10 +450,13 @@ def load_init_state(path: str | Path = PARAMS_DIR / "init_state_gait10.yaml") ->
 HEALTHY_REFLEX = PARAMS_DIR / "healthy.yaml"
 
 
-def reflex_file_for(condition: str) -> Path:
-    """The committed reflex parameter file a condition walks with: `params/reflex/<condition>.yaml`
-    when that file exists (a patient whose healthy gains made it fall, re-optimized from them),
-    else `params/reflex/healthy.yaml`."""
+def reflex_file_for(condition: str, given: str | Path | None = None) -> Path:
+    """The reflex parameter file a condition walks with: `given` when set (a `--reflex` or
+    `reflex_file` override), else the committed one: `params/reflex/<condition>.yaml` when that file
+    exists (a patient whose healthy gains made it fall, re-optimized from them), else
+    `params/reflex/healthy.yaml`."""
+    if given:
+        return Path(given)
     parse_condition(condition)  # a clear error for a bad condition
     own = PARAMS_DIR / f"{condition}.yaml"
     if own.exists():
