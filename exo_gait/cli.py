@@ -142,8 +142,12 @@ def cmd_up(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from exo_gait.sweep import sweep, table
+    from exo_gait.sweep import matrix_status, status_table, sweep, table
 
+    if args.status:
+        rows = matrix_status(args.matrix, tuple(args.runs), args.results)
+        print(json.dumps(rows, indent=2) if args.json else status_table(rows))
+        return 0
     records = sweep(args.matrix, args.address, args.results, args.cpus_per_run, only=tuple(args.runs))
     if args.json:
         print(json.dumps(records, indent=2))
@@ -384,7 +388,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--cpus-per-run", type=int, default=2, help="CPUs a run reserves (default 2)")
     p.add_argument("--runs", nargs="+", default=[], metavar="PATTERN",
                    help="only the runs whose names match these glob patterns, e.g. 'gail_gp_*_s0' (default: all)")
-    p.add_argument("--json", action="store_true", help="print the records as JSON (default: a table)")
+    p.add_argument("--status", action="store_true",
+                   help="train nothing: print where each run stands (state, steps, wall-clock, steps and time left)")
+    p.add_argument("--json", action="store_true", help="print the records (or --status) as JSON (default: a table)")
     p.set_defaults(func=cmd_sweep)
 
     p = sub.add_parser("replay", help="play a recorded bag onto the ROS 2 graph, /clock included")

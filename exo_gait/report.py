@@ -11,6 +11,7 @@ figures; `report_command` evaluates conditions and writes it all (what `exo-gait
 from __future__ import annotations
 
 import json
+import logging
 import re
 from pathlib import Path
 from typing import Mapping, Sequence
@@ -62,9 +63,17 @@ def _scalar_events(run_dir: str | Path, tags: Sequence[str]) -> tuple[dict, set[
                                 "expected the log_dir of a training run that logged its evaluations")
     events: dict[str, list] = {}
     every: set[str] = set()
+    quiet = logging.getLogger("tensorboard")
+    level = quiet.level
     for folder in folders:
         acc = EventAccumulator(str(folder), size_guidance={SCALARS: 0})
-        acc.Reload()
+        # a resumed run's new event file restarts at its checkpoint's step: the accumulator drops
+        # (and warns of) the killed sitting's events past it, which the resumed one writes again
+        quiet.setLevel(logging.ERROR)
+        try:
+            acc.Reload()
+        finally:
+            quiet.setLevel(level)
         found = set(acc.Tags().get("scalars", []))
         every |= found
         for tag in found & set(tags):
@@ -82,8 +91,9 @@ def read_scalar_series(run_dir: str | Path, tags: Sequence[str]) -> dict[str, tu
     """Scalars `tags` of a TensorBoard run, its event files read once: {tag: (global steps (n,)
     int64, values (n,) float64)} sorted by step, for the tags found (a tag no event file holds is
     left out). Reads every event file under `run_dir` (sub-folders too) with EventAccumulator,
-    keeping all events (no reservoir sampling); where several events hold the same step (a resumed
-    or re-run training writing a new event file), the most recently written one is kept. Raises
+    keeping all events (no reservoir sampling) but those of a killed sitting past the step its
+    resumed run restarted from (the resumed run writes them again); where several events hold the
+    same step (a re-run training writing a new event file), the most recently written one is kept. Raises
     FileNotFoundError when the folder or its event files are missing."""
     return _scalar_events(run_dir, tags)[0]
 

@@ -11,7 +11,11 @@ instance is started on this machine; with it, an existing cluster is used.
 
 Resumable: a run whose `evaluation.json` exists is skipped (its records are read back) unless it
 has `max_steps` and its eval curve has not plateaued (more_steps: then it trains on and is evaluated
-again); a run with a checkpoint and no evaluation resumes its training. Each run writes its run directory
+again); a run with a checkpoint and no evaluation resumes its training; a run finished elsewhere
+(committed_records: its records in `--results`, its policy in `policies_dir`, no run directory
+here) is skipped too, so a clone of the repository resumes the matrix where its committed results
+stand. `--status` (matrix_status) prints where each run stands, and the steps and hours left at the
+measured speeds, without training. Each run writes its run directory
 (`<out_dir>/<name>/`: checkpoint, TensorBoard logs, config.yaml, policy.pt, evaluation.json) and
 copies into `<policies_dir>/` its policy (`<name>.pt`), its effective training config
 (`<name>.config.yaml`) and its training evaluations (`<name>.eval_curve.csv`: eval DTW and
@@ -177,19 +181,104 @@ def more_steps(run: Run, trained: int, per_update: int, steps: np.ndarray, ratio
     return None if p is None or p["plateaued"] else min(run.max_steps, trained + max(per_update, run.steps // 4))
 
 
-def trained_so_far(run_dir: Path) -> tuple[int, int, np.ndarray, np.ndarray]:
+def read_checkpoint(run_dir: Path) -> dict | None:
+    """A run directory's training checkpoint (global_step, update, timing in s, ...); None before its
+    first."""
+    if not (run_dir / "checkpoint.pt").exists():
+        return None
+    import torch
+
+    return torch.load(run_dir / "checkpoint.pt", map_location="cpu", weights_only=False)
+
+
+def trained_so_far(run_dir: Path, ck: dict | None = None) -> tuple[int, int, np.ndarray, np.ndarray]:
     """(policy steps trained, steps per update, eval steps, eval ratios) of a run directory, from
-    its checkpoint and TensorBoard log; (0, 1, [], []) before its first checkpoint."""
+    its checkpoint (`ck`, read when not given) and TensorBoard log; (0, 1, [], []) before its first
+    checkpoint."""
     from exo_gait.report import read_scalar_series
 
     empty = np.zeros(0, np.int64), np.zeros(0)
-    if not (run_dir / "checkpoint.pt").exists():
+    ck = ck if ck is not None else read_checkpoint(run_dir)
+    if ck is None:
         return 0, 1, *empty
-    import torch
-
-    ck = torch.load(run_dir / "checkpoint.pt", map_location="cpu", weights_only=False)
     steps, ratio = read_scalar_series(run_dir / "tb", ["eval/dtw_ratio"]).get("eval/dtw_ratio", empty)
     return int(ck["global_step"]), max(1, int(ck["global_step"]) // max(1, int(ck["update"]))), steps, ratio
+
+
+def run_status(run: Run, matrix: Matrix) -> dict:
+    """Where one run stands, read from its run directory without training anything: `state` (not
+    started; resumes: trained part-way, or on past `steps` while its eval curve has not plateaued;
+    to evaluate: trained, not yet evaluated; done), the policy steps trained and the wall-clock (s)
+    they took over every sitting, the steps left (`to_go`: at least, until the next target
+    more_steps gives; `at_most`: until `max_steps`, or `steps` without it)."""
+    run_dir = matrix.out_dir / run.name
+    ck = read_checkpoint(run_dir)
+    progress = trained_so_far(run_dir, ck)
+    trained, target = progress[0], more_steps(run, *progress)
+    evaluated = (run_dir / "evaluation.json").exists()
+    if trained == 0:
+        state = "not started"
+    elif target is not None:
+        state = "resumes"
+    else:
+        state = "done" if evaluated else "to evaluate"
+    wall = float(sum(ck["timing"].values())) if ck else 0.0
+    return {"run": run.name, "state": state, "steps": trained, "target": target, "wall_s": round(wall, 1),
+            "steps_per_s": round(trained / wall, 1) if wall > 0 else None,
+            "to_go": 0 if target is None else target - trained,
+            "at_most": 0 if target is None else max(run.steps, run.max_steps) - trained}
+
+
+def matrix_status(matrix_path: str | Path, only: tuple[str, ...] = (), results: str | Path | None = None) -> list[dict]:
+    """run_status of each run of the matrix (or those matching the glob patterns `only`; a run
+    finished elsewhere, committed_records in `results`, is done at its records' steps and
+    wall-clock), with `eta_s` and `eta_max_s`: to_go and at_most at the run's own measured speed,
+    else at the median speed of the runs of its training config, else of all runs (None when no
+    run has trained)."""
+    matrix = load_matrix(matrix_path)
+    runs = select_runs(matrix.runs, only)
+    rows = []
+    for run in runs:
+        got = committed_records(run, matrix, results)
+        rows.append(run_status(run, matrix) if not got else
+                    {"run": run.name, "state": "done", "steps": got[0]["steps"], "target": None,
+                     "wall_s": got[0]["wall_s"], "steps_per_s": round(got[0]["steps"] / got[0]["wall_s"], 1),
+                     "to_go": 0, "at_most": 0})
+
+    def median_speed(rs) -> float | None:
+        speeds = [row["steps_per_s"] for r, row in zip(runs, rows) if r in rs and row["steps_per_s"]]
+        return float(np.median(speeds)) if speeds else None
+
+    for run, row in zip(runs, rows):
+        speed = row["steps_per_s"] or median_speed([r for r in runs if r.config == run.config]) or median_speed(runs)
+        row["eta_s"] = round(row["to_go"] / speed) if speed else None
+        row["eta_max_s"] = round(row["at_most"] / speed) if speed else None
+    return rows
+
+
+def status_table(rows: list[dict]) -> str:
+    """matrix_status as a table, one line per run, and a line of totals."""
+    def hours(s) -> str:
+        return "?" if s is None else f"{s / 3600:.1f} h"
+
+    def mega(steps) -> str:
+        return "" if steps is None else f"{steps / 1e6:.2f}M"
+
+    lines = [f"{'run':<32} {'state':<12} {'steps':>7} {'target':>7} {'wall':>7} {'steps/s':>7} "
+             f"{'to go (at most)':>17} {'time left (at most)':>19}"]
+    for r in rows:
+        speed = "" if r["steps_per_s"] is None else f"{r['steps_per_s']:.0f}"
+        lines.append(f"{r['run']:<32} {r['state']:<12} {mega(r['steps']):>7} {mega(r['target']):>7} "
+                     f"{hours(r['wall_s']):>7} {speed:>7} {mega(r['to_go']):>7} ({mega(r['at_most']):>7}) "
+                     f"{hours(r['eta_s']):>8} ({hours(r['eta_max_s'])})")
+    done = sum(r["state"] == "done" for r in rows)
+    known = [r for r in rows if r["eta_s"] is not None]
+    left = sum(r["eta_s"] for r in known) if known else None
+    left_max = sum(r["eta_max_s"] for r in known) if known else None
+    lines.append(f"{done} of {len(rows)} runs done; {mega(sum(r['to_go'] for r in rows))} policy steps to go at "
+                 f"least ({hours(left)} at the measured speeds), {mega(sum(r['at_most'] for r in rows))} at most "
+                 f"({hours(left_max)}); trained so far {hours(sum(r['wall_s'] for r in rows))}")
+    return "\n".join(lines)
 
 
 def run_one(run: Run, matrix: Matrix) -> list[dict]:
@@ -238,6 +327,20 @@ def merge_results(path: Path, records: list[dict]) -> None:
     os.replace(tmp, path)
 
 
+def committed_records(run: Run, matrix: Matrix, results: str | Path | None) -> list[dict] | None:
+    """The records of a run finished elsewhere (another machine, or before this clone): the results
+    file holds one for each condition the run is evaluated on, its policy file is in
+    `policies_dir`, and there is no run directory here to resume or extend it from. None otherwise:
+    the run trains (or resumes) as usual."""
+    if results is None or (matrix.out_dir / run.name / "checkpoint.pt").exists():
+        return None
+    path = repo_path(results)
+    if not path.exists() or not (matrix.policies_dir / f"{run.name}.pt").exists():
+        return None
+    mine = [r for r in json.loads(path.read_text()) if r.get("run") == run.name]
+    return mine if {r["condition"] for r in mine} == {*run.trained_on, *run.zero_shot} else None
+
+
 def table(records: list[dict]) -> str:
     """One line per record: experiment, algorithm, condition, seed, DTW pathological → corrected."""
     lines = [f"{'experiment':<10} {'algorithm':<13} {'condition':<40} {'seed':>4} {'DTW path.':>10} {'DTW corr.':>10} "
@@ -268,7 +371,12 @@ def sweep(matrix_path: str | Path, address: str | None = None, results: str | Pa
     from tqdm import tqdm
 
     matrix = load_matrix(matrix_path)
-    matrix = dataclasses.replace(matrix, runs=tuple(select_runs(matrix.runs, only)))
+    selected = select_runs(matrix.runs, only)
+    finished = {run.name: committed_records(run, matrix, results) for run in selected}
+    records = [r for got in finished.values() if got for r in got]
+    matrix = dataclasses.replace(matrix, runs=tuple(run for run in selected if not finished[run.name]))
+    if not matrix.runs:
+        return records
     if address:
         ray.init(address=address, log_to_driver=False)
     else:
@@ -280,7 +388,6 @@ def sweep(matrix_path: str | Path, address: str | None = None, results: str | Pa
     try:
         task = ray.remote(num_cpus=cpus_per_run)(run_one)
         pending = {task.remote(run, matrix): run for run in matrix.runs}
-        records = []
         with tqdm(total=len(pending), desc=f"sweep {Path(matrix_path).name}", unit="run", disable=not progress) as bar:
             while pending:
                 ready, _ = ray.wait(list(pending), num_returns=1)

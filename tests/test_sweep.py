@@ -162,3 +162,49 @@ def test_report_gaits_evaluates_each_conditions_best_cell_again_as_recorded(smok
         assert row["pathological"]["mse"]["mean"] == pytest.approx(r["pathological"]["mse"], rel=1e-9)
         assert f"figures/{r['condition']}_stick_figures.png" in page
         assert (tmp_path / "gaits" / "figures" / f"{r['condition']}_trajectories.png").stat().st_size > 10_000
+
+
+def test_status_says_where_each_run_stands_and_a_clone_skips_the_committed_runs(smoke, tmp_path):
+    """`--status` reads the run directories (and the results for runs finished elsewhere) without
+    training; a clone (no run directories, the policies and results committed) trains nothing."""
+    from exo_gait.sweep import matrix_status
+
+    tmp, path, results, _ = smoke
+    records = json.loads(results.read_text())
+    steps = {r["run"]: r["steps"] for r in records}
+    status = {r["run"]: r for r in matrix_status(path, results=results)}
+    assert {k: (v["state"], v["steps"], v["to_go"]) for k, v in status.items()} == {
+        name: ("done", steps[name], 0) for name in ("gail_gp_short_hamstring_s0", "vail_gp_unified_s0")}
+    assert all(v["wall_s"] > 0 and v["steps_per_s"] > 0 for v in status.values())
+
+    matrix = yaml.safe_load(path.read_text())
+    clone = dict(matrix, out_dir=str(tmp_path / "runs"))  # the committed products, no run directories
+    clone["runs"] = matrix["runs"] + [dict(matrix["runs"][0], seeds=[1])]  # and one run not started
+    clone_path = tmp_path / "clone.yaml"
+    clone_path.write_text(yaml.safe_dump(clone))
+    status = {r["run"]: r for r in matrix_status(clone_path, results=results)}
+    assert status["gail_gp_short_hamstring_s0"]["state"] == status["vail_gp_unified_s0"]["state"] == "done"
+    new = status["gail_gp_short_hamstring_s1"]
+    assert (new["state"], new["steps"], new["to_go"]) == ("not started", 0, 64)
+    # its time left at the measured speed of the run of its config
+    assert new["eta_s"] == round(64 / status["gail_gp_short_hamstring_s0"]["steps_per_s"])
+
+    out = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(clone_path), "--results", str(results),
+                          "--runs", "*_s0", "--json"], capture_output=True, text=True, timeout=300, cwd=REPO)
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert sorted(json.loads(out.stdout), key=lambda r: r["condition"] + r["run"]) == \
+        sorted(records, key=lambda r: r["condition"] + r["run"])
+    assert not (tmp_path / "runs").exists()  # nothing trained, no run directory made
+
+    # a record missing: that run is not finished elsewhere; a run directory trained, not evaluated
+    partial = tmp_path / "partial.json"
+    partial.write_text(json.dumps([r for r in records if r["condition"] != "short_hamstring_0.9"]))
+    shutil.copytree(tmp / "runs" / "gail_gp_short_hamstring_s0", tmp_path / "runs" / "gail_gp_short_hamstring_s0",
+                    ignore=shutil.ignore_patterns("evaluation.json"))
+    status = {r["run"]: r for r in matrix_status(clone_path, results=partial)}
+    assert status["vail_gp_unified_s0"]["state"] == "not started"
+    assert status["gail_gp_short_hamstring_s0"]["state"] == "to evaluate"
+    table = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(clone_path), "--results", str(partial),
+                            "--status"], capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert table.returncode == 0, table.stderr[-2000:]
+    assert "0 of 3 runs done" in table.stdout and "to evaluate" in table.stdout
