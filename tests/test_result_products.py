@@ -50,6 +50,21 @@ def test_every_matrix_record_names_a_committed_policy_and_its_settings():
         assert record["corrected"]["dtw"]["mean"] > 0 and record["pathological"]["dtw"]["mean"] > 0
 
 
+def test_a_clone_resumes_the_matrix_after_every_committed_run(tmp_path):
+    """Every run with records in docs/results/matrix.json has them for all the conditions it is
+    evaluated on and its policy committed: a sweep from a clone (no run directories) skips it
+    rather than training it again, and `--status` counts it done."""
+    import dataclasses
+
+    from exo_gait.sweep import committed_records, load_matrix
+
+    matrix = dataclasses.replace(load_matrix(REPO / "params/experiments/thesis.yaml"), out_dir=tmp_path)
+    recorded = {r["run"] for r in json.loads(MATRIX.read_text())}
+    assert recorded <= {run.name for run in matrix.runs}
+    for run in matrix.runs:
+        assert (committed_records(run, matrix, MATRIX) is not None) == (run.name in recorded), run.name
+
+
 def test_committed_matrix_report_is_what_the_committed_records_and_curves_give(tmp_path):
     """docs/results/matrix/matrix.md (tables, disagreements, training curves and plateau checks) is
     `exo-gait report --matrix docs/results/matrix.json` of the committed records and the eval curves
