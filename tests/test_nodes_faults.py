@@ -158,6 +158,39 @@ def test_a_publisher_waits_for_the_subscribers_it_names_not_for_any(graph_and_li
     assert subscribed(listener.node, pub, ["simulator", "bag_recorder"])
 
 
+def test_a_named_subscriber_known_to_the_graph_but_not_matched_is_waited_for(graph_and_listener):
+    """The graph knows a subscription before the publisher matches it. A node named simulator whose
+    reader the publisher has not matched (here it cannot: reliable against a best-effort writer; in
+    the race, not yet), beside a bystander it has matched: not subscribed (a matched count of one,
+    the bystander's, once let the first commands go to the bystander alone)."""
+    import rclpy
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+    from exo_gait.nodes.common import subscribed
+
+    _, listener, _ = graph_and_listener
+    best_effort = QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT)
+    pub = listener.node.create_publisher(Float64MultiArray, ma.COMMAND_TOPIC, best_effort)
+    simulator = rclpy.create_node("simulator", context=listener.context)
+    bystander = rclpy.create_node("bystander", context=listener.context)
+    try:
+        simulator.create_subscription(Float64MultiArray, ma.COMMAND_TOPIC, lambda m: None,
+                                      QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        bystander.create_subscription(Float64MultiArray, ma.COMMAND_TOPIC, lambda m: None, best_effort)
+        wait_for(lambda: pub.get_subscription_count() >= 1 and
+                 {"simulator", "bystander"} <= {i.node_name for i in
+                                                 listener.node.get_subscriptions_info_by_topic(ma.COMMAND_TOPIC)},
+                 60, "the graph to know both and the bystander to match")
+        listener.spin(0.5)
+        assert pub.get_subscription_count() == 1  # the bystander only
+        assert not subscribed(listener.node, pub, ["simulator"])
+        # a reader it can never match (QoS) is no reason to wait for the others
+        assert subscribed(listener.node, pub, ["bystander"])
+    finally:
+        simulator.destroy_node()
+        bystander.destroy_node()
+
+
 def test_the_reflex_controller_answers_a_resent_sample_once_even_the_first(graph_and_listener):
     """A paused lock-step simulator resends its step's sensing (every second; at a cold start the
     first sample, step 0); a second answer would be taken for the next step's excitations and shift

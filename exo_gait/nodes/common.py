@@ -14,7 +14,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
 
@@ -133,9 +133,25 @@ def subscribers(node: Node, publisher) -> set[str]:
 
 def subscribed(node: Node, publisher, names: list[str]) -> bool:
     """Whether every node of `names` subscribes to `publisher`'s topic and the publisher has
-    matched at least that many subscriptions. Subscribers are named, not counted: another one (an
-    operator's `ros2 topic echo`, a test's listener) must not stand in for the simulator."""
-    return publisher.get_subscription_count() >= len(names) and set(names) <= subscribers(node, publisher)
+    matched every subscription this node's graph knows on it. Subscribers are named, not counted:
+    another one (an operator's `ros2 topic echo`, a test's listener) must not stand in for the
+    simulator. And known is not matched: the graph learns of a subscription before the writer
+    matches its reader (under load, a second or more), so a count of matched readers that the
+    bystander alone fills would let the first messages go out before the simulator's reader is
+    matched, and it would never get them."""
+    known = [info for info in node.get_subscriptions_info_by_topic(publisher.topic_name)
+             if can_match(publisher.qos_profile, info.qos_profile)]
+    return (set(names) <= {info.node_name for info in known}
+            and publisher.get_subscription_count() >= max(len(names), len(known)))
+
+
+def can_match(writer: QoSProfile, reader: QoSProfile) -> bool:
+    """Whether a writer of QoS `writer` can match a reader of QoS `reader` by the two policies that
+    can part them here: a reliable reader needs a reliable writer, a transient-local one a
+    transient-local writer (the others are left at their defaults by these nodes)."""
+    return not ((reader.reliability == ReliabilityPolicy.RELIABLE and writer.reliability == ReliabilityPolicy.BEST_EFFORT)
+                or (reader.durability == DurabilityPolicy.TRANSIENT_LOCAL
+                    and writer.durability == DurabilityPolicy.VOLATILE))
 
 
 def wait_subscribers(node: Node, publisher, names: list[str], timeout_s: float) -> bool:
