@@ -107,9 +107,10 @@ def test_up_inactive_leaves_the_trained_policy_to_an_operator_who_switches_it_on
         assert commands == []
         assert change(listener, change_state, Transition.TRANSITION_CONFIGURE)
         assert change(listener, change_state, Transition.TRANSITION_ACTIVATE)
-        # 40 seen here: the simulator, which takes them once a physics step, has 20 by then
-        listener.spin_until(lambda: len(commands) >= 40 or proc.poll() is not None, 60, "commands after activation")
-        assert len(commands) >= 40 and any(abs(x) > 0.1 for c in commands for x in c)  # the trained policy's torques
+        # 100 seen here (1 s of walking): the simulator, which takes them once a physics step, has
+        # 20 by then even when loaded (with 40 seen, it once had 19: it lags the listener by ~0.2 s)
+        listener.spin_until(lambda: len(commands) >= 100 or proc.poll() is not None, 60, "commands after activation")
+        assert len(commands) >= 100 and any(abs(x) > 0.1 for c in commands for x in c)  # the trained policy's torques
         proc.send_signal(signal.SIGINT)
         listener.spin_until(lambda: proc.poll() is not None, 60, "the graph to stop")
         out, err = proc.communicate(timeout=30)
