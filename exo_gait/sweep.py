@@ -242,7 +242,8 @@ def matrix_status(matrix_path: str | Path, only: tuple[str, ...] = (), results: 
         got = committed_records(run, matrix, results)
         rows.append(run_status(run, matrix) if not got else
                     {"run": run.name, "state": "done", "steps": got[0]["steps"], "target": None,
-                     "wall_s": got[0]["wall_s"], "steps_per_s": round(got[0]["steps"] / got[0]["wall_s"], 1),
+                     "wall_s": got[0]["wall_s"] or 0.0,
+                     "steps_per_s": round(got[0]["steps"] / got[0]["wall_s"], 1) if got[0]["wall_s"] else None,
                      "to_go": 0, "at_most": 0})
 
     def median_speed(rs) -> float | None:
