@@ -205,24 +205,28 @@ def trained_so_far(run_dir: Path, ck: dict | None = None) -> tuple[int, int, np.
     return int(ck["global_step"]), max(1, int(ck["global_step"]) // max(1, int(ck["update"]))), steps, ratio
 
 
-def run_status(run: Run, matrix: Matrix) -> dict:
+def run_status(run: Run, matrix: Matrix, results: str | Path | None = None) -> dict:
     """Where one run stands, read from its run directory without training anything: `state` (not
     started; resumes: trained part-way, or on past `steps` while its eval curve has not plateaued;
-    to evaluate: trained, not yet evaluated; done), the policy steps trained and the wall-clock (s)
-    they took over every sitting, the steps left (`to_go`: at least, until the next target
-    more_steps gives; `at_most`: until `max_steps`, or `steps` without it)."""
-    run_dir = matrix.out_dir / run.name
-    ck = read_checkpoint(run_dir)
-    progress = trained_so_far(run_dir, ck)
-    trained, target = progress[0], more_steps(run, *progress)
-    evaluated = (run_dir / "evaluation.json").exists()
-    if trained == 0:
-        state = "not started"
-    elif target is not None:
-        state = "resumes"
+    to evaluate: trained, not yet evaluated; done; a run finished elsewhere, committed_records in
+    `results`, is done at its records' steps and wall-clock), the policy steps trained and the
+    wall-clock (s) they took over every sitting, the steps left (`to_go`: at least, until the next
+    target more_steps gives; `at_most`: until `max_steps`, or `steps` without it)."""
+    committed = committed_records(run, matrix, results)
+    if committed:
+        state, trained, target, wall = "done", committed[0]["steps"], None, committed[0]["wall_s"] or 0.0
     else:
-        state = "done" if evaluated else "to evaluate"
-    wall = float(sum(ck["timing"].values())) if ck else 0.0
+        run_dir = matrix.out_dir / run.name
+        ck = read_checkpoint(run_dir)
+        progress = trained_so_far(run_dir, ck)
+        trained, target = progress[0], more_steps(run, *progress)
+        wall = float(sum(ck["timing"].values())) if ck else 0.0
+        if trained == 0:
+            state = "not started"
+        elif target is not None:
+            state = "resumes"
+        else:
+            state = "done" if (run_dir / "evaluation.json").exists() else "to evaluate"
     return {"run": run.name, "state": state, "steps": trained, "target": target, "wall_s": round(wall, 1),
             "steps_per_s": round(trained / wall, 1) if wall > 0 else None,
             "to_go": 0 if target is None else target - trained,
@@ -230,21 +234,12 @@ def run_status(run: Run, matrix: Matrix) -> dict:
 
 
 def matrix_status(matrix_path: str | Path, only: tuple[str, ...] = (), results: str | Path | None = None) -> list[dict]:
-    """run_status of each run of the matrix (or those matching the glob patterns `only`; a run
-    finished elsewhere, committed_records in `results`, is done at its records' steps and
-    wall-clock), with `eta_s` and `eta_max_s`: to_go and at_most at the run's own measured speed,
+    """run_status of each run of the matrix (or those matching the glob patterns `only`), with `eta_s` and `eta_max_s`: to_go and at_most at the run's own measured speed,
     else at the median speed of the runs of its training config, else of all runs (None when no
     run has trained)."""
     matrix = load_matrix(matrix_path)
     runs = select_runs(matrix.runs, only)
-    rows = []
-    for run in runs:
-        got = committed_records(run, matrix, results)
-        rows.append(run_status(run, matrix) if not got else
-                    {"run": run.name, "state": "done", "steps": got[0]["steps"], "target": None,
-                     "wall_s": got[0]["wall_s"] or 0.0,
-                     "steps_per_s": round(got[0]["steps"] / got[0]["wall_s"], 1) if got[0]["wall_s"] else None,
-                     "to_go": 0, "at_most": 0})
+    rows = [run_status(run, matrix, results) for run in runs]
 
     def median_speed(rs) -> float | None:
         speeds = [row["steps_per_s"] for r, row in zip(runs, rows) if r in rs and row["steps_per_s"]]

@@ -126,9 +126,16 @@ def waitset_for(inboxes: list[Inbox]):
     return _wait_set(inboxes[0].context, len(inboxes))
 
 
+def known_subscriptions(node: Node, publisher) -> list:
+    """The subscriptions on `publisher`'s topic that this node's graph knows and the publisher's QoS
+    can match (can_match), as TopicEndpointInfo."""
+    return [info for info in node.get_subscriptions_info_by_topic(publisher.topic_name)
+            if can_match(publisher.qos_profile, info.qos_profile)]
+
+
 def subscribers(node: Node, publisher) -> set[str]:
-    """Names of the nodes subscribing to `publisher`'s topic, as this node's graph knows them."""
-    return {info.node_name for info in node.get_subscriptions_info_by_topic(publisher.topic_name)}
+    """Names of the nodes of known_subscriptions: those subscribing to `publisher`'s topic that it can match."""
+    return {info.node_name for info in known_subscriptions(node, publisher)}
 
 
 def subscribed(node: Node, publisher, names: list[str]) -> bool:
@@ -139,8 +146,7 @@ def subscribed(node: Node, publisher, names: list[str]) -> bool:
     matches its reader (under load, a second or more), so a count of matched readers that the
     bystander alone fills would let the first messages go out before the simulator's reader is
     matched, and it would never get them."""
-    known = [info for info in node.get_subscriptions_info_by_topic(publisher.topic_name)
-             if can_match(publisher.qos_profile, info.qos_profile)]
+    known = known_subscriptions(node, publisher)
     return (set(names) <= {info.node_name for info in known}
             and publisher.get_subscription_count() >= max(len(names), len(known)))
 
