@@ -142,8 +142,17 @@ def cmd_up(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from exo_gait.sweep import matrix_status, status_table, sweep, table
+    from exo_gait.sweep import matrix_status, park, status_table, sweep, table
 
+    if args.park:
+        rows = park(args.matrix, tuple(args.runs))
+        if args.json:
+            print(json.dumps(rows, indent=2))
+        for row in rows if not args.json else ():
+            print(f"parked {row['run']} at {row['steps']} steps: {row['archive']}")
+        if not rows and not args.json:
+            print("no run is trained part-way: nothing to park")
+        return 0
     if args.status:
         rows = matrix_status(args.matrix, tuple(args.runs), args.results)
         print(json.dumps(rows, indent=2) if args.json else status_table(rows))
@@ -390,7 +399,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="only the runs whose names match these glob patterns, e.g. 'gail_gp_*_s0' (default: all)")
     p.add_argument("--status", action="store_true",
                    help="train nothing: print where each run stands (state, steps, wall-clock, steps and time left)")
-    p.add_argument("--json", action="store_true", help="print the records (or --status) as JSON (default: a table)")
+    p.add_argument("--park", action="store_true",
+                   help="train nothing: pack each run trained part-way into the matrix's park_dir, to commit; a "
+                        "sweep on a clone unpacks and resumes it")
+    p.add_argument("--json", action="store_true", help="print the records (or --status, --park) as JSON (default: a table)")
     p.set_defaults(func=cmd_sweep)
 
     p = sub.add_parser("replay", help="play a recorded bag onto the ROS 2 graph, /clock included")

@@ -14,7 +14,10 @@ has `max_steps` and its eval curve has not plateaued (more_steps: then it trains
 again); a run with a checkpoint and no evaluation resumes its training; a run finished elsewhere
 (committed_records: its records in `--results`, its policy in `policies_dir`, no run directory
 here) is skipped too, so a clone of the repository resumes the matrix where its committed results
-stand. `--status` (matrix_status) prints where each run stands, and the steps and hours left at the
+stand. A run trained part-way travels the same way: `--park` (park) packs each one's run
+directory into the matrix's `park_dir` to commit, and a sweep (or `--status`) where it has no run
+directory unpacks it first and resumes it from its checkpoint; its archive is removed once its
+records land. `--status` (matrix_status) prints where each run stands, and the steps and hours left at the
 measured speeds, without training. Each run writes its run directory
 (`<out_dir>/<name>/`: checkpoint, TensorBoard logs, config.yaml, policy.pt, evaluation.json) and
 copies into `<policies_dir>/` its policy (`<name>.pt`), its effective training config
@@ -71,11 +74,12 @@ class Matrix:
     evaluation: dict = field(default_factory=dict)  # rollouts, duration, seed, features
     out_dir: Path = REPO / "runs" / "sweep"
     policies_dir: Path = REPO / "params" / "policies"
+    park_dir: Path | None = None  # where `--park` packs runs trained part-way (park_run), to commit
 
 
 def load_matrix(path: str | Path) -> Matrix:
     """A matrix YAML: `runs` (each with `seeds: [...]` expanded into one Run per seed),
-    `evaluation`, `out_dir`, `policies_dir`. Errors name the run and the key."""
+    `evaluation`, `out_dir`, `policies_dir`, `park_dir` (optional). Errors name the run and the key."""
     path = Path(path)
     data = yaml.safe_load(path.read_text()) or {}
     runs = []
@@ -96,8 +100,9 @@ def load_matrix(path: str | Path) -> Matrix:
     names = [r.name for r in runs]
     if len(set(names)) != len(names):
         raise ValueError(f"{path}: runs repeat {sorted({n for n in names if names.count(n) > 1})}")
+    park_dir = data.get("park_dir")
     return Matrix(tuple(runs), dict(data.get("evaluation") or {}), repo_path(data.get("out_dir", "runs/sweep")),
-                  repo_path(data.get("policies_dir", "params/policies")))
+                  repo_path(data.get("policies_dir", "params/policies")), repo_path(park_dir) if park_dir else None)
 
 
 def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: dict) -> list[dict]:
@@ -212,6 +217,7 @@ def run_status(run: Run, matrix: Matrix, results: str | Path | None = None) -> d
     `results`, is done at its records' steps and wall-clock), the policy steps trained and the
     wall-clock (s) they took over every sitting, the steps left (`to_go`: at least, until the next
     target more_steps gives; `at_most`: until `max_steps`, or `steps` without it)."""
+    unpark_run(run, matrix)
     committed = committed_records(run, matrix, results)
     if committed:
         state, trained, target, wall = "done", committed[0]["steps"], None, committed[0]["wall_s"] or 0.0
@@ -283,6 +289,7 @@ def run_one(run: Run, matrix: Matrix) -> list[dict]:
     from exo_gait.irl.train import load_config, train_config
 
     run_dir = matrix.out_dir / run.name
+    unpark_run(run, matrix)
     done = run_dir / "evaluation.json"
     progress = trained_so_far(run_dir)
     target = more_steps(run, *progress)
@@ -308,6 +315,8 @@ def run_one(run: Run, matrix: Matrix) -> list[dict]:
     tmp = done.with_suffix(".tmp")
     tmp.write_text(json.dumps(records, indent=2) + "\n")
     os.replace(tmp, done)
+    if parked := parked_path(run, matrix):
+        parked.unlink()  # landed: its products are the policy and the records now
     return records
 
 
@@ -328,13 +337,74 @@ def committed_records(run: Run, matrix: Matrix, results: str | Path | None) -> l
     file holds one for each condition the run is evaluated on, its policy file is in
     `policies_dir`, and there is no run directory here to resume or extend it from. None otherwise:
     the run trains (or resumes) as usual."""
-    if results is None or (matrix.out_dir / run.name / "checkpoint.pt").exists():
+    if results is None or (matrix.out_dir / run.name / "checkpoint.pt").exists() or parked_path(run, matrix):
         return None
     path = repo_path(results)
     if not path.exists() or not (matrix.policies_dir / f"{run.name}.pt").exists():
         return None
     mine = [r for r in json.loads(path.read_text()) if r.get("run") == run.name]
     return mine if {r["condition"] for r in mine} == {*run.trained_on, *run.zero_shot} else None
+
+
+def parked_path(run: Run, matrix: Matrix) -> Path | None:
+    """The run's parked archive (`<park_dir>/<name>.tar.gz`), or None when the matrix parks none or it has none."""
+    if matrix.park_dir is None:
+        return None
+    path = matrix.park_dir / f"{run.name}.tar.gz"
+    return path if path.exists() else None
+
+
+def park_run(run: Run, matrix: Matrix) -> Path | None:
+    """Pack a run trained part-way (state resumes or to evaluate: a checkpoint, and more steps to go
+    or no evaluation yet) into `<park_dir>/<name>.tar.gz`: its whole run directory, checkpoint
+    (networks, optimizers, RNG states, steps, timing), TensorBoard log (the eval curve more_steps
+    reads) and config. Committed, it carries the run to a machine without its run directory (a
+    fresh clone, a session that does not keep files), where unpark_run restores it and the run
+    resumes exactly. Returns the archive, or None for a run with nothing to park."""
+    import tarfile
+
+    if matrix.park_dir is None:
+        raise ValueError("the matrix names no park_dir; add `park_dir: <folder>` to its YAML")
+    run_dir = matrix.out_dir / run.name
+    if not (run_dir / "checkpoint.pt").exists() or run_status(run, matrix)["state"] not in ("resumes", "to evaluate"):
+        return None
+    matrix.park_dir.mkdir(parents=True, exist_ok=True)
+    dest = matrix.park_dir / f"{run.name}.tar.gz"
+    tmp = dest.with_name(dest.name + ".tmp")
+    with tarfile.open(tmp, "w:gz") as tar:
+        tar.add(run_dir, arcname=run.name)
+    os.replace(tmp, dest)
+    return dest
+
+
+def unpark_run(run: Run, matrix: Matrix) -> bool:
+    """Restore a parked run (park_run) into its run directory, unless it has one here already (the
+    local one is as far or further along); True when it did."""
+    import tarfile
+
+    archive = parked_path(run, matrix)
+    if archive is None or (matrix.out_dir / run.name).exists():
+        return False
+    matrix.out_dir.mkdir(parents=True, exist_ok=True)
+    with tarfile.open(archive, "r:gz") as tar:
+        names = tar.getnames()
+        if any(n != run.name and not n.startswith(run.name + "/") for n in names):
+            raise ValueError(f"{archive}: holds files outside {run.name}/; not a parked run of this matrix")
+        tar.extractall(matrix.out_dir, filter="data")
+    return True
+
+
+def park(matrix_path: str | Path, only: tuple[str, ...] = ()) -> list[dict]:
+    """park_run each run of the matrix (or those matching `only`); one row (run, steps, archive)
+    per run parked."""
+    matrix = load_matrix(matrix_path)
+    rows = []
+    for run in select_runs(matrix.runs, only):
+        archive = park_run(run, matrix)
+        if archive is not None:
+            steps = trained_so_far(matrix.out_dir / run.name)[0]
+            rows.append({"run": run.name, "steps": steps, "archive": str(archive)})
+    return rows
 
 
 def table(records: list[dict]) -> str:

@@ -208,3 +208,46 @@ def test_status_says_where_each_run_stands_and_a_clone_skips_the_committed_runs(
                             "--status"], capture_output=True, text=True, timeout=120, cwd=REPO)
     assert table.returncode == 0, table.stderr[-2000:]
     assert "0 of 3 runs done" in table.stdout and "to evaluate" in table.stdout
+
+
+def test_a_run_parked_part_way_resumes_where_its_run_directory_is_gone(smoke, tmp_path):
+    """`--park` packs a run trained part-way into the matrix's park_dir; on a machine without its
+    run directory (a clone, a session that kept no files) the status reads it and the sweep resumes
+    it from its checkpoint, to its target; its archive goes once its records land."""
+    from exo_gait.sweep import load_matrix, matrix_status, parked_path, read_checkpoint, run_one
+
+    tmp, path, _, _ = smoke
+    matrix = yaml.safe_load(path.read_text())
+    part_way = dict(matrix["runs"][0], steps=96)  # the smoke run trained 64 steps: part-way to 96
+    name = "gail_gp_short_hamstring_s0"
+    here = dict(matrix, out_dir=str(tmp_path / "here"), policies_dir=str(tmp_path / "policies"),
+                park_dir=str(tmp_path / "parked"), runs=[part_way])
+    here_path = tmp_path / "here.yaml"
+    here_path.write_text(yaml.safe_dump(here))
+    shutil.copytree(tmp / "runs" / name, tmp_path / "here" / name)
+    before = matrix_status(here_path)[0]
+    assert (before["state"], before["steps"], before["target"]) == ("resumes", 64, 96)
+
+    out = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(here_path), "--park", "--json"],
+                         capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert out.returncode == 0, out.stderr[-2000:]
+    [row] = json.loads(out.stdout)
+    assert (row["run"], row["steps"]) == (name, 64) and Path(row["archive"]).exists()
+
+    clone = dict(here, out_dir=str(tmp_path / "clone"))
+    clone_path = tmp_path / "clone.yaml"
+    clone_path.write_text(yaml.safe_dump(clone))
+    status = matrix_status(clone_path)[0]
+    assert {k: status[k] for k in ("state", "steps", "target", "wall_s")} == \
+        {k: before[k] for k in ("state", "steps", "target", "wall_s")}
+
+    shutil.rmtree(tmp_path / "clone")
+    records = run_one(load_matrix(clone_path).runs[0], load_matrix(clone_path))
+    ck = read_checkpoint(tmp_path / "clone" / name)
+    assert ck["global_step"] == 96 and sum(ck["timing"].values()) > before["wall_s"]
+    assert [(r["condition"], r["steps"]) for r in records] == [("short_hamstring", 96)]
+    assert parked_path(load_matrix(clone_path).runs[0], load_matrix(clone_path)) is None
+
+    refused = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(path), "--park"],
+                             capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert refused.returncode != 0 and "park_dir" in refused.stderr
