@@ -9,9 +9,9 @@ jobs that already checkpoint and resume themselves, so a task per run is all the
 Tune's trial schedulers and search spaces would add nothing here). Without `--address` a local Ray
 instance is started on this machine; with it, an existing cluster is used.
 
-Resumable: a run whose `evaluation.json` exists is skipped (its records are read back) unless it
-has `max_steps` and its eval curve has not plateaued (more_steps: then it trains on and is evaluated
-again); a run with a checkpoint and no evaluation resumes its training; a run finished elsewhere
+Resumable: a run whose `evaluation.json` exists is skipped (finished_here: its records are read
+back, with no Ray task) unless it has `max_steps` and its eval curve has not plateaued (more_steps:
+then it trains on and is evaluated again); a run with a checkpoint and no evaluation resumes its training; a run finished elsewhere
 (committed_records: its records in `--results`, its policy in `policies_dir`, no run directory
 here) is skipped too, so a clone of the repository resumes the matrix where its committed results
 stand. A run trained part-way travels the same way: `--park` (park) packs each one's run
@@ -283,6 +283,19 @@ def status_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def finished_here(run: Run, matrix: Matrix) -> list[dict] | None:
+    """The records of a run evaluated in its run directory with no more steps to train
+    (more_steps), its products exported (again, for a run finished before the sweep exported its
+    eval curve); None while it has training or evaluation left."""
+    run_dir = matrix.out_dir / run.name
+    done = run_dir / "evaluation.json"
+    if not done.exists() or more_steps(run, *trained_so_far(run_dir)) is not None:
+        return None
+    if not eval_curve_path(matrix.policies_dir / f"{run.name}.pt").exists():
+        export_run_products(run, matrix)
+    return json.loads(done.read_text())
+
+
 def run_one(run: Run, matrix: Matrix) -> list[dict]:
     """Train (or resume, or go on until its eval curve plateaus: more_steps) and evaluate one run;
     skipped when its evaluation exists and it needs no more steps."""
@@ -290,13 +303,11 @@ def run_one(run: Run, matrix: Matrix) -> list[dict]:
 
     run_dir = matrix.out_dir / run.name
     unpark_run(run, matrix)
+    if (records := finished_here(run, matrix)) is not None:
+        return records
     done = run_dir / "evaluation.json"
     progress = trained_so_far(run_dir)
     target = more_steps(run, *progress)
-    if done.exists() and target is None:
-        if not eval_curve_path(matrix.policies_dir / f"{run.name}.pt").exists():
-            export_run_products(run, matrix)  # a run finished before the sweep exported its curve
-        return json.loads(done.read_text())
     conditions = "[" + ", ".join(run.trained_on) + "]"
     target = target or progress[0]  # trained, not evaluated: one call that only resumes and exports
     while target is not None:
@@ -438,8 +449,11 @@ def sweep(matrix_path: str | Path, address: str | None = None, results: str | Pa
 
     matrix = load_matrix(matrix_path)
     selected = select_runs(matrix.runs, only)
-    finished = {run.name: committed_records(run, matrix, results) for run in selected}
+    # runs with nothing left to do need no Ray task: finished elsewhere, or here (read back and merged)
+    finished = {run.name: committed_records(run, matrix, results) or finished_here(run, matrix) for run in selected}
     records = [r for got in finished.values() if got for r in got]
+    if results and records:
+        merge_results(repo_path(results), records)
     matrix = dataclasses.replace(matrix, runs=tuple(run for run in selected if not finished[run.name]))
     if not matrix.runs:
         return records

@@ -71,6 +71,7 @@ def test_a_rerun_skips_finished_runs_and_gives_the_same_records(smoke):
     assert run.returncode == 0, run.stderr[-3000:]
     assert (tmp / "runs" / "gail_gp_short_hamstring_s0" / "checkpoint.pt").stat().st_mtime == stamp
     assert json.loads(results.read_text()) == before
+    assert "Ray instance" not in run.stderr  # nothing left to do: no Ray started for it
 
 
 def test_a_record_reproduces_with_exo_gait_evaluate(smoke):
