@@ -146,12 +146,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     if args.park:
         rows = park(args.matrix, tuple(args.runs))
-        if args.json:
-            print(json.dumps(rows, indent=2))
-        for row in rows if not args.json else ():
-            print(f"parked {row['run']} at {row['steps']} steps: {row['archive']}")
-        if not rows and not args.json:
-            print("no run is trained part-way: nothing to park")
+        lines = [f"parked {row['run']} at {row['steps']} steps: {row['archive']}" for row in rows]
+        print(json.dumps(rows, indent=2) if args.json else "\n".join(lines) or "no run is trained part-way: nothing to park")
         return 0
     if args.status:
         rows = matrix_status(args.matrix, tuple(args.runs), args.results)

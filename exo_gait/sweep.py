@@ -11,14 +11,14 @@ instance is started on this machine; with it, an existing cluster is used.
 
 Resumable: a run whose `evaluation.json` exists is skipped (finished_here: its records are read
 back, with no Ray task) unless it has `max_steps` and its eval curve has not plateaued (more_steps:
-then it trains on and is evaluated again); a run with a checkpoint and no evaluation resumes its training; a run finished elsewhere
-(committed_records: its records in `--results`, its policy in `policies_dir`, no run directory
-here) is skipped too, so a clone of the repository resumes the matrix where its committed results
-stand. A run trained part-way travels the same way: `--park` (park) packs each one's run
-directory into the matrix's `park_dir` to commit, and a sweep (or `--status`) where it has no run
-directory unpacks it first and resumes it from its checkpoint; its archive is removed once its
-records land. `--status` (matrix_status) prints where each run stands, and the steps and hours left at the
-measured speeds, without training. Each run writes its run directory
+then it trains on and is evaluated again); a run with a checkpoint and no evaluation resumes its
+training; a run finished elsewhere (committed_records: its records in `--results`, its policy in
+`policies_dir`, no run directory here) is skipped too, so a clone of the repository resumes the
+matrix where its committed results stand. A run trained part-way travels the same way: `--park`
+(park) packs each one's run directory into the matrix's `park_dir` to commit, and a sweep (or
+`--status`) where it has no run directory unpacks it first and resumes it from its checkpoint; its
+archive is removed once its records land. `--status` (matrix_status) prints where each run stands,
+and the steps and hours left at the measured speeds, without training. Each run writes its run directory
 (`<out_dir>/<name>/`: checkpoint, TensorBoard logs, config.yaml, policy.pt, evaluation.json) and
 copies into `<policies_dir>/` its policy (`<name>.pt`), its effective training config
 (`<name>.config.yaml`) and its training evaluations (`<name>.eval_curve.csv`: eval DTW and

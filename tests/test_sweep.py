@@ -242,12 +242,13 @@ def test_a_run_parked_part_way_resumes_where_its_run_directory_is_gone(smoke, tm
     assert {k: status[k] for k in ("state", "steps", "target", "wall_s")} == \
         {k: before[k] for k in ("state", "steps", "target", "wall_s")}
 
-    shutil.rmtree(tmp_path / "clone")
-    records = run_one(load_matrix(clone_path).runs[0], load_matrix(clone_path))
+    shutil.rmtree(tmp_path / "clone")  # the status unpacked it: the sweep's run must unpack it itself
+    clone_matrix = load_matrix(clone_path)
+    records = run_one(clone_matrix.runs[0], clone_matrix)
     ck = read_checkpoint(tmp_path / "clone" / name)
     assert ck["global_step"] == 96 and sum(ck["timing"].values()) > before["wall_s"]
     assert [(r["condition"], r["steps"]) for r in records] == [("short_hamstring", 96)]
-    assert parked_path(load_matrix(clone_path).runs[0], load_matrix(clone_path)) is None
+    assert parked_path(clone_matrix.runs[0], clone_matrix) is None
 
     refused = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(path), "--park"],
                              capture_output=True, text=True, timeout=120, cwd=REPO)
