@@ -147,7 +147,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if args.park:
         rows = park(args.matrix, tuple(args.runs))
         lines = [f"parked {row['run']} at {row['steps']} steps: {row['archive']}" for row in rows]
-        print(json.dumps(rows, indent=2) if args.json else "\n".join(lines) or "no run is trained part-way: nothing to park")
+        nothing = "no run is trained part-way: nothing to park"
+        print(json.dumps(rows, indent=2) if args.json else "\n".join(lines) or nothing)
         return 0
     if args.status:
         rows = matrix_status(args.matrix, tuple(args.runs), args.results)

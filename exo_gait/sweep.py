@@ -18,7 +18,8 @@ matrix where its committed results stand. A run trained part-way travels the sam
 (park) packs each one's run directory into the matrix's `park_dir` to commit, and a sweep (or
 `--status`) where it has no run directory unpacks it first and resumes it from its checkpoint; its
 archive is removed once its records land. `--status` (matrix_status) prints where each run stands,
-and the steps and hours left at the measured speeds, without training. Each run writes its run directory
+and the steps and hours left at the measured speeds, without training. Each run writes its run
+directory
 (`<out_dir>/<name>/`: checkpoint, TensorBoard logs, config.yaml, policy.pt, evaluation.json) and
 copies into `<policies_dir>/` its policy (`<name>.pt`), its effective training config
 (`<name>.config.yaml`) and its training evaluations (`<name>.eval_curve.csv`: eval DTW and
@@ -240,7 +241,8 @@ def run_status(run: Run, matrix: Matrix, results: str | Path | None = None) -> d
 
 
 def matrix_status(matrix_path: str | Path, only: tuple[str, ...] = (), results: str | Path | None = None) -> list[dict]:
-    """run_status of each run of the matrix (or those matching the glob patterns `only`), with `eta_s` and `eta_max_s`: to_go and at_most at the run's own measured speed,
+    """run_status of each run of the matrix (or those matching the glob patterns `only`), with
+    `eta_s` and `eta_max_s`: to_go and at_most at the run's own measured speed,
     else at the median speed of the runs of its training config, else of all runs (None when no
     run has trained)."""
     matrix = load_matrix(matrix_path)
@@ -371,21 +373,21 @@ def park_run(run: Run, matrix: Matrix) -> Path | None:
     (networks, optimizers, RNG states, steps, timing), TensorBoard log (the eval curve more_steps
     reads) and config. Committed, it carries the run to a machine without its run directory (a
     fresh clone, a session that does not keep files), where unpark_run restores it and the run
-    resumes exactly. Returns the archive, or None for a run with nothing to park."""
+    resumes exactly. Returns {run, steps, archive}, or None for a run with nothing to park."""
     import tarfile
 
     if matrix.park_dir is None:
         raise ValueError("the matrix names no park_dir; add `park_dir: <folder>` to its YAML")
-    run_dir = matrix.out_dir / run.name
-    if not (run_dir / "checkpoint.pt").exists() or run_status(run, matrix)["state"] not in ("resumes", "to evaluate"):
+    status = run_status(run, matrix)
+    if status["state"] not in ("resumes", "to evaluate"):
         return None
     matrix.park_dir.mkdir(parents=True, exist_ok=True)
     dest = matrix.park_dir / f"{run.name}.tar.gz"
     tmp = dest.with_name(dest.name + ".tmp")
     with tarfile.open(tmp, "w:gz") as tar:
-        tar.add(run_dir, arcname=run.name)
+        tar.add(matrix.out_dir / run.name, arcname=run.name)
     os.replace(tmp, dest)
-    return dest
+    return {"run": run.name, "steps": status["steps"], "archive": str(dest)}
 
 
 def unpark_run(run: Run, matrix: Matrix) -> bool:
@@ -406,16 +408,9 @@ def unpark_run(run: Run, matrix: Matrix) -> bool:
 
 
 def park(matrix_path: str | Path, only: tuple[str, ...] = ()) -> list[dict]:
-    """park_run each run of the matrix (or those matching `only`); one row (run, steps, archive)
-    per run parked."""
+    """park_run each run of the matrix (or those matching `only`); its row for each run parked."""
     matrix = load_matrix(matrix_path)
-    rows = []
-    for run in select_runs(matrix.runs, only):
-        archive = park_run(run, matrix)
-        if archive is not None:
-            steps = trained_so_far(matrix.out_dir / run.name)[0]
-            rows.append({"run": run.name, "steps": steps, "archive": str(archive)})
-    return rows
+    return [row for run in select_runs(matrix.runs, only) if (row := park_run(run, matrix)) is not None]
 
 
 def table(records: list[dict]) -> str:
