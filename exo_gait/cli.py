@@ -390,7 +390,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sweep", help="run an experiment matrix (train + evaluate each run) as Ray tasks, resumably")
     p.add_argument("--matrix", required=True, help="matrix YAML, e.g. params/experiments/thesis.yaml")
     p.add_argument("--address", default=None, help="an existing Ray cluster (default: start a local instance)")
-    p.add_argument("--results", default=None, metavar="FILE", help="merge the records into this JSON (e.g. docs/results/matrix.json)")
+    p.add_argument("--results", default=None, metavar="FILE", help="merge the records into this JSON (default: the matrix's `results:`, e.g. docs/results/matrix.json)")
     p.add_argument("--cpus-per-run", type=int, default=2, help="CPUs a run reserves (default 2)")
     p.add_argument("--runs", nargs="+", default=[], metavar="PATTERN",
                    help="only the runs whose names match these glob patterns, e.g. 'gail_gp_*_s0' (default: all)")

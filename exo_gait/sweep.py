@@ -1,6 +1,6 @@
 """`exo-gait sweep`: an experiment matrix (params/experiments/*.yaml) as Ray tasks.
 
-    exo-gait sweep --matrix params/experiments/thesis.yaml --results docs/results/matrix.json
+    exo-gait sweep --matrix params/experiments/thesis.yaml    # records into its `results:` file
     exo-gait sweep --matrix params/experiments/thesis.yaml --address ray://head:10001   # a cluster
 
 A matrix lists runs; a run trains one policy (one seed) on its conditions and evaluates it on them
@@ -12,7 +12,7 @@ instance is started on this machine; with it, an existing cluster is used.
 Resumable: a run whose `evaluation.json` exists is skipped (finished_here: its records are read
 back, with no Ray task) unless it has `max_steps` and its eval curve has not plateaued (more_steps:
 then it trains on and is evaluated again); a run with a checkpoint and no evaluation resumes its
-training; a run finished elsewhere (committed_records: its records in `--results`, its policy in
+training; a run finished elsewhere (committed_records: its records in the results file, its policy in
 `policies_dir`, no run directory here) is skipped too, so a clone of the repository resumes the
 matrix where its committed results stand. A run trained part-way travels the same way: `--park`
 (park) packs each one's run directory into the matrix's `park_dir` to commit, and a sweep (or
@@ -25,7 +25,8 @@ copies into `<policies_dir>/` its policy (`<name>.pt`), its effective training c
 (`<name>.config.yaml`) and its training evaluations (`<name>.eval_curve.csv`: eval DTW and
 corrected/pathological ratio against the global step, what `exo-gait report --matrix` plots and
 checks for a plateau), name = `<algorithm>_<condition or unified>_s<seed>`.
-The records (one per run and evaluated condition) are merged into `--results` as they land.
+The records (one per run and evaluated condition) are merged as they land into the results file: the
+matrix's `results:`, or `--results FILE`.
 `--runs PATTERN ...` runs only the runs whose names match the glob patterns (a piece of the matrix
 per sitting, e.g. `--runs 'gail_gp_*_s0'`).
 """
@@ -76,11 +77,13 @@ class Matrix:
     out_dir: Path = REPO / "runs" / "sweep"
     policies_dir: Path = REPO / "params" / "policies"
     park_dir: Path | None = None  # where `--park` packs runs trained part-way (park_run), to commit
+    results: Path | None = None  # the records' JSON when the command line names none (`--results`)
 
 
 def load_matrix(path: str | Path) -> Matrix:
     """A matrix YAML: `runs` (each with `seeds: [...]` expanded into one Run per seed),
-    `evaluation`, `out_dir`, `policies_dir`, `park_dir` (optional). Errors name the run and the key."""
+    `evaluation`, `out_dir`, `policies_dir`, `park_dir` and `results` (optional). Errors name the run and
+    the key."""
     path = Path(path)
     data = yaml.safe_load(path.read_text()) or {}
     runs = []
@@ -101,9 +104,14 @@ def load_matrix(path: str | Path) -> Matrix:
     names = [r.name for r in runs]
     if len(set(names)) != len(names):
         raise ValueError(f"{path}: runs repeat {sorted({n for n in names if names.count(n) > 1})}")
-    park_dir = data.get("park_dir")
+    unknown = set(data) - {"runs", "evaluation", "out_dir", "policies_dir", "park_dir", "results"}
+    if unknown:
+        raise ValueError(f"{path}: unknown keys {sorted(unknown)}; expected runs, evaluation, out_dir, policies_dir, "
+                         f"park_dir, results")
+    park_dir, results = data.get("park_dir"), data.get("results")
     return Matrix(tuple(runs), dict(data.get("evaluation") or {}), repo_path(data.get("out_dir", "runs/sweep")),
-                  repo_path(data.get("policies_dir", "params/policies")), repo_path(park_dir) if park_dir else None)
+                  repo_path(data.get("policies_dir", "params/policies")), repo_path(park_dir) if park_dir else None,
+                  repo_path(results) if results else None)
 
 
 def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: dict) -> list[dict]:
@@ -247,6 +255,7 @@ def matrix_status(matrix_path: str | Path, only: tuple[str, ...] = (), results: 
     run has trained)."""
     matrix = load_matrix(matrix_path)
     runs = select_runs(matrix.runs, only)
+    results = results or matrix.results
     rows = [run_status(run, matrix, results) for run in runs]
 
     def median_speed(rs) -> float | None:
@@ -444,6 +453,7 @@ def sweep(matrix_path: str | Path, address: str | None = None, results: str | Pa
 
     matrix = load_matrix(matrix_path)
     selected = select_runs(matrix.runs, only)
+    results = results or matrix.results
     # runs with nothing left to do need no Ray task: finished elsewhere, or here (read back and merged)
     finished = {run.name: committed_records(run, matrix, results) or finished_here(run, matrix) for run in selected}
     records = [r for got in finished.values() if got for r in got]

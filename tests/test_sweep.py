@@ -124,6 +124,18 @@ def test_runs_are_selected_by_glob_patterns_and_an_unmatched_pattern_is_refused(
         select_runs(runs, ["gail_gp_*", "nope_*"])
 
 
+def test_a_matrix_names_its_results_file_and_a_misspelt_key_is_refused(tmp_path):
+    from exo_gait.sweep import load_matrix
+
+    assert load_matrix(REPO / "params/experiments/thesis.yaml").results == REPO / "docs/results/matrix.json"
+    assert load_matrix(REPO / "params/experiments/smoke.yaml").results is None
+    matrix = yaml.safe_load((REPO / "params/experiments/smoke.yaml").read_text())
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(dict(matrix, result="x.json")))  # `results`, misspelt
+    with pytest.raises(ValueError, match=r"unknown keys \['result'\]"):
+        load_matrix(bad)
+
+
 def test_a_run_goes_on_by_a_quarter_of_its_steps_until_its_eval_curve_plateaus():
     from exo_gait.sweep import Run, more_steps
 
@@ -167,7 +179,8 @@ def test_report_gaits_evaluates_each_conditions_best_cell_again_as_recorded(smok
 
 def test_status_says_where_each_run_stands_and_a_clone_skips_the_committed_runs(smoke, tmp_path):
     """`--status` reads the run directories (and the results for runs finished elsewhere) without
-    training; a clone (no run directories, the policies and results committed) trains nothing."""
+    training; a clone (no run directories, the policies and results committed) trains nothing. The
+    results file is the matrix's own `results:` unless `--results` names another."""
     from exo_gait.sweep import matrix_status
 
     tmp, path, results, _ = smoke
@@ -179,19 +192,19 @@ def test_status_says_where_each_run_stands_and_a_clone_skips_the_committed_runs(
     assert all(v["wall_s"] > 0 and v["steps_per_s"] > 0 for v in status.values())
 
     matrix = yaml.safe_load(path.read_text())
-    clone = dict(matrix, out_dir=str(tmp_path / "runs"))  # the committed products, no run directories
+    # the committed products, no run directories; the records' file named by the matrix
+    clone = dict(matrix, out_dir=str(tmp_path / "runs"), results=str(results))
     clone["runs"] = matrix["runs"] + [dict(matrix["runs"][0], seeds=[1])]  # and one run not started
     clone_path = tmp_path / "clone.yaml"
     clone_path.write_text(yaml.safe_dump(clone))
-    status = {r["run"]: r for r in matrix_status(clone_path, results=results)}
+    status = {r["run"]: r for r in matrix_status(clone_path)}
     assert status["gail_gp_short_hamstring_s0"]["state"] == status["vail_gp_unified_s0"]["state"] == "done"
     new = status["gail_gp_short_hamstring_s1"]
     assert (new["state"], new["steps"], new["to_go"]) == ("not started", 0, 64)
     # its time left at the measured speed of the run of its config
     assert new["eta_s"] == round(64 / status["gail_gp_short_hamstring_s0"]["steps_per_s"])
 
-    out = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(clone_path), "--results", str(results),
-                          "--runs", "*_s0", "--json"], capture_output=True, text=True, timeout=300, cwd=REPO)
+    out = subprocess.run([str(BIN / "exo-gait"), "sweep", "--matrix", str(clone_path), "--runs", "*_s0", "--json"], capture_output=True, text=True, timeout=300, cwd=REPO)
     assert out.returncode == 0, out.stderr[-3000:]
     assert sorted(json.loads(out.stdout), key=lambda r: r["condition"] + r["run"]) == \
         sorted(records, key=lambda r: r["condition"] + r["run"])

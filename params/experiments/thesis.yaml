@@ -1,5 +1,5 @@
 # The thesis's experiment matrix (Tables 5.2-5.6, A.1, A.2), run by
-#   exo-gait sweep --matrix params/experiments/thesis.yaml --results docs/results/matrix.json
+#   exo-gait sweep --matrix params/experiments/thesis.yaml
 # Each run trains one policy (resumable) and evaluates it on its conditions: 10 rollouts x 10 s,
 # the same seeds for the pathological and the corrected gait, on the thesis's features (positions).
 # A rerun skips finished runs and resumes killed ones from their checkpoints; one that ends a sitting
@@ -8,6 +8,7 @@ evaluation: {rollouts: 10, duration: 10.0, seed: 0, features: positions}
 out_dir: runs/sweep/thesis          # run directories
 policies_dir: params/policies       # <algo>_<condition or unified>_s<seed>.pt
 park_dir: params/parked/thesis      # `--park`: runs trained part-way, committed between sittings
+results: docs/results/matrix.json   # the records, one per run and evaluated condition (`--results` overrides)
 runs:
   # single patient (Tables 5.2, A.1, A.2): vanilla GAIL, SN, GP, SN+GP on three patients; at least 6e6
   # steps, then on by 1.5e6 at a time while the training eval ratio has not plateaued (the mean of
