@@ -138,6 +138,35 @@ def test_the_smoothness_penalty_makes_consecutive_torques_closer_and_logs_what_i
     assert "loss/smooth" not in stats and plain > 0.9 * before  # without it the actor has no gradient
 
 
+def test_lstm_encode_of_a_rollout_is_the_cell_stepped_with_its_restarts_values_and_gradients():
+    """`encode` runs fused stretches between restarts; it must give what stepping the cell does,
+    the state zeroed where an episode starts (including in the first step), in value and gradient."""
+    torch.manual_seed(0)
+    agent = LSTMActorCritic(5, 2, PPOConfig(hidden=(8,)), hidden=16)
+    T, B = 12, 3
+    obs, state0 = torch.randn(T, B, 5), (torch.randn(B, 16), torch.randn(B, 16))
+    starts = torch.zeros(T, B)
+    starts[0, 1] = starts[4, 0] = starts[4, 2] = starts[9, 1] = starts[11, 0] = 1.0
+
+    def stepped() -> torch.Tensor:
+        state, out = state0, []
+        for t in range(T):
+            z, state = agent.encode_step(obs[t], state, starts[t])
+            out.append(z)
+        return torch.stack(out)
+
+    loss = lambda z: (z * torch.linspace(-1, 1, 16)).sum()  # noqa: E731
+    want = stepped()
+    grads_want = torch.autograd.grad(loss(want), list(agent.cell.parameters()))
+    got = agent.encode(obs, starts, state0)
+    grads_got = torch.autograd.grad(loss(got), list(agent.cell.parameters()))
+    torch.testing.assert_close(got, want, rtol=1e-5, atol=1e-6)
+    for g, w in zip(grads_got, grads_want):
+        torch.testing.assert_close(g, w, rtol=1e-4, atol=1e-5)
+    # the restart matters: without zeroing at t = 4, sequence 0 would differ from there on
+    assert not torch.allclose(got[4:, 0], agent.encode(obs, torch.zeros(T, B), state0)[4:, 0], atol=1e-3)
+
+
 # ----------------------------------------------------------------------- discriminators --
 def test_gradient_penalty_gradient_agrees_with_finite_differences():
     torch.manual_seed(0)

@@ -44,12 +44,23 @@ class LSTMActorCritic(nn.Module):
         return h, (h, c)
 
     def encode(self, obs: torch.Tensor, starts: torch.Tensor, state0) -> torch.Tensor:
-        """z (T, B, 128) of a sequence obs (T, B, D) with episode starts (T, B) from state0."""
-        state, out = state0, []
-        for t in range(obs.shape[0]):
-            z, state = self.encode_step(obs[t], state, starts[t])
+        """z (T, B, 128) of a sequence obs (T, B, D) with episode starts (T, B) from state0: what
+        `encode_step` gives step by step, as one fused LSTM call (torch.lstm, the kernel behind
+        nn.LSTM, on the cell's weights) per stretch of steps in which no sequence restarts, the
+        state zeroed where one does. Forward and backward ~3x faster than the step loop at
+        T = 64, B = 32 (docs/training_speed.md); the same to float rounding."""
+        h, c = state0
+        restarts = (torch.nonzero(starts[1:].any(dim=1)).flatten() + 1).tolist()
+        bounds = [0, *restarts, obs.shape[0]]
+        weights = [self.cell.weight_ih, self.cell.weight_hh, self.cell.bias_ih, self.cell.bias_hh]
+        out = []
+        for t0, t1 in zip(bounds[:-1], bounds[1:]):
+            keep = (1.0 - starts[t0].float()).unsqueeze(-1)
+            z, h, c = torch.lstm(obs[t0:t1], ((h * keep)[None], (c * keep)[None]), weights, True, 1, 0.0,
+                                 torch.is_grad_enabled(), False, False)
+            h, c = h[0], c[0]
             out.append(z)
-        return torch.stack(out)
+        return torch.cat(out)
 
     def step(self, obs: torch.Tensor, state, starts: torch.Tensor | None = None):
         z, state = self.encode_step(obs, state, starts)

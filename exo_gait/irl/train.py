@@ -324,7 +324,7 @@ class Trainer:
             if c.lstm:
                 z = agent.features(self._norm(out.final_obs), self.state)
                 feat_b.append(z)
-                v_final = agent.value_of_features(z)
+                v_final = agent.value_of_features(z) if out.truncated.any() else None
             else:
                 feat_b.append(self._disc_features_mlp(out.final_obs))
                 v_final = agent.value(self._norm(out.final_obs)) if out.truncated.any() else None
