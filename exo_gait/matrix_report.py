@@ -234,12 +234,15 @@ def _rankings(cells: Sequence[Mapping]) -> list[str]:
                          f"{name(th_order)}; ours {name(us_order)}.")
         gp, plain = [a for a in both if a.endswith("gp")], [a for a in both if not a.endswith("gp")]
         if experiment == "single" and gp and plain:
-            th_gp = np.mean([th[a]["mean"] for a in gp]) < np.mean([th[a]["mean"] for a in plain])
-            us_gp = np.mean([us[a]["mean"] for a in gp]) < np.mean([us[a]["mean"] for a in plain])
+            mean = lambda d, algs: float(np.mean([d[a]["mean"] for a in algs]))  # noqa: E731
+            th_means, us_means = (mean(th, gp), mean(th, plain)), (mean(us, gp), mean(us, plain))
+            th_gp, us_gp = th_means[0] < th_means[1], us_means[0] < us_means[1]
             if th_gp != us_gp:
                 says = lambda yes: "with" if yes else "without"  # noqa: E731
                 lines.append(f"{where}: in the thesis the GAIL variants {says(th_gp)} gradient penalty reach the "
-                             f"lower corrected DTW on average, in ours those {says(us_gp)} it.")
+                             f"lower corrected DTW on average, in ours those {says(us_gp)} it (mean with / without: "
+                             f"thesis {th_means[0]:.3f} / {th_means[1]:.3f}, ours {us_means[0]:.4f} / "
+                             f"{us_means[1]:.4f}).")
     return lines
 
 

@@ -299,8 +299,9 @@ def test_matrix_rankings_differing_from_the_thesis_are_named():
     assert ("Table 5.2, Short hamstring: the algorithms rank differently by corrected DTW (best first): thesis "
             "With spectral norm and gradient penalty < With gradient penalty < Vanilla < With spectral norm; ours "
             "Vanilla < With spectral norm < With gradient penalty < With spectral norm and gradient penalty.") in md
+    # thesis with GP (.139 + .173) / 2 = .156, without (.190 + .413) / 2 = .3015; ours (.3 + .4) / 2, (.1 + .2) / 2
     assert "in the thesis the GAIL variants with gradient penalty reach the lower corrected DTW on average, " \
-           "in ours those without it" in md
+           "in ours those without it (mean with / without: thesis 0.156 / 0.301, ours 0.3500 / 0.1500)." in md
 
 
 def test_matrix_report_gives_each_records_assistance_cost_as_the_mean_of_both_sides():
