@@ -29,6 +29,11 @@ def call(listener, client, request, what: str):
     return future.result()
 
 
+def subscriber_names(listener, topic: str) -> set[str]:
+    """The nodes the listener's graph knows to subscribe `topic`."""
+    return {info.node_name for info in listener.node.get_subscriptions_info_by_topic(topic)}
+
+
 def change(listener, client, transition: int) -> bool:
     return call(listener, client, ChangeState.Request(transition=Transition(id=transition)), f"transition {transition}").success
 
@@ -51,16 +56,19 @@ def test_no_commands_while_inactive_and_commands_within_a_period_of_activation(t
                                       "command_subscribers": ["simulator"]})
         # reset on a fall: this test is about the lifecycle, and a real-time start starved by the
         # other processes starting beside it can make the healthy gait fall in its first seconds.
-        # The walk starts once the policy takes /joint_states: CI once saw the first command 1.65 s
-        # after activation, the policy's subscription unmatched until then.
-        graph.start("simulator", {"mode": "realtime", "on_fall": "reset",
-                                  "joint_state_subscribers": ["assist_policy", "test_listener"]})
+        # An unconfigured policy has no /joint_states subscription, so the walk waits for the listener only.
+        graph.start("simulator", {"mode": "realtime", "on_fall": "reset", "joint_state_subscribers": ["test_listener"]})
         assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "unconfigured"
         # matched with the (inactive) command publisher: its silence is then the node's, not discovery's
         listener.spin_until(lambda: command_sub.get_publisher_count() >= 1, 30, "the command publisher to match")
         listener.spin_until(lambda: clock["t"] > 0.5, 60, "the walk to run")
         assert commands == []  # unconfigured: silent
+        assert "assist_policy" not in subscriber_names(listener, ma.JOINT_STATES_TOPIC)
         assert change(listener, change_state, Transition.TRANSITION_CONFIGURE)
+        # configured: loaded, warm, and now subscribed (CI once saw the first command 1.65 s after
+        # activation with the subscription unmatched until then: wait for it to be known)
+        listener.spin_until(lambda: "assist_policy" in subscriber_names(listener, ma.JOINT_STATES_TOPIC), 30,
+                            "the policy's /joint_states subscription")
         listener.spin_until(lambda: clock["t"] > 1.0, 30, "more walking")
         assert commands == []  # configured but inactive: silent
         assert change(listener, change_state, Transition.TRANSITION_ACTIVATE)

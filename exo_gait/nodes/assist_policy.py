@@ -8,7 +8,8 @@ policy has them) and publishes 4 torques (N·m; hip_r, knee_r, hip_l, knee_l) on
 exoskeleton driver) takes. No joint states, no commands: the driver's timeout then gives zero torque.
 
 A managed (lifecycle) node, as ROS 2 drivers and controllers are: *configure* loads and warms up
-the policy; only while *active* does it publish commands; *deactivate* stops them (the driver's
+the policy and then subscribes /joint_states (a simulator or driver waiting for this node's
+subscription starts only once the policy can answer); only while *active* does it publish commands; *deactivate* stops them (the driver's
 50 ms timeout then brings the torque to zero) and *activate* resumes them with the next joint
 state, without restarting the process. With `autostart` (the default; `exo-gait up --inactive`
 turns it off) the node configures and activates itself; otherwise an operator drives it:
@@ -50,11 +51,10 @@ class AssistPolicyNode(LifecycleNode):
         self.p = p
         self.policy = None
         self.active = False
-        qos = stream_qos(p["qos_depth"])
+        self.qos = stream_qos(p["qos_depth"])
         # created at start, so discovery is done before the first command; silent unless active
-        self.pub = self.create_lifecycle_publisher(ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, qos)
-        self.inbox = Inbox(self, ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC, qos,
-                           self.on_joint_state)
+        self.pub = self.create_lifecycle_publisher(ma.topic_class(ma.COMMAND_TOPIC), ma.COMMAND_TOPIC, self.qos)
+        self.inbox = None  # the /joint_states subscription, made when configured (on_configure)
         self.period = float(p["control_period"])
         self.last_stamp = None
         self.published = 0
@@ -72,6 +72,11 @@ class AssistPolicyNode(LifecycleNode):
             self.get_logger().error(f"configure failed: {exc}")
             return TransitionCallbackReturn.FAILURE
         self.warm_up(p["warmup_calls"], p["torch_threads"])
+        # subscribed only once the policy is loaded and warm: a simulator (or driver) that waits for
+        # this node on /joint_states (`joint_state_subscribers`) then starts no walk it cannot answer
+        if self.inbox is None:
+            self.inbox = Inbox(self, ma.topic_class(ma.JOINT_STATES_TOPIC), ma.JOINT_STATES_TOPIC, self.qos,
+                               self.on_joint_state)
         self.get_logger().info(f"configured: policy {self.policy.name}, one command per {self.period} s")
         return TransitionCallbackReturn.SUCCESS
 
@@ -89,6 +94,9 @@ class AssistPolicyNode(LifecycleNode):
 
     def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
         self.policy = None
+        if self.inbox is not None:
+            self.destroy_subscription(self.inbox.sub)
+            self.inbox = None
         return TransitionCallbackReturn.SUCCESS
 
     def warm_up(self, calls: int, threads: int) -> None:
@@ -143,6 +151,9 @@ class AssistPolicyNode(LifecycleNode):
         executor = SingleThreadedExecutor(context=self.context)
         executor.add_node(self)
         while not stop:
+            if self.inbox is None:  # unconfigured: only the lifecycle services, parameters, clock
+                executor.spin_once(timeout_sec=0.02)
+                continue
             self.inbox.wait(0.02)
             executor.spin_once(timeout_sec=0)  # lifecycle services, parameters, clock
         executor.remove_node(self)

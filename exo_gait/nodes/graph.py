@@ -276,7 +276,8 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     wall0 = time.perf_counter()
     interrupted = False
     try:
-        waits = publisher_waits(bool(policy), True, RECORDED_BY_DEFAULT if record else ())
+        # an inactive (unconfigured) policy has no /joint_states subscription to wait for
+        waits = publisher_waits(bool(policy) and not inactive, True, RECORDED_BY_DEFAULT if record else ())
         graph.start("reflex_controller", {**common, **waits["reflex_controller"]})
         if policy:
             graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True, "autostart": not inactive,
@@ -288,7 +289,7 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         if record:
             graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
         graph.start("simulator", {**common, "mode": mode, "duration": float(duration), "on_fall": on_fall,
-                                  "require_policy": bool(policy) and mode == "lockstep" and not inactive,
+                                  "require_policy": bool(policy) and not inactive,
                                   **waits["simulator"]})
         interrupted = graph.watch("simulator")
     except KeyboardInterrupt:  # Ctrl-C while the nodes start

@@ -12,7 +12,9 @@ each period's command; deterministic (same /joint_states as the in-process Walke
 reflex controller pauses the simulation with a warning; a missing policy means zero exo torque,
 with a warning, until commands return.
 
-mode "realtime": paced by the wall clock. Step k starts at its slot t0 + k·dt (or at once when
+mode "realtime": paced by the wall clock from step 1: step 0 is a lock-step step (its excitations
+and, with require_policy, its command are waited for), so nodes still starting up cost no real
+time. Step k starts at its slot t0 + k·dt (or at once when
 behind), waits at most `excitation_wait` s for the answer to its own sensing (a soft lock-step:
 the muscles get this step's excitations unless the reflex controller misses the deadline, and
 then the latest ones, zero-order hold), takes the latest command (zero-order hold, as hardware
@@ -33,6 +35,7 @@ from exo_gait.model import MUSCLE_NAMES
 from exo_gait.muscles import MIN_ACTIVATION
 from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, subscribed, subscribers, write_summary
 from exo_gait.reflex.params import load_params, reflex_file_for
+from exo_gait.sim import NEXO
 from exo_gait.safety import DEFAULT_TIMEOUT, CommandGuard, reject
 
 PARAMETERS = {
@@ -47,7 +50,7 @@ PARAMETERS = {
     "command_wait": 0.25,  # s (wall, lockstep): longest wait for a period's command before zero torque
     "excitation_wait": 0.0009,  # s (wall, realtime): longest wait after a step's start for its excitations
     "excitation_warn": 1.0,  # s (wall, lockstep): warn (and re-send the sensing) after waiting this long
-    "require_policy": False,  # lockstep: wait at start until an assist policy publishes commands
+    "require_policy": False,  # wait at start for an assist policy's first command (lockstep: for every period's)
     "joint_state_subscribers": [],  # at start, wait until these nodes subscribe /joint_states (assist_policy, ...)
     "clock_subscribers": [],  # ... /clock (bag_recorder)
     "sensing_subscribers": ["reflex_controller"],  # ... /muscle_sensing (and bag_recorder when it records it)
@@ -69,8 +72,9 @@ class SimulatorNode(Node):
             raise ValueError(f"parameter on_fall is {p['on_fall']!r}; expected 'stop', 'reset' or 'continue'")
         reflex = str(reflex_file_for(p["condition"], p["reflex_file"]))
         self.walker = Walker([p["condition"]], load_params(reflex), WalkConfig())
-        self.walker.reset()
         self.sim = self.walker.sim
+        self.warm_up()
+        self.walker.reset()
         self.dt = self.sim.config.dt
         self.control_steps = max(1, round(p["control_period"] / self.dt))
         self.clock_steps = max(1, round(p["clock_period"] / self.dt))
@@ -103,6 +107,11 @@ class SimulatorNode(Node):
         self.wall_start = None
         self.wall_end = None
         self.get_logger().info(f"{p['condition']} with {reflex}, {p['mode']}, dt {self.dt} s")
+
+    def warm_up(self) -> None:
+        """One physics step before the walk (re)starts: a process's first step loads and compiles
+        the physics (~1.8 s here), which in real time would be lost from the first slots."""
+        self.sim.step(np.full((1, len(MUSCLE_NAMES)), MIN_ACTIVATION), np.zeros((1, NEXO)))
 
     # -- callbacks ---------------------------------------------------------------------------
     @property
@@ -176,7 +185,7 @@ class SimulatorNode(Node):
         last_warn = t0
         while not stop:
             ctrl = self.excitation_inbox.publisher_count() > 0 and self.pub_sensing.get_subscription_count() > 0
-            pol = not self.p["require_policy"] or self.p["mode"] != "lockstep" or (self.command_inbox.publisher_count() > 0
+            pol = not self.p["require_policy"] or (self.command_inbox.publisher_count() > 0
                                                    and self.pub_joints.get_subscription_count() > 0)
             subs = all(subscribed(self, pub, self.p[names]) for pub, names in waits)
             if ctrl and pol and subs:
@@ -282,12 +291,18 @@ class SimulatorNode(Node):
                 slot = self.wait_for_slot(slot)
             self.publish_period()
             self.publish_sensing()
-            if lockstep:
-                if self.total_steps % self.control_steps == 0:
+            if lockstep or self.total_steps == 0:
+                # real time too starts with a lock-step step: every node has answered step 0 (the
+                # reflex controller its excitations, a required policy its first command) before
+                # the wall clock runs, so no node still starting up costs the walk its first steps
+                if self.total_steps % self.control_steps == 0 and (lockstep or self.p["require_policy"]):
                     self.wait_command()
                 self.new_excitation = False
                 if not self.wait_excitation(stop):
                     break
+                if not lockstep:
+                    self.wall_start = slot = time.perf_counter()
+                    slot += self.dt
             else:
                 self.take_realtime_inputs()
                 slot += self.dt
