@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 import signal
+from pathlib import Path
 
 import pytest
 from rosgraph_msgs.msg import Clock
@@ -14,6 +15,7 @@ import msg_adapters as ma
 from ros_graph import Graph, Listener, domain_for, wait_for
 
 pytestmark = pytest.mark.ros
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture
@@ -53,7 +55,8 @@ def test_bad_and_stale_commands(graph_and_listener):
     assert graph.alive("simulator")
     assert graph.stop("simulator") == 0
     s = graph.summary("simulator")
-    assert s["commands"] == {"accepted": 2, "rejected": 2, "clamped": 1}, s
+    assert {k: s["commands"][k] for k in ("accepted", "rejected", "clamped")} == \
+        {"accepted": 2, "rejected": 2, "clamped": 1}, s
     log = graph.log("simulator")
     # faults are counted and logged at most once a second: the first at once, the rest at the stop
     assert "1 exo command(s) rejected and 0 clamped" in log and "expected 4 values" in log
@@ -88,6 +91,27 @@ def test_malformed_command_burst_leaves_the_realtime_walk_unaffected(graph_and_l
     assert s["commands"]["accepted"] == 0
     error_lines = [line for line in graph.log("simulator").splitlines() if "rejected and" in line]
     assert 1 <= len(error_lines) <= s["sim_time"] + 2  # one line a second, not one per message
+
+
+def test_a_realtime_walk_starts_once_its_slow_starting_nodes_answer(graph_and_listener):
+    """The simulator starts first; the reflex controller and a trained policy slow to configure
+    (3,000 warm-up inferences, a second or more) after it. Step 0 waits for them, so the real-time
+    walk has a command in every control period from the first: none goes stale at the start."""
+    graph, listener, clock = graph_and_listener
+    policy = str(REPO / "params/policies/gail_gp_short_hamstring_s0.pt")
+    duration = 2.0
+    graph.start("simulator", {"condition": "short_hamstring", "mode": "realtime", "duration": duration,
+                              "require_policy": True, "on_fall": "continue", "joint_state_subscribers": ["assist_policy"]})
+    graph.start("reflex_controller", {"condition": "short_hamstring"})
+    graph.start("assist_policy", {"policy": policy, "command_subscribers": ["simulator"], "warmup_calls": 3000})
+    wait_for(lambda: not graph.alive("simulator"), 120, "the walk to end")
+    assert graph.stop("simulator") == 0, graph.log("simulator")
+    s = graph.summary("simulator")
+    periods = round(duration / 0.01)
+    # a policy that had not answered step 0 would miss the periods of its load and warm-up (seconds)
+    assert s["commands"]["first_s"] == 0.0, s["commands"]  # the policy's answer to step 0 is step 0's
+    assert s["commands"]["accepted"] >= periods - 3 and s["commands"]["rejected"] == 0, s["commands"]
+    assert s["sim_time"] == pytest.approx(duration)
 
 
 @pytest.mark.parametrize("kill", [signal.SIGKILL])

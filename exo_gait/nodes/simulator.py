@@ -97,6 +97,7 @@ class SimulatorNode(Node):
         self.counts = {ma.CLOCK_TOPIC: 0, ma.JOINT_STATES_TOPIC: 0, ma.MUSCLE_SENSING_TOPIC: 0}
         self.received = {ma.EXCITATION_TOPIC: 0, ma.COMMAND_TOPIC: 0}
         self.policy_lost = False
+        self.first_command_s = None  # sim time s at which the first command was accepted
         self.sensing_sent = 0
         self.stale_steps = 0  # realtime: steps that held the previous excitations
         self.lateness_us: list[float] = []  # realtime: step start minus its wall-clock slot
@@ -137,6 +138,8 @@ class SimulatorNode(Node):
             self.note_command_fault(verdict)
         if verdict.accepted:
             self.new_command = True
+            if self.first_command_s is None:
+                self.first_command_s = self.now_s
             if self.policy_lost:
                 self.policy_lost = False
                 self.get_logger().info("exo commands are back; applying the assist policy's torques again")
@@ -367,7 +370,7 @@ class SimulatorNode(Node):
             "real_time_factor": self.now_s / wall if wall > 0 else None, "paused_s": self.paused_s,
             "published": dict(self.counts), "received": dict(self.received), "falls": self.falls,
             "commands": {"accepted": self.guard.accepted, "rejected": self.guard.rejected,
-                         "clamped": self.guard.clamped},
+                         "clamped": self.guard.clamped, "first_s": self.first_command_s},
         }
         if self.lateness_us:
             late = np.asarray(self.lateness_us)
