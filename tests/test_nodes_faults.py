@@ -239,3 +239,42 @@ def test_the_reflex_controller_answers_a_resent_sample_once_even_the_first(graph
     listener.spin_until(lambda: len(got) >= 3, 30, "the excitations of steps 0-2")
     listener.spin(1.0)
     assert len(got) == 3, f"{len(got)} excitations for 3 steps sent 3, 2 and 1 times"
+
+
+PRIORITY_PROBE = """
+import os, sys, threading
+from exo_gait.nodes.common import take_realtime_priority
+
+class Log:
+    def info(self, m): print("INFO", m)
+    def warn(self, m): print("WARN", m)
+
+class Node:
+    def get_logger(self): return Log()
+
+early = threading.Thread(target=threading.Event().wait, args=(5,), daemon=True)
+early.start()  # a thread made before, as the DDS threads are
+assert take_realtime_priority(Node(), 0) is False  # 0: left as it is
+taken = take_realtime_priority(Node(), int(sys.argv[1]))
+later = []
+t = threading.Thread(target=lambda: later.append(os.sched_getscheduler(0)))
+t.start(); t.join()
+print("POLICIES", os.sched_getscheduler(0), os.sched_getscheduler(early.native_id), later[0], os.SCHED_FIFO, taken)
+"""
+
+
+def test_realtime_priority_puts_every_thread_under_sched_fifo_or_says_why_not():
+    """In a process of its own: the loop's thread, a thread made before (as the DDS threads are)
+    and one made after all run SCHED_FIFO; where the system refuses, one warning and False."""
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", PRIORITY_PROBE, "10"], capture_output=True, text=True, timeout=60,
+                         cwd=REPO)
+    assert out.returncode == 0, out.stderr[-2000:]
+    policies = next(line for line in out.stdout.splitlines() if line.startswith("POLICIES")).split()[1:]
+    if policies[-1] == "True":
+        assert "INFO running under SCHED_FIFO priority 10" in out.stdout
+        assert policies[:3] == [policies[3]] * 3, out.stdout  # main, earlier and later thread
+    else:
+        assert "real-time priority 10 (SCHED_FIFO) not taken" in out.stdout and "CAP_SYS_NICE" in out.stdout

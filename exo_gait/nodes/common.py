@@ -207,6 +207,28 @@ def spin_until_stopped(node: Node, stop: StopFlag, step_s: float = 0.05) -> None
         executor.remove_node(node)
 
 
+def take_realtime_priority(node: Node, priority: int) -> bool:
+    """Put every thread of this process (its loop, the DDS threads) under SCHED_FIFO at
+    `priority` (1-99; 0: leave them as they are), as ros2_control's `thread_priority` does for
+    its update loop: a 1 kHz loop then keeps its slots while other processes load the cores. Where
+    the process may not (no CAP_SYS_NICE or rtprio limit), one warning and normal priority.
+    Threads made later inherit it. True when taken."""
+    if priority <= 0:
+        return False
+    import os
+
+    try:
+        param = os.sched_param(int(priority))
+        for tid in os.listdir("/proc/self/task"):
+            os.sched_setscheduler(int(tid), os.SCHED_FIFO, param)
+    except (AttributeError, OSError) as exc:  # not Linux, or not permitted
+        node.get_logger().warn(f"real-time priority {priority} (SCHED_FIFO) not taken: {exc}; running at normal "
+                               "priority (allow it with CAP_SYS_NICE or an rtprio limit in /etc/security/limits.conf)")
+        return False
+    node.get_logger().info(f"running under SCHED_FIFO priority {priority}")
+    return True
+
+
 def run(node_class: Callable[[], Node], args=None, body: Callable[[Node, StopFlag], None] | None = None) -> int:
     """main() of a node: init without rclpy's signal handlers, build, spin (or `body`), finish
     (`node.finish()` when it has one), shut down. Exceptions are logged, never re-raised past here."""

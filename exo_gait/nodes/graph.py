@@ -77,6 +77,9 @@ RECORDED_BY_DEFAULT = ("/clock", "/joint_states", "/exo_effort_controller/comman
 """The bag_recorder node's default topics."""
 
 
+REALTIME_PRIORITY = 50  # SCHED_FIFO priority of the 1 kHz loop's nodes in realtime mode (ros2_control's default)
+
+
 def publisher_waits(policy: bool, evaluator: bool, record_topics=()) -> dict[str, dict]:
     """Per node, the subscribing nodes each of its publishers waits for before its first message
     (node parameters): a reliable publisher only delivers to subscriptions it has matched, so
@@ -253,7 +256,7 @@ def check_graph_inputs(condition: str, policy: str | None, reference_bag: str | 
 def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "lockstep", duration: float = 10.0,
        record: str | None = None, domain_id: int | None = None, reference_bag: str | None = None,
        run_dir: str | None = None, overwrite: bool = False, inactive: bool = False, on_fall: str = "stop",
-       announce: Callable[[int], None] | None = None) -> dict:
+       announce: Callable[[int], None] | None = None, realtime_priority: int = REALTIME_PRIORITY) -> dict:
     """Run the graph for `duration` s of sim time (0: until Ctrl-C); returns the summary dict.
 
     condition: patient condition. policy: "zero", "pd", a policy file, or None (no assist_policy
@@ -262,7 +265,8 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     inactive: leave the assist_policy node unconfigured for an operator to activate (lifecycle).
     on_fall: what the simulator does when the model falls: "stop" (the graph ends), "reset" (the
     walk restarts) or "continue". announce: called with the domain in use once the input is
-    checked, before any node starts.
+    checked, before any node starts. realtime_priority: in realtime mode, the SCHED_FIFO priority
+    of the simulator and the reflex controller, the 1 kHz loop (0: normal priority).
     """
     if mode not in ("lockstep", "realtime"):
         raise ValueError(f"mode {mode!r}: expected 'lockstep' or 'realtime'")
@@ -278,7 +282,8 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     try:
         # an inactive (unconfigured) policy has no /joint_states subscription to wait for
         waits = publisher_waits(bool(policy) and not inactive, True, RECORDED_BY_DEFAULT if record else ())
-        graph.start("reflex_controller", {**common, **waits["reflex_controller"]})
+        priority = {"realtime_priority": int(realtime_priority)} if mode == "realtime" else {}
+        graph.start("reflex_controller", {**common, **priority, **waits["reflex_controller"]})
         if policy:
             graph.start("assist_policy", {"policy": str(policy), "use_sim_time": True, "autostart": not inactive,
                                           **waits["assist_policy"]})
@@ -289,7 +294,7 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         if record:
             graph.start("bag_recorder", {"output": str(record), "overwrite": bool(overwrite)})
         graph.start("simulator", {**common, "mode": mode, "duration": float(duration), "on_fall": on_fall,
-                                  "require_policy": bool(policy) and not inactive,
+                                  "require_policy": bool(policy) and not inactive, **priority,
                                   **waits["simulator"]})
         interrupted = graph.watch("simulator")
     except KeyboardInterrupt:  # Ctrl-C while the nodes start
@@ -368,6 +373,9 @@ def build_parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentP
                    help="leave the assist_policy (lifecycle) node unconfigured: an operator activates it")
     p.add_argument("--on-fall", choices=["stop", "reset", "continue"], default="stop",
                    help="when the model falls: stop the graph, reset the walk, or continue (default stop)")
+    p.add_argument("--realtime-priority", type=int, default=REALTIME_PRIORITY, metavar="N",
+                   help="realtime: SCHED_FIFO priority (1-99) of the simulator and reflex controller, where the "
+                        f"system permits it; 0: normal priority (default {REALTIME_PRIORITY})")
     p.add_argument("--json", action="store_true", help="print JSON")
     return p
 
@@ -379,6 +387,7 @@ def main(argv: list[str] | None = None) -> int:
 def run_from_args(args: argparse.Namespace) -> int:
     result = up(args.condition, None if args.policy == "none" else args.policy, args.mode, args.duration,
                 args.record, args.domain_id, args.reference_bag, inactive=args.inactive, on_fall=args.on_fall,
+                realtime_priority=args.realtime_priority,
                 announce=lambda domain: print(f"[exo-gait up] ROS_DOMAIN_ID {domain}", file=sys.stderr, flush=True))
     if args.json:
         print(json.dumps(result, indent=2, default=str))

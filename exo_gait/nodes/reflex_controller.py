@@ -14,7 +14,8 @@ from rclpy.node import Node
 
 import msg_adapters as ma
 from exo_gait.model import MUSCLE_NAMES, leg_length
-from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, wait_subscribers, write_summary
+from exo_gait.nodes.common import (Inbox, StopFlag, declare, run, stream_qos, take_realtime_priority, wait_subscribers,
+                                   write_summary)
 from exo_gait.reflex.controller import ReflexController, ReflexSensors
 from exo_gait.reflex.params import load_init_state, load_params, reflex_file_for
 
@@ -26,6 +27,7 @@ PARAMETERS = {
     "leg_state_subscribers": [],  # the same for /leg_states (bag_recorder)
     "start_timeout": 30.0,  # s (wall): longest wait for them
     "qos_depth": 1000,
+    "realtime_priority": 0,  # SCHED_FIFO priority of the process (1-99; 0: normal), where permitted
     "summary_path": "",
 }
 
@@ -52,6 +54,7 @@ class ReflexControllerNode(Node):
         self.counts = {ma.EXCITATION_TOPIC: 0, ma.LEG_STATES_TOPIC: 0}
         self.updates = 0
         self.get_logger().info(f"GH2010 reflexes from {reflex}, leg length {self.controller.leg_length:.4f} m")
+        take_realtime_priority(self, p["realtime_priority"])
 
     def warm_up(self) -> None:
         """One update on a neutral sample, so the first real one costs no loading or compiling."""

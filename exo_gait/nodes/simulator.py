@@ -33,7 +33,8 @@ import msg_adapters as ma
 from exo_gait.gait.walk import WalkConfig, Walker, reflex_sensors
 from exo_gait.model import MUSCLE_NAMES
 from exo_gait.muscles import MIN_ACTIVATION
-from exo_gait.nodes.common import Inbox, StopFlag, declare, run, stream_qos, subscribed, subscribers, write_summary
+from exo_gait.nodes.common import (Inbox, StopFlag, declare, run, stream_qos, subscribed, subscribers,
+                                   take_realtime_priority, write_summary)
 from exo_gait.reflex.params import load_params, reflex_file_for
 from exo_gait.sim import NEXO
 from exo_gait.safety import DEFAULT_TIMEOUT, CommandGuard, reject
@@ -57,6 +58,7 @@ PARAMETERS = {
     "start_timeout": 30.0,  # s (wall): longest wait for the reflex controller (and policy) at start
     "on_fall": "stop",  # "stop" (exit), "reset" (restart the walk) or "continue"
     "qos_depth": 1000,
+    "realtime_priority": 0,  # realtime: SCHED_FIFO priority of the process (1-99; 0: normal), where permitted
     "summary_path": "",  # JSON run summary written at exit
 }
 
@@ -108,6 +110,8 @@ class SimulatorNode(Node):
         self.wall_start = None
         self.wall_end = None
         self.get_logger().info(f"{p['condition']} with {reflex}, {p['mode']}, dt {self.dt} s")
+        if p["mode"] == "realtime":
+            take_realtime_priority(self, p["realtime_priority"])
 
     def warm_up(self) -> None:
         """One physics step before the walk (re)starts: a process's first step loads and compiles
