@@ -4,7 +4,9 @@ record:=true bag:=bags/recording
 
 autostart:=false leaves assist_policy (a lifecycle node) unconfigured for an operator
 (`ros2 lifecycle set /assist_policy configure`, then `activate`), as `exo-gait up --inactive`;
-the simulator then does not wait for its commands. on_fall:=reset restarts a fallen walk."""
+the simulator then does not wait for its commands. on_fall:=reset restarts a fallen walk.
+realtime_priority:=50 runs the simulator (in realtime mode) and the reflex controller under
+SCHED_FIFO, as `exo-gait up --mode realtime` does, where the system permits it."""
 import os
 
 from ament_index_python.packages import get_package_share_directory
@@ -28,9 +30,11 @@ def generate_launch_description():
         DeclareLaunchArgument("reference_bag", default_value="bags/healthy"),
         DeclareLaunchArgument("autostart", default_value="true"),
         DeclareLaunchArgument("on_fall", default_value="stop"),
+        DeclareLaunchArgument("realtime_priority", default_value="0"),
     ]
+    priority = {"realtime_priority": LaunchConfiguration("realtime_priority")}
     nodes = [
-        Node(package="exo_gait", executable="reflex_controller", parameters=[params, {"condition": condition}]),
+        Node(package="exo_gait", executable="reflex_controller", parameters=[params, {"condition": condition, **priority}]),
         Node(package="exo_gait", executable="assist_policy",
              parameters=[params, {"policy": LaunchConfiguration("policy"), "use_sim_time": True,
                                   "autostart": LaunchConfiguration("autostart")}]),
@@ -41,6 +45,6 @@ def generate_launch_description():
         Node(package="exo_gait", executable="simulator",
              parameters=[params, {"condition": condition, "mode": LaunchConfiguration("mode"),
                                   "duration": LaunchConfiguration("duration"), "on_fall": LaunchConfiguration("on_fall"),
-                                  "require_policy": LaunchConfiguration("autostart")}]),
+                                  "require_policy": LaunchConfiguration("autostart"), **priority}]),
     ]
     return LaunchDescription(args + nodes)

@@ -14,17 +14,19 @@ simulator:
     torque_limit: 50.0          # N·m clamp of exo commands
     command_wait: 0.25          # s wall (lockstep): longest wait for a period's command
     excitation_warn: 1.0        # s wall (lockstep): warn when the reflex controller is silent this long
-    require_policy: false       # lockstep: wait at start for an assist policy
+    require_policy: false       # wait at start for an assist policy's first command (lockstep: every period's)
     # joint_state_subscribers: [assist_policy]  # at start, wait for these nodes to subscribe /joint_states
     start_timeout: 30.0         # s wall: longest wait for peers at start
     on_fall: stop               # stop | reset | continue
     qos_depth: 1000
+    realtime_priority: 0        # realtime: SCHED_FIFO priority 1-99 where permitted (exo-gait up --mode realtime: 50)
 reflex_controller:
   ros__parameters:
     condition: healthy
     reflex_file: ""
     leg_state_period: 0.01      # s between /leg_states messages
     qos_depth: 1000
+    realtime_priority: 0        # SCHED_FIFO priority 1-99 where permitted (exo-gait up --mode realtime: 50)
 assist_policy:
   ros__parameters:
     use_sim_time: true
