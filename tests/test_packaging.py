@@ -100,3 +100,16 @@ def test_foxglove_layout_reads_only_topics_and_fields_an_exo_gait_bag_has():
     # the layout's panels are all placed
     placed = re.findall(r'"(\w+![\w]+)"', json.dumps(layout["layout"]))
     assert set(placed) == set(layout["configById"])
+
+
+def test_nodes_yaml_names_only_parameters_the_nodes_declare():
+    """params/nodes.yaml (ROS form) sets each node's parameters; a misspelt or stale key would set
+    nothing, silently."""
+    import importlib
+
+    import yaml
+
+    data = yaml.safe_load((REPO / "params/nodes.yaml").read_text())
+    for node, section in data.items():
+        declared = set(importlib.import_module(f"exo_gait.nodes.{node}").PARAMETERS) | {"use_sim_time"}
+        assert set(section["ros__parameters"]) <= declared, (node, set(section["ros__parameters"]) - declared)
