@@ -9,9 +9,9 @@ exoskeleton driver) takes. No joint states, no commands: the driver's timeout th
 
 A managed (lifecycle) node, as ROS 2 drivers and controllers are: *configure* loads and warms up
 the policy and then subscribes /joint_states (a simulator or driver waiting for this node's
-subscription starts only once the policy can answer); only while *active* does it publish commands; *deactivate* stops them (the driver's
-50 ms timeout then brings the torque to zero) and *activate* resumes them with the next joint
-state, without restarting the process. With `autostart` (the default; `exo-gait up --inactive`
+subscription starts only once the policy can answer); only while *active* does it publish
+commands; *deactivate* stops them (the driver's 50 ms timeout then brings the torque to zero) and
+*activate* resumes them with the next joint state, without restarting the process. With `autostart` (the default; `exo-gait up --inactive`
 turns it off) the node configures and activates itself; otherwise an operator drives it:
 `ros2 lifecycle set /assist_policy configure`, `... activate`, `... deactivate`.
 """

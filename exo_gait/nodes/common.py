@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import signal
 import time
 from pathlib import Path
@@ -215,8 +216,6 @@ def take_realtime_priority(node: Node, priority: int) -> bool:
     Threads made later inherit it. True when taken."""
     if priority <= 0:
         return False
-    import os
-
     try:
         param = os.sched_param(int(priority))
         for tid in os.listdir("/proc/self/task"):

@@ -36,8 +36,8 @@ from exo_gait.muscles import MIN_ACTIVATION
 from exo_gait.nodes.common import (Inbox, StopFlag, declare, run, stream_qos, subscribed, subscribers,
                                    take_realtime_priority, write_summary)
 from exo_gait.reflex.params import load_params, reflex_file_for
-from exo_gait.sim import NEXO
 from exo_gait.safety import DEFAULT_TIMEOUT, CommandGuard, reject
+from exo_gait.sim import NEXO
 
 PARAMETERS = {
     "condition": "healthy",  # impairment condition (exo_gait.impairments)
