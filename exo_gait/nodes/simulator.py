@@ -193,7 +193,7 @@ class SimulatorNode(Node):
         while not stop:
             ctrl = self.excitation_inbox.publisher_count() > 0 and self.pub_sensing.get_subscription_count() > 0
             pol = not self.p["require_policy"] or (self.command_inbox.publisher_count() > 0
-                                                   and self.pub_joints.get_subscription_count() > 0)
+                                                  and self.pub_joints.get_subscription_count() > 0)
             subs = all(subscribed(self, pub, self.p[names]) for pub, names in waits)
             if ctrl and pol and subs:
                 break
