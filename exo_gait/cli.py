@@ -218,6 +218,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         popsize=args.popsize, seed=args.seed, duration=args.duration, variants=args.variants,
         nthread=args.nthread, objective=args.objective, rel_std=args.rel_std, init_noise=args.init_noise,
         delay_jitter=args.delay_jitter, push=args.push, push_time=args.push_time, aggregate=args.aggregate,
+        judge=args.judge,
         resample=args.resample, proximity=args.proximity, proximity_to=args.proximity_to,
     )
     result = run_optimization(cfg, command=command_line())
@@ -297,6 +298,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--push-time", type=float, default=4.0, metavar="S", help="time of the first push, s (default 4)")
     p.add_argument("--aggregate", choices=["worst", "q90", "q75", "mean"], default="mean",
                    help="score of a candidate over its variants (default mean; worst for a robust search)")
+    p.add_argument("--judge", choices=["aggregate", "nominal"], default="aggregate",
+                   help="aggregate: every term from the aggregated walk (default); nominal: the fall term "
+                        "aggregated over the variants, the gait's shape (speed, ground force, stance, ranges) "
+                        "from the unperturbed walk")
     p.add_argument("--resample", action="store_true",
                    help="draw the variants' initial-state noise anew every generation (default: fixed seeds)")
     p.add_argument("--proximity", type=float, default=0.0, metavar="W",

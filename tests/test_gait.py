@@ -8,7 +8,7 @@ import pytest
 
 from exo_gait.bags import read_gait_bag
 from exo_gait.gait.measure import ObjectiveWeights, gait_stats, objective
-from exo_gait.gait.optimize import OptimizeConfig, run_optimization
+from exo_gait.gait.optimize import Evaluator, OptimizeConfig, run_optimization
 from exo_gait.gait.run import Push, record_bag, walk_command, walk_conditions
 from exo_gait.gait.walk import INITIAL_LOAD, PELVIS_TY, Walker, WalkTrace, walk
 from exo_gait.model import DOF_NAMES
@@ -150,19 +150,40 @@ def test_objective_rewards_walking_longer_and_at_the_target_speed():
     assert objective(good, w)["total"] < objective(slow, w)["total"] < objective(fell, w)["total"]
 
 
-def test_optimization_resumes_where_it_stopped(tmp_path):
-    common = dict(popsize=4, duration=0.6, t_start=0.2, variants=2, nthread=1, init=HEALTHY)
-    straight = run_optimization(OptimizeConfig(out=str(tmp_path / "a.yaml"), generations=3, **common), quiet=True)
-    run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=2, **common), quiet=True)
+def test_optimization_resumes_where_it_stopped_on_any_thread_count(tmp_path):
+    common = dict(popsize=4, duration=0.6, t_start=0.2, variants=2, init=HEALTHY)
+    straight = run_optimization(OptimizeConfig(out=str(tmp_path / "a.yaml"), generations=3, nthread=1, **common), quiet=True)
+    run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=2, nthread=1, **common), quiet=True)
     with pytest.raises(ValueError, match="another configuration"):
-        run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=3, seed=9, **common), quiet=True)
-    resumed = run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=3, **common), quiet=True)
+        run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=3, seed=9, nthread=1, **common), quiet=True)
+    # freed cores can join a stopped search: the walks, so the search, do not depend on the threads
+    resumed = run_optimization(OptimizeConfig(out=str(tmp_path / "b.yaml"), generations=3, nthread=2, **common), quiet=True)
     assert resumed["generations"] == 3
     assert resumed["best_score"] == straight["best_score"]
     a = [json.loads(line)["best"] for line in (tmp_path / "a.history.jsonl").read_text().splitlines()]
     b = [json.loads(line)["best"] for line in (tmp_path / "b.history.jsonl").read_text().splitlines()]
     assert a == b
     assert load_params(tmp_path / "b.yaml").shape == (len(GH2010.names),)
+
+
+def test_judging_the_nominal_walk_scores_the_shape_unperturbed_and_the_falls_over_all(healthy_params):
+    """--judge nominal: a candidate's score is its unperturbed walk's terms with the fall term of the
+    worst walk; hard pushes change the score only through falls, where the default's scoring walk
+    brings its own (recovery-step) ground force and speed."""
+    pop = np.stack([healthy_params, healthy_params * 1.02])
+    common = dict(out="unused.yaml", popsize=2, duration=1.5, t_start=0.2, nthread=2, init=HEALTHY,
+                  push=30.0, push_time=0.4, aggregate="worst", init_noise=0.03)
+    alone, alone_parts = Evaluator(OptimizeConfig(variants=1, **common))(pop)
+    nominal, nominal_parts = Evaluator(OptimizeConfig(variants=3, judge="nominal", **common))(pop)
+    aggregate, aggregate_parts = Evaluator(OptimizeConfig(variants=3, **common))(pop)
+    assert all(p["fall"] == 0 for p in alone_parts)
+    assert all(p["fell"] >= 1 for p in nominal_parts)  # a 30 N·s push fells one variant of each
+    falls = np.array([p["fall"] for p in nominal_parts])
+    np.testing.assert_allclose(nominal, alone + falls)
+    assert [p["grf"] for p in nominal_parts] == [p["grf"] for p in alone_parts]
+    assert [p["grf"] for p in aggregate_parts] != [p["grf"] for p in alone_parts]
+    with pytest.raises(ValueError, match="judge"):
+        OptimizeConfig(out="unused.yaml", judge="median")
 
 
 def test_walk_command_reports_the_gait_and_records_a_bag(tmp_path):

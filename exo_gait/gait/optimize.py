@@ -12,6 +12,11 @@ delays (Walker). Every candidate meets the same perturbations within a generatio
 drawn anew each generation; with `resample`, the initial-state noise too, so that the search
 cannot fit a fixed set of starts). A candidate's score aggregates `measure.objective` over its
 variants: `aggregate` = worst (the default of a robust search), q75 / q90 (that quantile), or mean.
+With `judge = "nominal"` only the fall term is aggregated over the variants, and every other term
+(speed, ground force, stance, ranges, ...) is that of variant 0: the gait's shape is judged on the
+unperturbed walk, its survival on all of them. A push or a noisy start makes the recovery steps land
+hard and the stride irregular, so under the default (`judge = "aggregate"`, every term of the scoring
+walk) the ground-force and stance targets are met only by gaits that also land softly after a push.
 With `proximity` > 0 the score adds proximity × mean over the optimized parameters of
 ((p − p_ref) / max(|p_ref|, 0.05))², p_ref from `proximity_to` (default the start point): a
 patient's gains stay close to the healthy ones, so its gait keeps the impairment's shape. Search runs in normalized coordinates
@@ -26,7 +31,7 @@ import pickle
 import shlex
 import sys
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import MISSING, asdict, dataclass, fields
 from pathlib import Path
 
 import cma
@@ -58,6 +63,7 @@ class OptimizeConfig:
     push: float = 0.0  # N·s: horizontal push on the pelvis of variants 1, 2, 4, 5, ... (0: none)
     push_time: float = 4.0  # s: time of the first push
     aggregate: str = "mean"  # over a candidate's variants: worst, q90, q75 or mean
+    judge: str = "aggregate"  # terms of the aggregated walk ("aggregate") or the shape from variant 0 ("nominal")
     resample: bool = False  # draw the initial-state noise anew each generation (same for all candidates)
     proximity: float = 0.0  # × mean squared relative change of the gains from `proximity_to` (a patient adapts little)
     proximity_to: str = ""  # reference parameters of the proximity term ("" = init)
@@ -74,6 +80,8 @@ class OptimizeConfig:
             self.weights = OBJECTIVES[self.objective]
         if self.aggregate not in AGGREGATES:
             raise ValueError(f"aggregate must be one of {sorted(AGGREGATES)}, got {self.aggregate!r}")
+        if self.judge not in JUDGES:
+            raise ValueError(f"judge must be one of {JUDGES}, got {self.judge!r}")
 
 
 AGGREGATES = {
@@ -82,6 +90,9 @@ AGGREGATES = {
     "q75": lambda x: np.quantile(x, 0.75, axis=1),
     "mean": lambda x: x.mean(axis=1),
 }
+
+
+JUDGES = ("aggregate", "nominal")
 
 
 def optimized_names() -> list[str]:
@@ -122,11 +133,18 @@ class Evaluator:
         trace = walk(w, cfg.duration, period=0.002)
         parts = [objective(s, cfg.weights) for s in gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]), cfg.weights.grf_max)]
         per_walk = np.array([p["total"] for p in parts]).reshape(pop, cfg.variants)
-        totals = AGGREGATES[cfg.aggregate](per_walk)
+        if cfg.judge == "nominal":
+            falls = AGGREGATES[cfg.aggregate](np.array([p["fall"] for p in parts]).reshape(pop, cfg.variants))
+            totals = per_walk[:, 0] - np.array([parts[c * cfg.variants]["fall"] for c in range(pop)]) + falls
+        else:
+            totals = AGGREGATES[cfg.aggregate](per_walk)
         per_candidate = []
         for c in range(pop):
             group = parts[c * cfg.variants : (c + 1) * cfg.variants]
-            if cfg.aggregate == "mean":
+            if cfg.judge == "nominal":  # the nominal walk's terms with the aggregated fall term
+                per_candidate.append(dict(group[0], fall=float(falls[c]), total=float(totals[c]),
+                                          fell=float(sum(g["fall"] > 0 for g in group))))
+            elif cfg.aggregate == "mean":
                 per_candidate.append({k: float(np.mean([g[k] for g in group])) for k in group[0]})
             else:  # the walk whose score is nearest the aggregate, and how many of the walks fell
                 nearest = group[int(np.argmin(np.abs(per_walk[c] - totals[c])))]
@@ -135,8 +153,11 @@ class Evaluator:
 
 
 def _resumable(config: dict) -> dict:
-    """The settings a checkpoint must share with the run that resumes it (more generations is fine)."""
-    return {k: v for k, v in config.items() if k != "generations"}
+    """The settings a checkpoint must share with the run that resumes it: more generations is fine,
+    and so is another thread count (the batch's walks do not depend on it); a setting added since the
+    checkpoint was written counts as its default."""
+    defaults = {f.name: f.default for f in fields(OptimizeConfig) if f.default is not MISSING}
+    return {k: v for k, v in {**defaults, **config}.items() if k not in ("generations", "nthread")}
 
 
 def _atomic_write(path: Path, data: bytes) -> None:
