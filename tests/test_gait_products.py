@@ -142,3 +142,33 @@ def test_patient_robustness_counts_of_docs_gaits_md():
     falling = _patient_falling_seeds(list(range(1, 21)))
     print({c: sorted(s) for c, s in falling.items()})
     assert falling == PATIENT_FALLING_SEEDS
+
+
+def _weight_transfer():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("weight_transfer", REPO / "tools" / "weight_transfer.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_weight_transfer_measures_double_support_and_skips_a_lift_off_touch():
+    """tools/weight_transfer.py: a right heel strike at 2.5 s with the left foot off 40 ms later,
+    and a 3 ms touch of the left toe right after its lift-off, which is no strike."""
+    dt, load = 0.001, np.zeros((4000, 2))
+    load[:2540, 1] = 0.8  # the trailing (left) leg until 40 ms after the strike
+    load[2543:2546, 1] = 0.1  # its toe touches down again for 3 ms
+    load[2500:, 0] = np.linspace(0.05, 1.2, 1500)  # the leading (right) leg from its strike on
+    fig = _weight_transfer().transfer(load, dt)
+    assert fig["strikes"] == 1
+    assert fig["double_support_ms"] == 40.0
+    assert fig["trailing_at_strike_bw"] == 0.8
+    assert fig["leading_at_30ms_bw"] == pytest.approx(load[2530, 0])
+
+
+def test_weight_transfer_of_the_healthy_set_is_the_row_docs_gaits_md_states():
+    table = (REPO / "docs" / "gaits.md").read_text()
+    line = next(l for l in table.splitlines() if l.startswith("| healthy.yaml (committed) |"))
+    row = _weight_transfer().row(REPO / "params" / "reflex" / "healthy.yaml", "healthy.yaml (committed)", seeds=0)
+    assert row.split("|")[2:8] == line.split("|")[2:8]  # speed, peak GRF, stance, transfer figures

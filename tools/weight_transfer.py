@@ -1,0 +1,92 @@
+"""How the weight passes from the trailing to the leading leg at heel strike, for a reflex set and
+variants of one of its gains: the data behind docs/gaits.md's "Why the ground force is high".
+
+    python tools/weight_transfer.py                                # the committed healthy set
+    python tools/weight_transfer.py --vary stance_load_threshold=0.1,0.2,0.3,0.5 --seeds 20
+
+Per set, one 10 s walk from the exact start sampled every 1 ms (a physics step): the peak vertical
+ground force (body weights) after 2 s, the stance fraction, and per heel strike of either leg in
+2–10 s (its load rising over CONTACT_LOAD for at least 100 ms), means over the strikes: the trailing leg's load at the
+strike, the leading leg's load 30 ms later, and the double support (ms until the trailing leg
+carries less than CONTACT_LOAD). With --seeds N, the falls of N 15 s walks from starts with 0.03 rad
+initial-state noise (seeds 1..N, `exo-gait robustness`).
+"""
+from __future__ import annotations
+
+import argparse
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from exo_gait.gait.measure import CONTACT_LOAD, gait_stats
+from exo_gait.gait.run import robustness_command
+from exo_gait.gait.walk import Walker, WalkConfig, walk
+from exo_gait.reflex.params import load_params
+from exo_gait.sim import SimConfig
+
+HEALTHY = "params/reflex/healthy.yaml"
+
+
+def transfer(leg_load: np.ndarray, dt: float, t_start: float = 2.0) -> dict:
+    """Mean weight-transfer figures over the heel strikes in `leg_load` (T, 2) body weights."""
+    on = leg_load > CONTACT_LOAD
+    rows = []
+    for lead in range(2):
+        trail = 1 - lead
+        strikes = np.flatnonzero(on[1:, lead] & ~on[:-1, lead]) + 1
+        for k in strikes[strikes * dt >= t_start]:
+            if k + int(0.3 / dt) > len(leg_load) or not on[k, trail] or not on[k : k + int(0.1 / dt), lead].all():
+                continue  # the walk's end, or a toe touching the ground again for a moment at lift-off
+            off = int(np.argmax(~on[k:, trail]))
+            rows.append((leg_load[k, trail], leg_load[k + int(0.03 / dt), lead], off * dt * 1e3))
+    trailing, leading, double = np.mean(rows, axis=0) if rows else (np.nan,) * 3
+    return {"strikes": len(rows), "trailing_at_strike_bw": trailing, "leading_at_30ms_bw": leading,
+            "double_support_ms": double}
+
+
+def with_gain(reflex: str, name: str, value: float, folder: Path) -> Path:
+    doc = yaml.safe_load(Path(reflex).read_text())
+    gains = doc["reflex_controller"]["ros__parameters"]["gains"]
+    if name not in gains:
+        raise SystemExit(f"{reflex} has no gain {name!r}")
+    gains[name] = value
+    path = folder / f"{name}={value}.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+def row(reflex: Path, label: str, seeds: int) -> str:
+    walker = Walker(["healthy"], load_params(reflex), WalkConfig(sim=SimConfig(nthread=1)))
+    walker.reset()
+    trace = walk(walker, 10.0, period=walker.sim.config.dt)
+    stats = gait_stats(trace)[0]
+    fig = transfer(trace.leg_load[0], walker.sim.config.dt)
+    falls = "–"
+    if seeds:
+        falls = f"{robustness_command('healthy', str(reflex), f'1-{seeds}', 0.03, 15.0)['falls']} of {seeds}"
+    walked = f"falls at {stats.fall_time:.2f} s" if stats.fell else f"{stats.mean_speed:.2f}"
+    return (f"| {label} | {walked} | {stats.peak_grf_bw:.2f} | {stats.stance_fraction:.3f} | "
+            f"{fig['trailing_at_strike_bw']:.2f} | {fig['leading_at_30ms_bw']:.2f} | {fig['double_support_ms']:.0f} | {falls} |")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--reflex", default=HEALTHY, help=f"reflex set (default {HEALTHY})")
+    p.add_argument("--vary", metavar="NAME=V1,V2,...", help="one gain, each value in its own row")
+    p.add_argument("--seeds", type=int, default=0, help="also count falls over this many noisy starts (default 0)")
+    args = p.parse_args()
+    print("| set | speed (m/s) | peak GRF (BW) | stance | trailing leg at strike (BW) | leading leg +30 ms (BW) "
+          "| double support (ms) | falls, 0.03 rad, 15 s |")
+    print("|---|---|---|---|---|---|---|---|")
+    print(row(Path(args.reflex), Path(args.reflex).name, args.seeds))
+    if args.vary:
+        name, values = args.vary.split("=", 1)
+        with tempfile.TemporaryDirectory() as folder:
+            for value in (float(v) for v in values.split(",")):
+                print(row(with_gain(args.reflex, name, value, Path(folder)), f"{name} = {value:g}", args.seeds))
+
+
+if __name__ == "__main__":
+    main()
