@@ -2,13 +2,13 @@
 variants of one of its gains: the data behind docs/gaits.md's "Why the ground force is high".
 
     python tools/weight_transfer.py                                # the committed healthy set
-    python tools/weight_transfer.py --vary stance_load_threshold=0.1,0.2,0.3,0.5 --seeds 20
+    python tools/weight_transfer.py --vary stance_load_threshold=0.1,0.2,0.3,0.4 --seeds 20
 
 Per set, one 10 s walk from the exact start sampled every 1 ms (a physics step): the peak vertical
 ground force (body weights) after 2 s, the stance fraction, and per heel strike of either leg in
-2–10 s (its load rising over CONTACT_LOAD for at least 100 ms), means over the strikes: the trailing leg's load at the
-strike, the leading leg's load 30 ms later, and the double support (ms until the trailing leg
-carries less than CONTACT_LOAD). With --seeds N, the falls of N 15 s walks from starts with 0.03 rad
+2–10 s (its load rising over CONTACT_LOAD for at least 100 ms), means over the strikes: the
+trailing leg's load at the strike, the leading leg's load 30 ms later, and the double support (ms
+until the trailing leg carries less than CONTACT_LOAD); a walk that falls has only its fall time. With --seeds N, the falls of N 15 s walks from starts with 0.03 rad
 initial-state noise (seeds 1..N, `exo-gait robustness`).
 """
 from __future__ import annotations
@@ -66,8 +66,9 @@ def row(reflex: Path, label: str, seeds: int) -> str:
     falls = "–"
     if seeds:
         falls = f"{robustness_command('healthy', str(reflex), f'1-{seeds}', 0.03, 15.0)['falls']} of {seeds}"
-    walked = f"falls at {stats.fall_time:.2f} s" if stats.fell else f"{stats.mean_speed:.2f}"
-    return (f"| {label} | {walked} | {stats.peak_grf_bw:.2f} | {stats.stance_fraction:.3f} | "
+    if stats.fell:
+        return f"| {label} | falls at {stats.fall_time:.2f} s | – | – | – | – | – | {falls} |"
+    return (f"| {label} | {stats.mean_speed:.2f} | {stats.peak_grf_bw:.2f} | {stats.stance_fraction:.3f} | "
             f"{fig['trailing_at_strike_bw']:.2f} | {fig['leading_at_30ms_bw']:.2f} | {fig['double_support_ms']:.0f} | {falls} |")
 
 
