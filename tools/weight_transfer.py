@@ -18,12 +18,10 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from exo_gait.gait.measure import CONTACT_LOAD, gait_stats
-from exo_gait.gait.run import robustness_command
-from exo_gait.gait.walk import Walker, WalkConfig, walk
-from exo_gait.reflex.params import load_params
+from exo_gait.gait.run import robustness_command, walk_conditions
+from exo_gait.reflex.params import GH2010, load_gains_yaml, write_gains_yaml
 from exo_gait.sim import SimConfig
 
 HEALTHY = "params/reflex/healthy.yaml"
@@ -47,22 +45,19 @@ def transfer(leg_load: np.ndarray, dt: float, t_start: float = 2.0) -> dict:
 
 
 def with_gain(reflex: str, name: str, value: float, folder: Path) -> Path:
-    doc = yaml.safe_load(Path(reflex).read_text())
-    gains = doc["reflex_controller"]["ros__parameters"]["gains"]
-    if name not in gains:
-        raise SystemExit(f"{reflex} has no gain {name!r}")
-    gains[name] = value
+    """A copy of the reflex set `reflex` with gain `name` set to `value`, written into `folder`."""
+    if name not in GH2010.names:
+        raise SystemExit(f"no gain {name!r} in {GH2010.name}")
     path = folder / f"{name}={value}.yaml"
-    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    write_gains_yaml(path, {**load_gains_yaml(reflex), name: value}, source=f"{reflex} with {name} = {value}")
     return path
 
 
 def row(reflex: Path, label: str, seeds: int) -> str:
-    walker = Walker(["healthy"], load_params(reflex), WalkConfig(sim=SimConfig(nthread=1)))
-    walker.reset()
-    trace = walk(walker, 10.0, period=walker.sim.config.dt)
-    stats = gait_stats(trace)[0]
-    fig = transfer(trace.leg_load[0], walker.sim.config.dt)
+    dt = SimConfig().dt
+    trace = walk_conditions(["healthy"], reflex, duration=10.0, period=dt).trace
+    stats = gait_stats(trace)[0]  # from 2 s, as the optimizer's window (walk_conditions' stats start at 5 s)
+    fig = transfer(trace.leg_load[0], dt)
     falls = "–"
     if seeds:
         falls = f"{robustness_command('healthy', str(reflex), f'1-{seeds}', 0.03, 15.0)['falls']} of {seeds}"

@@ -133,22 +133,23 @@ class Evaluator:
         trace = walk(w, cfg.duration, period=0.002)
         parts = [objective(s, cfg.weights) for s in gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]), cfg.weights.grf_max)]
         per_walk = np.array([p["total"] for p in parts]).reshape(pop, cfg.variants)
+        fall = np.array([p["fall"] for p in parts]).reshape(pop, cfg.variants)
+        fell = (fall > 0).sum(axis=1).astype(float)
         if cfg.judge == "nominal":
-            falls = AGGREGATES[cfg.aggregate](np.array([p["fall"] for p in parts]).reshape(pop, cfg.variants))
-            totals = per_walk[:, 0] - np.array([parts[c * cfg.variants]["fall"] for c in range(pop)]) + falls
+            falls = AGGREGATES[cfg.aggregate](fall)
+            totals = per_walk[:, 0] - fall[:, 0] + falls
         else:
             totals = AGGREGATES[cfg.aggregate](per_walk)
         per_candidate = []
         for c in range(pop):
             group = parts[c * cfg.variants : (c + 1) * cfg.variants]
             if cfg.judge == "nominal":  # the nominal walk's terms with the aggregated fall term
-                per_candidate.append(dict(group[0], fall=float(falls[c]), total=float(totals[c]),
-                                          fell=float(sum(g["fall"] > 0 for g in group))))
+                per_candidate.append(dict(group[0], fall=float(falls[c]), total=float(totals[c]), fell=fell[c]))
             elif cfg.aggregate == "mean":
                 per_candidate.append({k: float(np.mean([g[k] for g in group])) for k in group[0]})
             else:  # the walk whose score is nearest the aggregate, and how many of the walks fell
                 nearest = group[int(np.argmin(np.abs(per_walk[c] - totals[c])))]
-                per_candidate.append(dict(nearest, fell=float(sum(g["fall"] > 0 for g in group))))
+                per_candidate.append(dict(nearest, fell=fell[c]))
         return totals, per_candidate
 
 
