@@ -172,3 +172,19 @@ def test_weight_transfer_of_the_healthy_set_is_the_row_docs_gaits_md_states():
     line = next(l for l in table.splitlines() if l.startswith("| healthy.yaml (committed) |"))
     row = _weight_transfer().row(REPO / "params" / "reflex" / "healthy.yaml", "healthy.yaml (committed)", seeds=0)
     assert row.split("|")[2:8] == line.split("|")[2:8]  # speed, peak GRF, stance, transfer figures
+
+
+def test_weight_transfer_profile_of_the_healthy_set_is_the_table_docs_gaits_md_states():
+    """The heel-strike course in docs/gaits.md ("What the peak is") from a fresh 10 s walk."""
+    from exo_gait.gait.run import walk_conditions
+    from exo_gait.sim import SimConfig
+
+    wt, dt = _weight_transfer(), SimConfig().dt
+    trace = walk_conditions(["healthy"], REPO / "params" / "reflex" / "healthy.yaml", duration=10.0, period=dt).trace
+    table = wt.profile(trace, dt)
+    assert table.shape == (len(wt.PROFILE_MS), len(wt.PROFILE_COLUMNS))
+    assert table[wt.PROFILE_MS.index(-40), 0] == 0.0  # the leading foot is in the air before its strike
+    docs = (REPO / "docs" / "gaits.md").read_text().splitlines()
+    lines = wt.profile_table(table)
+    start = docs.index(lines[0])
+    assert docs[start : start + len(lines)] == lines
