@@ -186,6 +186,29 @@ def _cells(tables: Sequence[Mapping], records: Sequence[Mapping]) -> list[dict]:
     return out
 
 
+def _extra_tables(tables: Sequence[Mapping], records: Sequence[Mapping]) -> list[dict]:
+    """Records of an algorithm no thesis table holds, on the conditions of a thesis table of the same
+    experiment (the unified LSTM policy zero-shot: Table 5.6's four patients), as one more table
+    in that table's layout: its rows the thesis's pathological numbers of those conditions (the same
+    patients), no thesis corrected numbers. Marked `extra` (the thesis has no such cell)."""
+    held = {(t["experiment"], r["algorithm"], r["condition"]) for t in tables for r in t["rows"]}
+    out = []
+    for t in tables:
+        conditions = list(dict.fromkeys(r["condition"] for r in t["rows"]))
+        algorithms = dict.fromkeys(r["algorithm"] for r in records if r["experiment"] == t["experiment"]
+                                   and r["condition"] in conditions
+                                   and (r["experiment"], r["algorithm"], r["condition"]) not in held)
+        for algorithm in algorithms:
+            pathological = {r["condition"]: r.get("pathological") for r in t["rows"]}
+            rows = [{"algorithm": algorithm, "condition": c, "pathological": pathological[c], "corrected": None}
+                    for c in conditions]
+            out.append({"id": f"{t['id']}, one more row", "experiment": t["experiment"], "steps": t.get("steps"),
+                        "rows": rows, "extra": True,
+                        "caption": f"Not in the thesis: {algorithm_name(algorithm)} on Table {t['id']}'s patients "
+                                   "(thesis columns: its pathological gaits only)."})
+    return out
+
+
 def _improvements(cells: Sequence[Mapping]) -> list[str]:
     lines = []
     for c in cells:
@@ -252,11 +275,14 @@ def matrix_tables(records: Sequence[Mapping], tables: Sequence[Mapping] | None =
     beside the thesis's (mean ± std over its 10 rollouts), falls, and on the corrected row the
     corrected/pathological DTW ratio, ours vs the thesis's; then the disagreements in plain words
     and the thesis cells not run yet ("—" in the tables), and the records no thesis table holds.
+    Records of an algorithm a thesis table lacks, on that table's patients, get one more table
+    (`_extra_tables`) with the thesis's pathological numbers beside ours.
 
     records: sweep records (exo_gait.sweep.evaluate_run; [] for none run yet).
     tables: load_thesis_numbers() (default: params/experiments/thesis_numbers.yaml)."""
     _check_records(list(records))
-    tables = load_thesis_numbers() if tables is None else tables
+    thesis_tables = load_thesis_numbers() if tables is None else tables
+    tables = list(thesis_tables) + _extra_tables(thesis_tables, records)
     cells = _cells(tables, records)
     header = ("| {} | Gait | MSE ours | MSE thesis | MAE ours | MAE thesis | DTW ours | DTW thesis | Falls ours | "
               "DTW corr./path. ours | thesis |\n|---|---|---|---|---|---|---|---|---|---|---|")
@@ -266,7 +292,7 @@ def matrix_tables(records: Sequence[Mapping], tables: Sequence[Mapping] | None =
     for t in tables:
         single = len({r["algorithm"] for r in t["rows"]}) > 1 or t["experiment"] == "single"
         algos = ", ".join(dict.fromkeys(algorithm_name(r["algorithm"]) for r in t["rows"]))
-        md += [f"### Table {t['id']}", "", f"*Thesis: {' '.join(str(t['caption']).split())}*" +
+        md += [f"### Table {t['id']}", "", f"*{'' if t.get('extra') else 'Thesis: '}{' '.join(str(t['caption']).split())}*" +
                ("" if single else f" Algorithm: {algos}."), "", header.format("Algorithm" if single else "Environment")]
         for c in (c for c in cells if c["table"] is t):
             row, ours = c["row"], c["ours"]
@@ -297,7 +323,8 @@ def matrix_tables(records: Sequence[Mapping], tables: Sequence[Mapping] | None =
                f"`{c['row']['condition']}`)" for c in cells if c["ours"] is None]
     md += [f"- {n}" for n in not_run] if not_run else ["Every thesis cell has at least one run."]
     missing = [f"Table {c['table']['id']}: {c['row']['algorithm']} on {c['row']['condition']}, {k} {m}"
-               for c in cells for k in GAIT_KINDS for m in METRICS if (c["row"].get(k) or {}).get(m) is None]
+               for c in cells if not c["table"].get("extra")
+               for k in GAIT_KINDS for m in METRICS if (c["row"].get(k) or {}).get(m) is None]
     if missing:
         md += ["", "Not in the thesis's text (null in thesis_numbers.yaml):", ""] + [f"- {x}" for x in missing]
     keys = {(t["experiment"], r["algorithm"], r["condition"]) for t in tables for r in t["rows"]}

@@ -289,6 +289,32 @@ def test_matrix_tables_put_the_thesis_beside_ours_and_name_the_disagreements():
     assert "| Vanilla | Pathological | — | 0.967 ± 0.301 | — |" in md  # not run: "—" beside the thesis
 
 
+def test_a_zero_shot_algorithm_the_thesis_lacks_gets_one_more_table_beside_its_pathological_numbers():
+    """Issue: "The unified LSTM policy on the same four, as one more row" of Table 5.6."""
+    from exo_gait.matrix_report import load_thesis_numbers, matrix_tables
+
+    records = [_record("vail_gp", "short_hamstring_0.9", 0, 1.0, 0.5, "zero_shot"),
+               _record("gail_lstm_gp", "short_hamstring_0.9", 0, 1.0, 1.6, "zero_shot"),
+               _record("gail_lstm_gp", "unseen_patient", 0, 1.0, 1.6, "zero_shot")]  # in no thesis table
+    md = matrix_tables(records, load_thesis_numbers())
+    extra = md.split("### Table 5.6, one more row")[1].split("## Where we differ")[0]
+    assert "*Not in the thesis: GAIL + LSTM with gradient penalty on Table 5.6's patients" in extra
+    # beside ours, the thesis's pathological short_hamstring_0.9 (Table 5.6: DTW 0.258 ± 0.004); no thesis corrected cell
+    assert "| Short hamstring 0.9 | Pathological | 1.000 | 0.967 ± 0.104 | 2.000 | 1.917 ± 0.139 | 0.500 (r ± 0.020) | 0.258 ± 0.004 |" in extra
+    assert "|  | Corrected | 1.600 | — | 3.200 | — | 0.800 (r ± 0.020) | — | 1/10 | 1.60 | — |" in extra
+    assert "| Short iliopsoas 0.7 | Pathological | — | 0.981 ± 0.044 |" in extra  # a patient it has no record of
+    not_run = md.split("## Not run")[1]
+    assert "Records no thesis table holds (not compared):" in not_run
+    assert "`zero_shot`, `gail_lstm_gp`, `unseen_patient`" in not_run
+    assert "`gail_lstm_gp`, `short_hamstring_0.9`" not in not_run
+    # a patient of the extra table without a record is not run yet; its thesis cells are not "not in the text"
+    assert "Table 5.6, one more row: GAIL + LSTM with gradient penalty on Short iliopsoas 0.7" in not_run
+    assert "Table 5.6, one more row: gail_lstm_gp on short_hamstring_0.9, corrected dtw" not in md
+    # the VAIL row of the thesis table itself is unchanged
+    table = md.split("### Table 5.6\n")[1].split("### Table 5.6, one more row")[0]
+    assert "| Short hamstring 0.9 | Pathological | 1.000 | 0.967 ± 0.104 |" in table and "1.600" not in table
+
+
 def test_matrix_rankings_differing_from_the_thesis_are_named():
     from exo_gait.matrix_report import load_thesis_numbers, matrix_tables
 

@@ -175,11 +175,13 @@ def test_healthy_controller_evaluation_reproduces(healthy_controller, condition)
     _assert_reproduces(recorded, fresh, f"{condition} on the healthy set")
 
 
-def test_readme_states_the_unified_policys_dtw_on_each_patient_as_recorded():
-    """The README's unified VAIL+GP paragraph: `<condition> <pathological> → <corrected>` DTW for
-    each of its seven records in docs/results/matrix.json, to three decimals."""
+@pytest.mark.parametrize("run", ["vail_gp_unified_s0", "gail_lstm_gp_unified_s0"])
+def test_readme_states_the_unified_policys_dtw_on_each_patient_as_recorded(run):
+    """The README's paragraphs on the unified VAIL+GP and GAIL+LSTM+GP policies: `<condition>
+    <pathological> → <corrected>` DTW for each of a run's seven records in docs/results/matrix.json
+    (three training patients, four zero-shot), to three decimals."""
     readme = " ".join((REPO / "README.md").read_text(encoding="utf-8").split())
-    records = [r for r in json.loads(MATRIX.read_text()) if r["run"] == "vail_gp_unified_s0"]
+    records = [r for r in json.loads(MATRIX.read_text()) if r["run"] == run]
     assert len(records) == 7
     for r in records:
         claim = f"{r['condition']} {r['pathological']['dtw']['mean']:.3f} → {r['corrected']['dtw']['mean']:.3f}"
