@@ -167,6 +167,15 @@ def test_weight_transfer_measures_double_support_and_skips_a_lift_off_touch():
     assert fig["leading_at_30ms_bw"] == pytest.approx(load[2530, 0])
 
 
+def test_weight_transfer_profile_refuses_a_walk_without_heel_strikes():
+    from types import SimpleNamespace
+
+    fallen = SimpleNamespace(leg_load=np.zeros((1, 4000, 2)), q=np.zeros((1, 4000, 9)), qd=np.zeros((1, 4000, 9)),
+                             excitation=np.zeros((1, 4000, 14)))
+    with pytest.raises(ValueError, match="no heel strike"):
+        _weight_transfer().profile(fallen, 0.001)
+
+
 def test_weight_transfer_of_the_healthy_set_is_the_row_docs_gaits_md_states():
     table = (REPO / "docs" / "gaits.md").read_text()
     line = next(l for l in table.splitlines() if l.startswith("| healthy.yaml (committed) |"))

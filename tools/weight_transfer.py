@@ -85,6 +85,8 @@ def profile(trace, dt: float, t_start: float = 2.0) -> np.ndarray:
             u[at, MUSCLE_NAMES.index(f"vasti_{trail_s}")],
             u[at, MUSCLE_NAMES.index(f"iliopsoas_{trail_s}")],
         ], axis=1))
+    if not rows:
+        raise ValueError(f"no heel strike after {t_start} s with {PROFILE_MS[-1]} ms of walk after it (does the walk fall?)")
     return np.mean(rows, axis=0)
 
 
@@ -130,7 +132,11 @@ def main() -> None:
     args = p.parse_args()
     if args.profile:
         dt = SimConfig().dt
-        print("\n".join(profile_table(profile(walk_conditions(["healthy"], args.reflex, duration=10.0, period=dt).trace, dt))))
+        try:
+            table = profile(walk_conditions(["healthy"], args.reflex, duration=10.0, period=dt).trace, dt)
+        except ValueError as exc:
+            raise SystemExit(f"{args.reflex}: {exc}")
+        print("\n".join(profile_table(table)))
         return
     print("| set | speed (m/s) | peak GRF (BW) | stance | trailing leg at strike (BW) | leading leg +30 ms (BW) "
           "| double support (ms) | falls, 0.03 rad, 15 s |")
