@@ -281,3 +281,17 @@ def test_proximity_term_picks_the_candidate_nearest_the_reference(tmp_path):
     # the same population (same seed); the proximity term chose the candidate nearest the healthy gains
     assert relative_change(tmp_path / "near.yaml") < relative_change(tmp_path / "free.yaml")
     assert near["components"]["proximity"] > 0 and "proximity" not in free["components"]
+
+
+def test_strike_terms_score_the_sink_speed_and_knee_flexion_at_heel_strike_only_when_weighted():
+    trace = _synthetic_trace()
+    trace.qd[0, :, DOF_NAMES.index("pelvis_ty")] = -0.3  # sinking at 0.3 m/s throughout
+    knee = DOF_NAMES.index("knee_angle_r")
+    trace.q[0, :, knee] -= np.radians(20)  # the right knee 20° more flexed everywhere, at its strikes too
+    s = gait_stats(trace, t_start=2.0)[0]
+    assert s.strike_sink_speed == pytest.approx(0.3)
+    # mean over both legs' strikes: right ≈ 20°, left ≈ 0° (its synthetic knee is straight at the strike)
+    assert s.strike_knee_flexion_deg == pytest.approx(10.0, abs=0.5)
+    assert objective(s, ObjectiveWeights())["strike"] == 0.0  # off by default: old scores are unchanged
+    w = ObjectiveWeights(strike_sink=100.0, strike_knee=2.0, strike_knee_max_deg=5.0)
+    assert objective(s, w)["strike"] == pytest.approx(100.0 * (0.3 - 0.25) + 2.0 * (s.strike_knee_flexion_deg - 5.0))

@@ -18,6 +18,7 @@ from exo_gait.reflex.params import EARLY_STANCE
 HIP = [DOF_NAMES.index(f"hip_flexion_{s}") for s in "rl"]
 KNEE = [DOF_NAMES.index(f"knee_angle_{s}") for s in "rl"]
 ANKLE = [DOF_NAMES.index(f"ankle_angle_{s}") for s in "rl"]
+PELVIS_TY = DOF_NAMES.index("pelvis_ty")
 CONTACT_LOAD = 0.01  # body weights: a foot carrying more is on the ground
 
 
@@ -43,6 +44,8 @@ class GaitStats:
     ankle_range_deg: float
     effort: float  # mean volume-weighted squared excitation (dimensionless, 0..1)
     knee_limit_nm: float  # mean knee soft-limit torque beyond 5 N·m
+    strike_sink_speed: float  # m/s, mean over heel strikes of the pelvis's downward velocity at the strike
+    strike_knee_flexion_deg: float  # mean over heel strikes of the striking knee's flexion (positive)
 
     def as_dict(self) -> dict:
         return {k: (round(v, 4) if isinstance(v, float) else v) for k, v in asdict(self).items()}
@@ -94,9 +97,11 @@ def gait_stats(
         mean_r = float(step_r.mean()) if step_r.size else np.nan
         mean_l = float(step_l.mean()) if step_l.size else np.nan
         asym = abs(mean_r - mean_l) / (0.5 * (mean_r + mean_l)) if step_r.size and step_l.size else np.nan
-        stance, hip_rng, knee_flex, ankle_rng = [], [], [], []
+        stance, hip_rng, knee_flex, ankle_rng, sink, strike_knee = [], [], [], [], [], []
         for leg in range(2):
             idx = np.searchsorted(t, strikes[leg])
+            sink += list(-trace.qd[i, idx, PELVIS_TY])
+            strike_knee += list(-np.degrees(q[idx, KNEE[leg]]))
             contact = trace.leg_load[i, :, leg] > CONTACT_LOAD
             stance.append(_per_stride(contact, idx, np.mean))
             hip_rng.append(_per_stride(q[:, HIP[leg]], idx, np.ptp))
@@ -128,6 +133,8 @@ def gait_stats(
                 ankle_range_deg=float(np.degrees(np.nanmean(ankle_rng))) if np.isfinite(ankle_rng).any() else np.nan,
                 effort=float((trace.excitation[i, window] ** 2 @ volume).mean()) if hi > lo else 1.0,
                 knee_limit_nm=float(knee_tau.mean()) if knee_tau.size else 0.0,
+                strike_sink_speed=float(np.mean(sink)) if sink else np.nan,
+                strike_knee_flexion_deg=float(np.mean(strike_knee)) if strike_knee else np.nan,
             )
         )
     return out
@@ -153,6 +160,11 @@ class ObjectiveWeights:
     ankle_range_deg: tuple[float, float] = (22.0, 38.0)
     stance_fraction: tuple[float, float] = (0.58, 0.62)  # human ≈ 0.60
     stance: float = 300.0  # per unit of stance fraction outside its range
+    # how the leading leg meets the ground (docs/gaits.md "What the peak is"); off unless weighted
+    strike_sink: float = 0.0  # per m/s of the pelvis's sink speed at heel strike beyond strike_sink_max
+    strike_sink_max: float = 0.25  # m/s
+    strike_knee: float = 0.0  # per degree of knee flexion at heel strike beyond strike_knee_max_deg
+    strike_knee_max_deg: float = 10.0  # a human's ≈ 5°
 
 
 OBJECTIVES = {
@@ -189,6 +201,9 @@ def objective(stats: GaitStats, w: ObjectiveWeights = ObjectiveWeights()) -> dic
             + _outside(stats.ankle_range_deg, w.ankle_range_deg)
         ),
         "stance": w.stance * (_outside(stats.stance_fraction, w.stance_fraction) if np.isfinite(stats.stance_fraction) else 0.1),
+        # no strikes (a fall before the window): the fall term pays
+        "strike": w.strike_sink * max(np.nan_to_num(stats.strike_sink_speed) - w.strike_sink_max, 0.0)
+        + w.strike_knee * max(np.nan_to_num(stats.strike_knee_flexion_deg) - w.strike_knee_max_deg, 0.0),
     }
     parts["total"] = float(sum(parts.values()))
     return parts
