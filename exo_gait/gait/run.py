@@ -164,6 +164,8 @@ def walk_command(
         "hip_range_deg": round(s.hip_range_deg, 2),
         "knee_swing_flexion_deg": round(s.knee_swing_flexion_deg, 2),
         "ankle_range_deg": round(s.ankle_range_deg, 2),
+        "strike_sink_speed": round(s.strike_sink_speed, 4),
+        "strike_knee_flexion_deg": round(s.strike_knee_flexion_deg, 2),
     }
     if pushed is not None:
         result["push"] = {"impulse_ns": pushed.impulse, "time_s": pushed.time}
