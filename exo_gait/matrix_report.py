@@ -194,14 +194,13 @@ def _extra_tables(tables: Sequence[Mapping], records: Sequence[Mapping]) -> list
     held = {(t["experiment"], r["algorithm"], r["condition"]) for t in tables for r in t["rows"]}
     out = []
     for t in tables:
-        conditions = list(dict.fromkeys(r["condition"] for r in t["rows"]))
+        pathological = {r["condition"]: r.get("pathological") for r in t["rows"]}  # in the table's order
         algorithms = dict.fromkeys(r["algorithm"] for r in records if r["experiment"] == t["experiment"]
-                                   and r["condition"] in conditions
+                                   and r["condition"] in pathological
                                    and (r["experiment"], r["algorithm"], r["condition"]) not in held)
         for algorithm in algorithms:
-            pathological = {r["condition"]: r.get("pathological") for r in t["rows"]}
-            rows = [{"algorithm": algorithm, "condition": c, "pathological": pathological[c], "corrected": None}
-                    for c in conditions]
+            rows = [{"algorithm": algorithm, "condition": c, "pathological": p, "corrected": None}
+                    for c, p in pathological.items()]
             out.append({"id": f"{t['id']}, one more row", "experiment": t["experiment"], "steps": t.get("steps"),
                         "rows": rows, "extra": True,
                         "caption": f"Not in the thesis: {algorithm_name(algorithm)} on Table {t['id']}'s patients "

@@ -185,12 +185,10 @@ def test_weight_transfer_of_the_healthy_set_is_the_row_docs_gaits_md_states():
 
 def test_weight_transfer_profile_of_the_healthy_set_is_the_table_docs_gaits_md_states():
     """The heel-strike course in docs/gaits.md ("What the peak is") from a fresh 10 s walk."""
-    from exo_gait.gait.run import walk_conditions
     from exo_gait.sim import SimConfig
 
-    wt, dt = _weight_transfer(), SimConfig().dt
-    trace = walk_conditions(["healthy"], REPO / "params" / "reflex" / "healthy.yaml", duration=10.0, period=dt).trace
-    table = wt.profile(trace, dt)
+    wt = _weight_transfer()
+    table = wt.profile(wt.fine_walk(REPO / "params" / "reflex" / "healthy.yaml"), SimConfig().dt)
     assert table.shape == (len(wt.PROFILE_MS), len(wt.PROFILE_COLUMNS))
     assert table[wt.PROFILE_MS.index(-40), 0] == 0.0  # the leading foot is in the air before its strike
     docs = (REPO / "docs" / "gaits.md").read_text().splitlines()

@@ -108,9 +108,14 @@ def with_gain(reflex: str, name: str, value: float, folder: Path) -> Path:
     return path
 
 
+def fine_walk(reflex: str | Path):
+    """The tool's walk of a reflex set: 10 s from the exact start, sampled every physics step."""
+    return walk_conditions(["healthy"], reflex, duration=10.0, period=SimConfig().dt).trace
+
+
 def row(reflex: Path, label: str, seeds: int) -> str:
     dt = SimConfig().dt
-    trace = walk_conditions(["healthy"], reflex, duration=10.0, period=dt).trace
+    trace = fine_walk(reflex)
     stats = gait_stats(trace)[0]  # from 2 s, as the optimizer's window (walk_conditions' stats start at 5 s)
     fig = transfer(trace.leg_load[0], dt)
     falls = "–"
@@ -131,9 +136,8 @@ def main() -> None:
                    help="instead, the mean course of the leading and trailing legs from 40 ms before to 160 ms after a heel strike")
     args = p.parse_args()
     if args.profile:
-        dt = SimConfig().dt
         try:
-            table = profile(walk_conditions(["healthy"], args.reflex, duration=10.0, period=dt).trace, dt)
+            table = profile(fine_walk(args.reflex), SimConfig().dt)
         except ValueError as exc:
             raise SystemExit(f"{args.reflex}: {exc}")
         print("\n".join(profile_table(table)))
