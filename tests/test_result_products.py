@@ -175,7 +175,7 @@ def test_healthy_controller_evaluation_reproduces(healthy_controller, condition)
     _assert_reproduces(recorded, fresh, f"{condition} on the healthy set")
 
 
-@pytest.mark.parametrize("run", ["vail_gp_unified_s0", "vail_gp_unified_s1", "gail_lstm_gp_unified_s0"])
+@pytest.mark.parametrize("run", ["vail_gp_unified_s0", "vail_gp_unified_s1", "vail_gp_unified_s2", "gail_lstm_gp_unified_s0"])
 def test_readme_states_the_unified_policys_dtw_on_each_patient_as_recorded(run):
     """The README's paragraphs on the unified VAIL+GP and GAIL+LSTM+GP policies: `<condition>
     <pathological> → <corrected>` DTW for each of a run's seven records in docs/results/matrix.json
