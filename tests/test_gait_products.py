@@ -176,10 +176,14 @@ def test_weight_transfer_profile_refuses_a_walk_without_heel_strikes():
         _weight_transfer().profile(fallen, 0.001)
 
 
-def test_weight_transfer_of_the_healthy_set_is_the_row_docs_gaits_md_states():
+@pytest.mark.parametrize("path, label", [
+    ("params/reflex/healthy.yaml", "healthy.yaml (committed)"),
+    ("docs/optimization/robust/healthy_r10_mean.yaml", "healthy_r10_mean.yaml"),
+])
+def test_weight_transfer_of_a_set_is_the_row_docs_gaits_md_states(path, label):
     table = (REPO / "docs" / "gaits.md").read_text()
-    line = next(l for l in table.splitlines() if l.startswith("| healthy.yaml (committed) |"))
-    row = _weight_transfer().row(REPO / "params" / "reflex" / "healthy.yaml", "healthy.yaml (committed)", seeds=0)
+    line = next(l for l in table.splitlines() if l.startswith(f"| {label} |"))
+    row = _weight_transfer().row(REPO / path, label, seeds=0)
     assert row.split("|")[2:8] == line.split("|")[2:8]  # speed, peak GRF, stance, transfer figures
 
 
