@@ -188,6 +188,22 @@ def test_readme_states_the_unified_policys_dtw_on_each_patient_as_recorded(run):
         assert claim in readme, claim
 
 
+def test_readme_states_the_unified_vail_policys_mean_over_seeds_on_each_patient():
+    """The README's VAIL paragraph: the mean ± std over the three seeds of the corrected DTW on each
+    of the seven patients, as the report computes it (matrix_report.seed_stats)."""
+    from exo_gait.matrix_report import seed_stats
+
+    readme = " ".join((REPO / "README.md").read_text(encoding="utf-8").split())
+    records = [r for r in json.loads(MATRIX.read_text()) if r["run"].startswith("vail_gp_unified_s")]
+    conditions = sorted({r["condition"] for r in records})
+    assert len(conditions) == 7
+    for condition in conditions:
+        stat = seed_stats([r for r in records if r["condition"] == condition], "corrected", "dtw")
+        assert stat["seeds"] == 3, condition
+        claim = f"{stat['mean']:.3f} ± {stat['std']:.3f}"
+        assert claim in readme, (condition, claim)
+
+
 def test_sample_efficiency_table_is_what_the_committed_eval_curves_give(capsys, monkeypatch):
     """docs/training_speed.md's sample-efficiency table is the output of the command it names
     (tools/steps_to_ratio.py over committed eval curves), run again here."""
