@@ -19,6 +19,11 @@ SHIPPED = REPO / "docs" / "results" / "gail_gp_short_hamstring_s0.json"
 SHIPPED_POLICY = REPO / "params" / "policies" / "gail_gp_short_hamstring_s0.pt"
 
 
+def _readme_words() -> str:
+    """README.md with its line breaks and indents as single spaces, so a claim may wrap."""
+    return " ".join((REPO / "README.md").read_text(encoding="utf-8").split())
+
+
 def _assert_reproduces(recorded: dict, fresh: dict, where: str) -> None:
     for gait in ("pathological", "corrected"):
         rec, new = recorded[gait], fresh[gait]
@@ -154,7 +159,7 @@ def test_patients_alone_on_the_healthy_set_fall_when_the_healthy_controller_tabl
 def test_readme_states_the_healthy_controller_falls_and_dtw_as_evaluated(healthy_controller):
     """The README's healthy-controller paragraph: `<condition> <falls> (<DTW>)` with the policy for
     each patient it names, as the committed evaluations give them."""
-    readme = " ".join((REPO / "README.md").read_text(encoding="utf-8").split())
+    readme = _readme_words()
     results = healthy_controller.load_results(HEALTHY_CONTROLLER)
     named = [c for c in results if c not in ("healthy", "weak_hamstring")]
     for c in named:
@@ -180,7 +185,7 @@ def test_readme_states_the_unified_policys_dtw_on_each_patient_as_recorded(run):
     """The README's paragraphs on the unified VAIL+GP and GAIL+LSTM+GP policies: `<condition>
     <pathological> → <corrected>` DTW for each of a run's seven records in docs/results/matrix.json
     (three training patients, four zero-shot), to three decimals."""
-    readme = " ".join((REPO / "README.md").read_text(encoding="utf-8").split())
+    readme = _readme_words()
     records = [r for r in json.loads(MATRIX.read_text()) if r["run"] == run]
     assert len(records) == 7
     for r in records:
@@ -193,7 +198,7 @@ def test_readme_states_the_unified_vail_policys_mean_over_seeds_on_each_patient(
     of the seven patients, as the report computes it (matrix_report.seed_stats)."""
     from exo_gait.matrix_report import seed_stats
 
-    readme = " ".join((REPO / "README.md").read_text(encoding="utf-8").split())
+    readme = _readme_words()
     records = [r for r in json.loads(MATRIX.read_text()) if r["run"].startswith("vail_gp_unified_s")]
     conditions = sorted({r["condition"] for r in records})
     assert len(conditions) == 7
