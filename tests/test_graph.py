@@ -59,19 +59,26 @@ def test_up_honours_ros_domain_id_from_the_environment(tmp_path):
 
     dom = domain_for("test_up_env_domain")
     listener = Listener(dom)
+    proc = None
     try:
         listener.subscribe(JointState, "/joint_states")
         env = dict(os.environ, ROS_DOMAIN_ID=str(dom), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
         exe = Path(sys.executable).parent / "exo-gait"
-        proc = subprocess.Popen([str(exe), "up", "--policy", "none", "--duration", "2", "--json"], env=env,
+        # --duration 0 runs until Ctrl-C: the graph cannot end before discovery has matched the listener,
+        # which on a loaded machine can take longer than a short walk does in lockstep
+        proc = subprocess.Popen([str(exe), "up", "--policy", "none", "--duration", "0", "--json"], env=env,
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         listener.spin_until(lambda: len(listener.messages["/joint_states"]) > 0 or proc.poll() is not None, 120,
                             "joint states from the graph")
+        proc.send_signal(signal.SIGINT)
         out, err = proc.communicate(timeout=120)
     finally:
         listener.close()
+        if proc is not None and proc.poll() is None:
+            proc.kill()
     assert f"ROS_DOMAIN_ID {dom}" in err
     assert len(listener.messages["/joint_states"]) > 0, err[-2000:]
+    assert proc.returncode == 0, err[-2000:]
 
 
 def test_replay_command_plays_a_bag_that_a_separate_subscriber_hears(tmp_path):
