@@ -220,6 +220,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         delay_jitter=args.delay_jitter, push=args.push, push_time=args.push_time, aggregate=args.aggregate,
         judge=args.judge,
         resample=args.resample, proximity=args.proximity, proximity_to=args.proximity_to,
+        optimize_also=tuple(args.optimize_also),
     )
     result = run_optimization(cfg, command=command_line())
     _print(result, args.json)
@@ -313,6 +314,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rel-std", type=float, default=0.05, help="initial CMA-ES std relative to each parameter (default 0.05)")
     p.add_argument("--weight", action="append", default=[], metavar="KEY=VALUE",
                    help="override one objective weight or target (measure.ObjectiveWeights), e.g. grf=40; repeatable")
+    p.add_argument("--optimize-also", action="append", default=[], metavar="NAME",
+                   help="also optimize this parameter that SCONE keeps fixed, from its --init value, e.g. "
+                        "liftoff_fade_load; repeatable")
     p.add_argument("--out", required=True, help="YAML file for the best parameters; a .ckpt.pkl beside it resumes")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_optimize_reflex)

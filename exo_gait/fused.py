@@ -42,7 +42,7 @@ from numba.core.extending import intrinsic
 
 from exo_gait.model import DOF_NAMES, EXO_TORQUE_LIMIT, load_model
 from exo_gait.muscles import MIN_ACTIVATION
-from exo_gait.reflex.controller import update_row
+from exo_gait.reflex.controller import N_ICOLS, N_THRESHOLDS, update_row
 from exo_gait.sim import NDOF, NEXO, NMUSCLE, prepare_row
 
 TAG = 7321.0  # userdata[0] of a simulation set up for the fused step
@@ -167,8 +167,8 @@ def _callback(offsets: tuple[int, ...]):
         # reflexes (ReflexController.step)
         p = i if c[C_NPARAM_ROWS] > 1 else 0
         gains = nb.carray(_f64_ptr(c[C_GAINS]), (c[C_NPARAM_ROWS], nrow, 11))[p]
-        thresholds = nb.carray(_f64_ptr(c[C_THRESH]), (c[C_NPARAM_ROWS], 5))[p]
-        ints = nb.carray(_i64_ptr(c[C_INTS]), (nrow, 12))
+        thresholds = nb.carray(_f64_ptr(c[C_THRESH]), (c[C_NPARAM_ROWS], N_THRESHOLDS))[p]
+        ints = nb.carray(_i64_ptr(c[C_INTS]), (nrow, N_ICOLS))
         history = nb.carray(_f64_ptr(c[C_HISTORY]), (nsim, hlen, 3 * NMUSCLE + 2 * NDOF))[i]
         leg_state = nb.carray(_i64_ptr(c[C_LEG_STATE]), (nsim, 2))[i]
         step_count = nb.carray(_i64_ptr(c[C_STEP_COUNT]), (nsim,))

@@ -42,6 +42,8 @@ CASES = {
     "bad spec value": (["walk", "--condition", "hamstrings.fmax=abc", "--duration", "0.1"], "walk", "abc"),
     "bad push": (["walk", "--push", "twenty", "--duration", "0.1"], "walk", "IMPULSE@TIME"),
     "bad weight": (["optimize-reflex", "--weight", "grf=abc", "--out", "x.yaml"], "optimize-reflex", "not a number"),
+    "unknown --optimize-also": (["optimize-reflex", "--optimize-also", "fade", "--out", "x.yaml"], "optimize-reflex",
+                                "'fade'"),
     "bad seeds": (["robustness", "--seeds", "one-two", "--duration", "0.1"], "robustness", "A-B"),
     "missing policy file": (["evaluate", "--condition", "healthy", "--policy", "no/such.pt", "--rollouts", "1",
                              "--duration", "0.1"], "evaluate", "no/such.pt"),

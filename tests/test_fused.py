@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from exo_gait.gait.walk import WalkConfig, Walker, walk
-from exo_gait.reflex.params import load_params, reflex_file_for
+from exo_gait.reflex.params import GH2010, load_params, reflex_file_for
 from exo_gait.sim import SimConfig
 
 CONDITIONS = ["healthy", "short_hamstring", "weak_hamstring", "healthy", "weak_iliopsoas", "healthy"]
@@ -12,6 +12,7 @@ CONDITIONS = ["healthy", "short_hamstring", "weak_hamstring", "healthy", "weak_i
 
 def walker(persistent=True, delay_jitter=0.0, nthread=2) -> Walker:
     params = np.stack([load_params(reflex_file_for(c)) for c in CONDITIONS])
+    params[3, GH2010.index("liftoff_fade_load")] = 0.4  # one walk with the trailing vasti fading
     config = WalkConfig(init_noise=0.01, sim=SimConfig(nthread=nthread, persistent=persistent),
                         delay_jitter=delay_jitter, jitter_seed=5)
     w = Walker(CONDITIONS, params, config)

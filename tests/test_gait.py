@@ -283,6 +283,23 @@ def test_proximity_term_picks_the_candidate_nearest_the_reference(tmp_path):
     assert near["components"]["proximity"] > 0 and "proximity" not in free["components"]
 
 
+def test_optimize_also_searches_a_parameter_scone_keeps_fixed(tmp_path):
+    from exo_gait.reflex.params import write_gains_yaml
+
+    start = dict(zip(GH2010.names, load_params(HEALTHY).tolist()), liftoff_fade_load=0.4)
+    write_gains_yaml(tmp_path / "start.yaml", start)
+    common = dict(popsize=4, duration=0.3, t_start=0.1, variants=1, nthread=1, init=str(tmp_path / "start.yaml"),
+                  generations=1, rel_std=0.3, seed=1)
+    fade = GH2010.index("liftoff_fade_load")
+    fixed = run_optimization(OptimizeConfig(out=str(tmp_path / "fixed.yaml"), **common), quiet=True)
+    free = run_optimization(OptimizeConfig(out=str(tmp_path / "free.yaml"), optimize_also=("liftoff_fade_load",),
+                                           **common), quiet=True)
+    assert load_params(fixed["out"])[fade] == 0.4
+    assert load_params(free["out"])[fade] != 0.4 and 0.0 <= load_params(free["out"])[fade] <= 2.0
+    with pytest.raises(ValueError, match="no bounds"):
+        OptimizeConfig(optimize_also=("swing_load_threshold",))
+
+
 def test_strike_terms_score_the_sink_speed_and_knee_flexion_at_heel_strike_only_when_weighted():
     trace = _synthetic_trace()
     trace.qd[0, :, DOF_NAMES.index("pelvis_ty")] = -0.3  # sinking at 0.3 m/s throughout

@@ -250,6 +250,37 @@ def test_vasti_condition_uses_the_delayed_knee():
     assert out[10:] == pytest.approx([0.09] * 2)
 
 
+@pytest.mark.parametrize("fade_load, leading_load, expected_share", [
+    (0.0, 0.1, 0.0),    # SCONE's switch (the default): off in Liftoff whatever the load
+    (0.5, 0.1, 0.8),    # 1 - 0.1 / 0.5 of the stance output
+    (0.5, 0.25, 0.5),
+    (0.5, 0.6, 0.0),    # the leading leg carries more than the fade load: off
+])
+def test_trailing_vasti_fade_through_liftoff_with_the_leading_legs_load(fade_load, leading_load, expected_share):
+    """The right leg in Liftoff (left loaded ahead): its vasti go on at max(0, 1 - left load / fade load)
+    of the stance output; reflexes not marked liftoff_fade (the stance hip reflexes) stay off."""
+    ctrl = gh2010({"liftoff_fade_load": fade_load, "stance_load_threshold": 0.05})
+    s = sensors(load=(1.0, 0.0), foot=(-0.1, 0.3))
+    s.force[0, M["vasti_r"]] = 0.4
+    s.dof_pos[0, D["knee_angle_r"]] = -0.5  # within the vasti condition's range
+    s.dof_pos[0, D["pelvis_tilt"]] = -0.3  # the stance hamstrings respond to this tilt
+    state = ctrl.init_state(1, s)
+    stance = state.excitation[0].copy()
+    assert state.leg_state[0, 0] == LS
+    s.leg_load[0] = (1.0, leading_load)
+    out = ctrl.step(state, s)[0]
+    assert state.leg_state[0, 0] == LO
+    vasti_stance = 0.09 + 1.15 * 0.4
+    assert stance[M["vasti_r"]] == pytest.approx(vasti_stance)
+    assert out[M["vasti_r"]] == pytest.approx(max(0.01, expected_share * vasti_stance))
+    assert out[M["hamstrings_r"]] == pytest.approx(0.01) and stance[M["hamstrings_r"]] > 0.3
+
+
+def test_liftoff_fade_is_refused_on_a_reflex_that_is_active_in_liftoff():
+    with pytest.raises(ValueError, match="liftoff_fade"):
+        Reflex("muscle", "soleus", ("EarlyStance", "Liftoff"), 0.02, (Gain("KF", 1.0),), liftoff_fade=True)
+
+
 def test_excitation_is_clipped_to_0_01_and_1():
     s = sensors(load=(1.0, 1.0), foot=(0.2, -0.2), force=5.0)
     s.force[:, M["tib_ant_r"]] = 0.0

@@ -72,8 +72,16 @@ class OptimizeConfig:
     nthread: int = 2  # MuJoCo threads
     objective: str = "healthy"  # weights preset of measure.OBJECTIVES: healthy or patient
     weights: ObjectiveWeights | None = None  # explicit weights (default: the preset's)
+    optimize_also: tuple[str, ...] = ()  # parameters SCONE keeps fixed to optimize too (e.g. liftoff_fade_load)
 
     def __post_init__(self):
+        self.optimize_also = tuple(self.optimize_also)
+        unknown = [n for n in self.optimize_also if n not in GH2010.names]
+        if unknown:
+            raise ValueError(f"optimize_also: unknown parameter(s) {unknown}; valid names are: {', '.join(GH2010.names)}")
+        fixed = {s.name for s in GH2010.params if s.bounds is None}
+        if fixed & set(self.optimize_also):
+            raise ValueError(f"optimize_also: {sorted(fixed & set(self.optimize_also))} have no bounds to search in")
         if self.objective not in OBJECTIVES:
             raise ValueError(f"objective must be one of {sorted(OBJECTIVES)}, got {self.objective!r}")
         if self.weights is None:
@@ -95,9 +103,10 @@ AGGREGATES = {
 JUDGES = ("aggregate", "nominal")
 
 
-def optimized_names() -> list[str]:
-    """Every optimized GH2010 parameter except the initial load, which SCONE keeps fixed."""
-    return [n for n in GH2010.optimized_names if n != "initial_load"]
+def optimized_names(also: tuple[str, ...] = ()) -> list[str]:
+    """Every optimized GH2010 parameter except the initial load, which SCONE keeps fixed, then `also`."""
+    names = [n for n in GH2010.optimized_names if n != "initial_load"]
+    return names + [n for n in also if n not in names]
 
 
 class Evaluator:
@@ -173,7 +182,7 @@ def run_optimization(cfg: OptimizeConfig, command: str | None = None, quiet: boo
     out.parent.mkdir(parents=True, exist_ok=True)
     ckpt_path = out.with_suffix(".ckpt.pkl")
     history_path = out.with_suffix(".history.jsonl")
-    names = optimized_names()
+    names = optimized_names(cfg.optimize_also)
     p0_full = load_params(cfg.init)
     idx = np.array([GH2010.index(n) for n in names])
     p0 = p0_full[idx]

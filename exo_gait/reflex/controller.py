@@ -31,6 +31,10 @@ leg_load > stance_load_threshold; "unloaded" = leg_load <= swing_load_threshold)
 - Swing → EarlyStance if loaded and this foot ahead of the other; → Landing if not loaded and
   pos > L·landing_threshold.
 - Landing → EarlyStance when loaded.
+
+With `liftoff_fade_load` F > 0 (not SCONE's; 0 keeps SCONE's switch), a leg in Liftoff keeps its
+reflexes marked `liftoff_fade` (GH2010's vasti) at the fraction max(0, 1 − other leg's load / F) of
+their output.
 """
 from __future__ import annotations
 
@@ -67,13 +71,15 @@ N_CHANNELS = 3 * N_MUSCLES + 2 * N_DOFS
 KIND_MUSCLE, KIND_DOF, KIND_CONDITIONAL = 0, 1, 2
 _KINDS = {"muscle": KIND_MUSCLE, "dof": KIND_DOF, "conditional": KIND_CONDITIONAL}
 I_KIND, I_LEG, I_MASK, I_TARGET, I_SOURCE, I_CDOF, I_DELAY = range(7)
-I_NEG_L, I_NEG_V, I_NEG_F, I_NEG_P, I_NEG_DV = range(7, 12)
-N_ICOLS = 12
+I_NEG_L, I_NEG_V, I_NEG_F, I_NEG_P, I_NEG_DV, I_FADE = range(7, 13)
+N_ICOLS = 13
 # reflex table: gain slots (parameter index, or -1 for the constant in the float table)
 SLOTS = ("KL", "L0", "KV", "V0", "KF", "F0", "C0", "KP", "P0", "pos_max", "pos_min")
 S_KL, S_L0, S_KV, S_V0, S_KF, S_F0, S_C0, S_KP, S_P0, S_PMAX, S_PMIN = range(len(SLOTS))
 THRESHOLDS = ("stance_load_threshold", "swing_load_threshold", "late_stance_threshold",
-              "liftoff_threshold", "landing_threshold")
+              "liftoff_threshold", "landing_threshold", "liftoff_fade_load")
+N_THRESHOLDS = len(THRESHOLDS)
+_LIFTOFF = 2
 
 
 @dataclass
@@ -128,11 +134,11 @@ class ReflexState:
 class ReflexTable:
     """The description compiled for the kernel: one row per reflex and leg.
 
-    ints (nrow, 12) int64: kind, leg, state mask, target muscle, source (muscle or DoF index),
-        condition DoF, delay (steps), allow_neg L, V, F, P, dof-V.
+    ints (nrow, 13) int64: kind, leg, state mask, target muscle, source (muscle or DoF index),
+        condition DoF, delay (steps), allow_neg L, V, F, P, dof-V, liftoff_fade.
     gain_index (nrow, 11) int64: column of each gain slot (SLOTS) in the parameter matrix, -1
         where the reflex has no such parameter. gain_const (nrow, 11) float64: SCONE's value then.
-    threshold_index (5,) int64: columns of THRESHOLDS.
+    threshold_index (6,) int64: columns of THRESHOLDS.
     """
 
     ints: np.ndarray
@@ -167,7 +173,8 @@ def compile_table(description: ControllerDescription, dt: float) -> ReflexTable:
                 source = MUSCLE_NAMES.index(f"{r.source_name}_{side}")
             cdof = _side_dof(r.dof, side) if r.kind == "conditional" else -1
             ints.append([_KINDS[r.kind], leg, state_mask(r.states), target, source, cdof, steps,
-                         r.allow_neg_L, r.allow_neg_V, r.allow_neg_F, r.allow_neg_P, r.allow_neg_dof_V])
+                         r.allow_neg_L, r.allow_neg_V, r.allow_neg_F, r.allow_neg_P, r.allow_neg_dof_V,
+                         r.liftoff_fade])
             gidx.append([description.index(r.param_name(s)) if s in names else -1 for s in SLOTS])
             gconst.append([GAIN_DEFAULTS[s] for s in SLOTS])
     assert set(CONDITION_GAINS) <= set(SLOTS)
@@ -182,8 +189,8 @@ def compile_table(description: ControllerDescription, dt: float) -> ReflexTable:
 
 def resolve_gains(params: np.ndarray, table: ReflexTable) -> tuple[np.ndarray, np.ndarray]:
     """Per parameter row, the value of every reflex gain slot, (P, nrow, 11), and the gait-state
-    thresholds (P, 5) (stance, swing, late stance, liftoff, landing; a NaN swing threshold
-    replaced by the stance threshold)."""
+    thresholds (P, 6) (stance, swing, late stance, liftoff, landing, liftoff fade load; a NaN swing
+    threshold replaced by the stance threshold)."""
     gains = np.where(table.gain_index >= 0, params[:, np.maximum(table.gain_index, 0)], table.gain_const)
     thresholds = params[:, table.threshold_index].copy()
     swing = thresholds[:, 1]
@@ -229,7 +236,7 @@ def update_row(g, thresholds, leg_length, ints, jitter, history, leg_state, k, e
                force, length, velocity, dof_pos, dof_vel, leg_load, foot_x):
     """One controller update of one simulation, in place; see the module docstring.
 
-    g (nrow, 11) and thresholds (5,): its resolved gains; history (H, 60), leg_state (2,) and
+    g (nrow, 11) and thresholds (6,): its resolved gains; history (H, 60), leg_state (2,) and
     excitation (14,): its state rows; k: updates done before this one (the step count); jitter:
     steps added to every sensor delay (clipped to the history); sensors: its (14,), (9,) and
     (2,) rows of ReflexSensors."""
@@ -260,13 +267,26 @@ def update_row(g, thresholds, leg_length, ints, jitter, history, leg_state, k, e
     leg_state[0] = state_r
     leg_state[1] = state_l
 
+    # liftoff_fade reflexes of a leg in Liftoff: off (SCONE), or fading with the other leg's load
+    fade_load = thresholds[5]
+    fade_r = 0.0 if fade_load <= 0.0 else max(0.0, 1.0 - leg_load[1] / fade_load)
+    fade_l = 0.0 if fade_load <= 0.0 else max(0.0, 1.0 - leg_load[0] / fade_load)
+
     # reflexes
     for m in range(excitation.shape[0]):
         excitation[m] = 0.0
     for r in range(ints.shape[0]):
-        st = leg_state[ints[r, 1]]
-        if st < 0 or ((ints[r, 2] >> st) & 1) == 0:
+        leg = ints[r, 1]
+        st = leg_state[leg]
+        scale = 1.0
+        if st < 0:
             continue
+        if ((ints[r, 2] >> st) & 1) == 0:
+            if st != _LIFTOFF or ints[r, 12] == 0:
+                continue
+            scale = fade_r if leg == 0 else fade_l
+            if scale <= 0.0:
+                continue
         d = ints[r, 6] + jitter
         d = 0 if d < 0 else (H - 1 if d > H - 1 else d)
         hd = history[(k - d + H) % H]
@@ -314,7 +334,7 @@ def update_row(g, thresholds, leg_length, ints, jitter, history, leg_state, k, e
                     if ints[r, 9] == 0 and e < 0.0:
                         e = 0.0
                     u += kf * e
-        excitation[ints[r, 3]] += u
+        excitation[ints[r, 3]] += scale * u
     for m in range(excitation.shape[0]):
         x = excitation[m]
         excitation[m] = EXCITATION_MIN if x < EXCITATION_MIN else (EXCITATION_MAX if x > EXCITATION_MAX else x)
@@ -325,7 +345,7 @@ def _update(ids, gains, thresholds, leg_length, ints, jitter,
             history, leg_state, step_count, excitation,
             force, length, velocity, dof_pos, dof_vel, leg_load, foot_x):
     """One controller update of simulations `ids` (update_row on each). gains (P, nrow, 11) and
-    thresholds (P, 5), P = 1 (shared) or nsim; jitter (nsim,) int64."""
+    thresholds (P, 6), P = 1 (shared) or nsim; jitter (nsim,) int64."""
     for n in range(ids.shape[0]):
         i = ids[n]
         row = i if gains.shape[0] > 1 else 0

@@ -142,6 +142,8 @@ class Reflex:
     target. states: active gait states. delay: sensor delay, s. gains: the named parameters.
     allow_neg_*: SCONE's clipping flags ([x]₊ where False); SCONE clips the sensory deviation
     (e.g. ṽ − V0) before the gain for muscle reflexes and the product for DoF reflexes.
+    liftoff_fade: a stance reflex (states EarlyStance and/or LateStance, not Liftoff) that goes on in
+        Liftoff, fading with the other leg's load, when `liftoff_fade_load` > 0 (not SCONE's).
     """
 
     kind: ReflexKind
@@ -156,6 +158,7 @@ class Reflex:
     allow_neg_F: bool = True
     allow_neg_P: bool = True
     allow_neg_dof_V: bool = True
+    liftoff_fade: bool = False
 
     def __post_init__(self):
         allowed = {"muscle": MUSCLE_GAINS, "dof": DOF_GAINS, "conditional": MUSCLE_GAINS + CONDITION_GAINS}[self.kind]
@@ -170,7 +173,10 @@ class Reflex:
             raise ValueError(f"muscle reflex source {self.source_name!r} is not a muscle group")
         if self.kind == "conditional" and self.dof not in _DOF_BASES:
             raise ValueError(f"conditional reflex needs a DoF in {_DOF_BASES}, got {self.dof!r}")
-        state_mask(self.states)
+        mask = state_mask(self.states)
+        if self.liftoff_fade and (mask >> LIFTOFF & 1 or not mask & (1 << EARLY_STANCE | 1 << LATE_STANCE)):
+            raise ValueError(f"liftoff_fade on {self.target}: only a stance reflex active outside Liftoff fades "
+                             f"through it, states are {self.states}")
 
     @property
     def source_name(self) -> str:
@@ -202,9 +208,14 @@ THRESHOLD_PARAMS = (
     ParamSpec("late_stance_threshold", 0.0, None, optimized=False),
     ParamSpec("liftoff_threshold", -1.0, None, optimized=False),
     ParamSpec("landing_threshold", 0.0, None, optimized=False),
+    ParamSpec("liftoff_fade_load", 0.0, (0.0, 2.0), optimized=False),
 )
 """GaitStateController parameters. Loads in body weights; positions in leg lengths.
-swing_load_threshold NaN means "equal to stance_load_threshold" (SCONE's default)."""
+swing_load_threshold NaN means "equal to stance_load_threshold" (SCONE's default).
+liftoff_fade_load (not SCONE's; 0 = off, SCONE's switch): in Liftoff the reflexes marked
+`liftoff_fade` (GH2010's vasti) go on at the fraction max(0, 1 − load / liftoff_fade_load) of their
+output, load being the other leg's, so the trailing leg hands the body weight over gradually (Geyer &
+Herr 2010 inhibit the trailing leg's vasti in proportion to the leading leg's load)."""
 
 OFFSET_DOFS = tuple(d for d in DOF_NAMES if not d.endswith(("_tx", "_ty")))
 MODEL_PARAMS = (ParamSpec("initial_load", 0.2, None, optimized=False),) + tuple(
@@ -320,7 +331,8 @@ GH2010 = ControllerDescription(
         Reflex("muscle", "gastroc", _STANCE_PUSH, 0.020, (_g("KF", 1.1),)),
         # stance: F+ VAS, suppressed when the knee is beyond pos_max and extending
         Reflex("conditional", "vasti", _STANCE, 0.010,
-               (_g("KF", 1.15), _g("C0", 0.09, -1.0, 1.0), _g("pos_max", -0.175, -1.0, 0.0)), dof="knee_angle"),
+               (_g("KF", 1.15), _g("C0", 0.09, -1.0, 1.0), _g("pos_max", -0.175, -1.0, 0.0)), dof="knee_angle",
+               liftoff_fade=True),
         # stance: root (trunk) stability on pelvis tilt
         Reflex("dof", "hamstrings", _STANCE, 0.005,
                (_g("KP", 1.91), _g("KV", 0.25), _fixed("P0", -0.105), _g("C0", 0.05, -1.0, 1.0)), source="pelvis_tilt"),
