@@ -179,12 +179,23 @@ def test_weight_transfer_profile_refuses_a_walk_without_heel_strikes():
 @pytest.mark.parametrize("path, label", [
     ("params/reflex/healthy.yaml", "healthy.yaml (committed)"),
     ("docs/optimization/robust/healthy_r10_mean.yaml", "healthy_r10_mean.yaml"),
+    ("docs/optimization/robust/healthy_c2_mean.yaml", "healthy_c2_mean.yaml"),
 ])
 def test_weight_transfer_of_a_set_is_the_row_docs_gaits_md_states(path, label):
     table = (REPO / "docs" / "gaits.md").read_text()
     line = next(l for l in table.splitlines() if l.startswith(f"| {label} |"))
     row = _weight_transfer().row(REPO / path, label, seeds=0)
     assert row.split("|")[2:8] == line.split("|")[2:8]  # speed, peak GRF, stance, transfer figures
+
+
+def test_the_liftoff_fade_row_of_docs_gaits_md_is_the_committed_set_with_the_fade(tmp_path):
+    """docs/gaits.md's row of `tools/weight_transfer.py --vary liftoff_fade_load=...` at 0.5: the trailing
+    vasti fading with the leading leg's load lengthen double support and stance."""
+    wt = _weight_transfer()
+    label = "liftoff_fade_load = 0.5"
+    line = next(l for l in (REPO / "docs" / "gaits.md").read_text().splitlines() if l.startswith(f"| {label} |"))
+    reflex = wt.with_gain(str(REPO / "params" / "reflex" / "healthy.yaml"), "liftoff_fade_load", 0.5, tmp_path)
+    assert wt.row(reflex, label, seeds=0).split("|")[2:8] == line.split("|")[2:8]
 
 
 def test_weight_transfer_profile_of_the_healthy_set_is_the_table_docs_gaits_md_states():

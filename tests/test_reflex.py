@@ -276,6 +276,21 @@ def test_trailing_vasti_fade_through_liftoff_with_the_leading_legs_load(fade_loa
     assert out[M["hamstrings_r"]] == pytest.approx(0.01) and stance[M["hamstrings_r"]] > 0.3
 
 
+def test_swing_placement_reflexes_act_on_the_forward_speed_only_when_their_gain_is_set():
+    """S11000.<muscle>-pelvis_tx: KV·(V0 − forward speed) on the swing leg's hip muscles; KV 0 (the default)
+    leaves GH2010 as SCONE has it."""
+    s = sensors(load=(0.0, 1.0), foot=(-0.2, 0.1))  # right leg unloaded behind the left: swing
+    s.dof_vel[0, D["pelvis_tx"]] = 1.5
+    off = gh2010().init_state(1, s)
+    assert off.leg_state[0, 0] == SW
+    assert off.excitation[0, M["glut_max_r"]] == pytest.approx(0.01)  # no swing GLU force: nothing drives it
+    for kv, v0, expected in ((-0.5, 1.0, 0.25), (0.5, 2.0, 0.25), (0.5, 1.0, 0.01)):  # the last one clipped
+        on = gh2010({"S11000.glut_max-pelvis_tx.KV": kv, "S11000.glut_max-pelvis_tx.V0": v0}).init_state(1, s)
+        assert on.excitation[0, M["glut_max_r"]] == pytest.approx(expected)
+        np.testing.assert_array_equal(np.delete(on.excitation[0], [M["glut_max_r"]]),
+                                      np.delete(off.excitation[0], [M["glut_max_r"]]))
+
+
 def test_liftoff_fade_is_refused_on_a_reflex_that_is_active_in_liftoff():
     with pytest.raises(ValueError, match="liftoff_fade"):
         Reflex("muscle", "soleus", ("EarlyStance", "Liftoff"), 0.02, (Gain("KF", 1.0),), liftoff_fade=True)

@@ -314,6 +314,11 @@ def _fixed(name: str, value: float) -> Gain:
     return Gain(name, value, None, optimized=False)
 
 
+def _placement(name: str) -> Gain:
+    """A gain of the swing-placement extension: KV (per m/s, default 0 = off) or V0 (m/s)."""
+    return Gain(name, 0.0, (-5.0, 5.0), optimized=False) if name == "KV" else Gain(name, 1.2, (0.5, 2.0), optimized=False)
+
+
 _ALL = ("EarlyStance", "LateStance", "Liftoff", "Swing", "Landing")
 _STANCE_PUSH = ("EarlyStance", "LateStance", "Liftoff")
 _STANCE = ("EarlyStance", "LateStance")
@@ -350,9 +355,16 @@ GH2010 = ControllerDescription(
         Reflex("muscle", "iliopsoas", _SWING, 0.005, (_g("KL", -4.0), _g("L0", 0.85, 0.0, 2.0)), source="hamstrings"),
         Reflex("muscle", "hamstrings", _SWING, 0.005, (_g("KF", 0.65),)),
         Reflex("muscle", "glut_max", _SWING, 0.005, (_g("KF", 0.4),)),
+        # not SCONE's, off by default (KV = 0): swing-leg placement by forward speed (Song & Geyer 2015
+        # place the swing foot by the body's speed); KV < 0 flexes the swing hip more when faster than V0
+        Reflex("dof", "iliopsoas", _SWING, 0.005, (_placement("KV"), _placement("V0")), source="pelvis_tx"),
+        Reflex("dof", "glut_max", _SWING, 0.005, (_placement("KV"), _placement("V0")), source="pelvis_tx"),
     ),
 )
-"""ControllerGH2010.scone (GH2010v8, symmetric, leg_load_sensor_delay = 0) as data."""
+"""ControllerGH2010.scone (GH2010v8, symmetric, leg_load_sensor_delay = 0) as data, plus two
+extensions that are off by default, so that a SCONE parameter set walks as in SCONE: the vasti's
+`liftoff_fade` (with `liftoff_fade_load` 0) and the swing hip's speed reflexes `S11000.*-pelvis_tx`
+(KV 0). `exo-gait optimize-reflex --optimize-also NAME` searches their parameters."""
 
 
 # --------------------------------------------------------------------------------------------
