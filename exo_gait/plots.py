@@ -285,3 +285,36 @@ def plot_gait_cycles(curves: Mapping[str, np.ndarray], labels: Sequence[str], pa
         fig.suptitle(title)
     fig.tight_layout()
     return _save(fig, path)
+
+
+def plot_gait_tradeoff(sets: Sequence[tuple[str, float, float, int, int]], path: str | Path,
+                       target_grf: float = 1.5, speed_range: tuple[float, float] = (1.1, 1.3),
+                       highlight: str = "") -> Path:
+    """Peak vertical GRF (BW) against falls of the noisy starts, one point per reflex set.
+
+    sets: (label, speed m/s, peak GRF BW, falls, starts) per set. Sets whose speed lies in
+    `speed_range` are filled, others hollow; the target corner (peak ≤ target_grf, no fall) is shaded;
+    the set named `highlight` is ringed and labelled. Returns the PNG path."""
+    fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    grfs = [s[2] for s in sets] + [target_grf]
+    left, right = min(grfs) - 0.1, max(grfs) + 0.1
+    ax.axvspan(left, target_grf, ymin=0.0, ymax=0.04, color="tab:green", alpha=0.25, lw=0)
+    ax.axvline(target_grf, color="tab:green", ls="--", lw=1.0, label=f"target: peak ≤ {target_grf} BW, 0 falls")
+    for label, speed, grf, falls, starts in sets:
+        share = falls / starts
+        in_range = speed_range[0] <= speed <= speed_range[1]
+        ax.scatter([grf], [share], s=36, color="tab:blue" if in_range else "white", edgecolors="tab:blue", zorder=3)
+        if label == highlight:
+            ax.scatter([grf], [share], s=140, facecolors="none", edgecolors="tab:red", lw=1.5, zorder=4)
+            ax.annotate(label, (grf, share), xytext=(6, 6), textcoords="offset points", fontsize=8, color="tab:red")
+    ax.scatter([], [], s=36, color="tab:blue", label=f"{speed_range[0]}–{speed_range[1]} m/s")
+    ax.scatter([], [], s=36, color="white", edgecolors="tab:blue", label="slower or faster")
+    ax.set_xlabel("peak vertical ground force (body weights)")
+    ax.set_ylabel("share of noisy starts that fall")
+    ax.set_xlim(left, right)
+    ax.set_ylim(-0.03, 1.03)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title("Healthy reflex sets: landing force against robustness")
+    fig.tight_layout()
+    return _save(fig, path)

@@ -198,6 +198,23 @@ def test_the_liftoff_fade_row_of_docs_gaits_md_is_the_committed_set_with_the_fad
     assert wt.row(reflex, label, seeds=0).split("|")[2:8] == line.split("|")[2:8]
 
 
+def test_the_tradeoff_figure_plots_every_measured_set_of_docs_gaits_md_once(tmp_path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("gait_tradeoff", REPO / "tools" / "gait_tradeoff.py")
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    sets = tool.table_sets((REPO / "docs" / "gaits.md").read_text())
+    labels = [s[0] for s in sets]
+    assert labels[0] == "healthy.yaml (committed)" and sets[0][1:] == (1.14, 1.85, 2, 20)
+    assert "healthy_c2_mean.yaml" in labels and "healthy.yaml" not in labels  # the committed set once
+    assert not any(label.startswith("liftoff_fade_load = 0.6") for label in labels)  # fell from the exact start
+    from exo_gait.plots import plot_gait_tradeoff
+
+    out = plot_gait_tradeoff(sets, tmp_path / "tradeoff.png", highlight=labels[0])
+    assert out.stat().st_size > 10_000 and (REPO / "docs" / "figures" / "gait_tradeoff.png").exists()
+
+
 def test_weight_transfer_profile_of_the_healthy_set_is_the_table_docs_gaits_md_states():
     """The heel-strike course in docs/gaits.md ("What the peak is") from a fresh 10 s walk."""
     from exo_gait.sim import SimConfig
