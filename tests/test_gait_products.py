@@ -180,6 +180,7 @@ def test_weight_transfer_profile_refuses_a_walk_without_heel_strikes():
     ("params/reflex/healthy.yaml", "healthy.yaml (committed)"),
     ("docs/optimization/robust/healthy_r10_mean.yaml", "healthy_r10_mean.yaml"),
     ("docs/optimization/robust/healthy_c2_mean.yaml", "healthy_c2_mean.yaml"),
+    ("docs/optimization/robust/healthy_c3_mean.yaml", "healthy_c3_mean.yaml"),
 ])
 def test_weight_transfer_of_a_set_is_the_row_docs_gaits_md_states(path, label):
     table = (REPO / "docs" / "gaits.md").read_text()
