@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import load_tool
 
 from exo_gait.bags import read_gait_bag
 from exo_gait.demo import gait_observations
@@ -145,12 +146,7 @@ def test_patient_robustness_counts_of_docs_gaits_md():
 
 
 def _weight_transfer():
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("weight_transfer", REPO / "tools" / "weight_transfer.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("weight_transfer")
 
 
 def test_weight_transfer_measures_double_support_and_skips_a_lift_off_touch():
@@ -176,36 +172,26 @@ def test_weight_transfer_profile_refuses_a_walk_without_heel_strikes():
         _weight_transfer().profile(fallen, 0.001)
 
 
-@pytest.mark.parametrize("path, label", [
-    ("params/reflex/healthy.yaml", "healthy.yaml (committed)"),
-    ("docs/optimization/robust/healthy_r10_mean.yaml", "healthy_r10_mean.yaml"),
-    ("docs/optimization/robust/healthy_c2_mean.yaml", "healthy_c2_mean.yaml"),
-    ("docs/optimization/robust/healthy_c3_mean.yaml", "healthy_c3_mean.yaml"),
+@pytest.mark.parametrize("path, label, vary", [
+    ("params/reflex/healthy.yaml", "healthy.yaml (committed)", None),
+    ("docs/optimization/robust/healthy_r10_mean.yaml", "healthy_r10_mean.yaml", None),
+    ("docs/optimization/robust/healthy_c2_mean.yaml", "healthy_c2_mean.yaml", None),
+    ("docs/optimization/robust/healthy_c3_mean.yaml", "healthy_c3_mean.yaml", None),
+    # `--vary liftoff_fade_load=...`: the trailing vasti fading with the leading leg's load lengthen
+    # double support and stance
+    ("params/reflex/healthy.yaml", "liftoff_fade_load = 0.5", ("liftoff_fade_load", 0.5)),
 ])
-def test_weight_transfer_of_a_set_is_the_row_docs_gaits_md_states(path, label):
+def test_weight_transfer_of_a_set_is_the_row_docs_gaits_md_states(path, label, vary, tmp_path):
+    wt = _weight_transfer()
     table = (REPO / "docs" / "gaits.md").read_text()
     line = next(l for l in table.splitlines() if l.startswith(f"| {label} |"))
-    row = _weight_transfer().row(REPO / path, label, seeds=0)
+    reflex = REPO / path if vary is None else wt.with_gain(str(REPO / path), *vary, tmp_path)
+    row = wt.row(reflex, label, seeds=0)
     assert row.split("|")[2:8] == line.split("|")[2:8]  # speed, peak GRF, stance, transfer figures
 
 
-def test_the_liftoff_fade_row_of_docs_gaits_md_is_the_committed_set_with_the_fade(tmp_path):
-    """docs/gaits.md's row of `tools/weight_transfer.py --vary liftoff_fade_load=...` at 0.5: the trailing
-    vasti fading with the leading leg's load lengthen double support and stance."""
-    wt = _weight_transfer()
-    label = "liftoff_fade_load = 0.5"
-    line = next(l for l in (REPO / "docs" / "gaits.md").read_text().splitlines() if l.startswith(f"| {label} |"))
-    reflex = wt.with_gain(str(REPO / "params" / "reflex" / "healthy.yaml"), "liftoff_fade_load", 0.5, tmp_path)
-    assert wt.row(reflex, label, seeds=0).split("|")[2:8] == line.split("|")[2:8]
-
-
 def test_the_tradeoff_figure_plots_every_measured_set_of_docs_gaits_md_once(tmp_path):
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("gait_tradeoff", REPO / "tools" / "gait_tradeoff.py")
-    tool = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(tool)
-    sets = tool.table_sets((REPO / "docs" / "gaits.md").read_text())
+    sets = load_tool("gait_tradeoff").table_sets((REPO / "docs" / "gaits.md").read_text())
     labels = [s[0] for s in sets]
     assert labels[0] == "healthy.yaml (committed)" and sets[0][1:] == (1.14, 1.85, 2, 20)
     assert "healthy_c2_mean.yaml" in labels and "healthy.yaml" not in labels  # the committed set once

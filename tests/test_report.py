@@ -8,6 +8,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 import pytest
+from conftest import load_tool
 
 from exo_gait.evaluate import Gait
 from exo_gait.gait.run import record_bag, walk_conditions
@@ -225,11 +226,7 @@ def _record(algorithm, condition, seed, pathological, corrected, experiment="sin
 def _table_blocks(text: str, *tables: str) -> list[list[str]]:
     """tools/thesis_tables.py's table_blocks: the lines of each thesis table (default all six),
     header row to caption."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("thesis_tables", THESIS_TABLES.parents[2] / "tools" / "thesis_tables.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = load_tool("thesis_tables")
     return module.table_blocks(text, tables or module.TABLES)
 
 

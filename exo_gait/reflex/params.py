@@ -314,10 +314,8 @@ def _fixed(name: str, value: float) -> Gain:
     return Gain(name, value, None, optimized=False)
 
 
-def _placement(name: str) -> Gain:
-    """A gain of the swing-placement extension: KV (per m/s, default 0 = off) or V0 (m/s)."""
-    return Gain(name, 0.0, (-5.0, 5.0), optimized=False) if name == "KV" else Gain(name, 1.2, (0.5, 2.0), optimized=False)
-
+_PLACEMENT = (Gain("KV", 0.0, (-5.0, 5.0), optimized=False), Gain("V0", 1.2, (0.5, 2.0), optimized=False))
+"""Gains of the swing-placement extension: KV per m/s (0 = off), V0 m/s; not in SCONE's search."""
 
 _ALL = ("EarlyStance", "LateStance", "Liftoff", "Swing", "Landing")
 _STANCE_PUSH = ("EarlyStance", "LateStance", "Liftoff")
@@ -357,8 +355,8 @@ GH2010 = ControllerDescription(
         Reflex("muscle", "glut_max", _SWING, 0.005, (_g("KF", 0.4),)),
         # not SCONE's, off by default (KV = 0): swing-leg placement by forward speed (Song & Geyer 2015
         # place the swing foot by the body's speed); KV < 0 flexes the swing hip more when faster than V0
-        Reflex("dof", "iliopsoas", _SWING, 0.005, (_placement("KV"), _placement("V0")), source="pelvis_tx"),
-        Reflex("dof", "glut_max", _SWING, 0.005, (_placement("KV"), _placement("V0")), source="pelvis_tx"),
+        Reflex("dof", "iliopsoas", _SWING, 0.005, _PLACEMENT, source="pelvis_tx"),
+        Reflex("dof", "glut_max", _SWING, 0.005, _PLACEMENT, source="pelvis_tx"),
     ),
 )
 """ControllerGH2010.scone (GH2010v8, symmetric, leg_load_sensor_delay = 0) as data, plus two
