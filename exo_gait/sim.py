@@ -267,6 +267,19 @@ class BatchSim:
         self.exo_torque[idx] = 0.0
         self.pelvis_push[idx] = 0.0
 
+    def set_dof_state(self, ids, qpos: np.ndarray, qvel: np.ndarray) -> None:
+        """Overwrite the DoF positions/velocities (n, 9) in DOF_NAMES order of running simulations
+        `ids`, keeping their time, muscle states and inputs: a state perturbation in mid-walk
+        (reset() instead restarts them). Sensing reads the new state at once."""
+        idx = np.atleast_1d(np.asarray(ids, dtype=np.int64))
+        qpos = np.broadcast_to(np.asarray(qpos, dtype=np.float64), (idx.size, NDOF))
+        qvel = np.broadcast_to(np.asarray(qvel, dtype=np.float64), (idx.size, NDOF))
+        self._check_finite("qpos", qpos)
+        self._check_finite("qvel", qvel)
+        self._qpos[np.ix_(idx, self._dof_qpos)] = qpos
+        self._qvel[np.ix_(idx, self._dof_qvel)] = qvel
+        self.batch.forward(idx)
+
     def height_for_load(self, qpos: np.ndarray, load: np.ndarray | float, ids=None, iterations: int = 40) -> np.ndarray:
         """Pelvis heights (n,) m at which the pose `qpos` (n, 9) at rest carries `load` body
         weights on its feet (SCONE's `initial_load`), by bisection over MuJoCo's contact forces.

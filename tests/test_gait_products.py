@@ -214,3 +214,25 @@ def test_weight_transfer_profile_of_the_healthy_set_is_the_table_docs_gaits_md_s
     lines = wt.profile_table(table)
     start = docs.index(lines[0])
     assert docs[start : start + len(lines)] == lines
+
+
+def test_cycle_noise_of_zero_leaves_the_walk_standing_and_noise_can_fell_it():
+    """tools/cycle_noise.py: moving the pelvis to the height where the unperturbed pose carries its
+    own load changes nothing that matters (zero noise walks on), while noise at the same moment
+    fells some of the walks (the data of docs/gaits.md's "Noise on the cycle")."""
+    from exo_gait.reflex.params import load_params
+
+    params = load_params(str(REPO / "params" / "reflex" / "healthy.yaml"))
+    tool = load_tool("cycle_noise")
+    fall, legs = tool.noise_at(params, 3.0, [1], 0.0, 4.0)
+    assert np.isnan(fall).all() and len(legs) == 2
+    fall, _ = tool.noise_at(params, 3.0, list(range(1, 9)), 0.1, 4.0)
+    assert np.isfinite(fall).any() and (fall[np.isfinite(fall)] > 0).all()
+
+
+@pytest.mark.benchmark
+def test_cycle_noise_table_of_the_committed_set_is_the_one_docs_gaits_md_states():
+    lines = load_tool("cycle_noise").table(str(REPO / "params" / "reflex" / "healthy.yaml"))
+    docs = [l.split("|")[1:5] for l in (REPO / "docs" / "gaits.md").read_text().splitlines()
+            if l.startswith("| SCONE's initial state |") or l.startswith("| 10.")]
+    assert [l.split("|")[1:5] for l in lines[2:]] == docs[:11]

@@ -159,6 +159,26 @@ def test_non_finite_initial_state_is_rejected():
         sim.reset(qpos=q)
 
 
+def test_a_mid_walk_state_change_keeps_time_and_muscles_and_is_sensed_at_once():
+    """set_dof_state perturbs running simulations: the new DoF state is sensed (lifted feet carry
+    nothing) while time, muscle states and the other simulation stay as they were."""
+    sim = BatchSim(2)
+    sim.reset(qpos=STAND)
+    _run(sim, 30)
+    time, act, lce, other = sim.time, sim.muscles.state.act.copy(), sim.muscles.state.lce.copy(), sim.q[1].copy()
+    assert sim.leg_load[0].sum() > 0.3
+    lifted = sim.q[0] + np.eye(9)[DOF_NAMES.index("pelvis_ty")] * 0.5
+    sim.set_dof_state([0], lifted, sim.qd[0])
+    np.testing.assert_array_equal(sim.leg_load[0], 0.0)
+    np.testing.assert_array_equal(sim.q[0], lifted)
+    np.testing.assert_array_equal(sim.q[1], other)
+    np.testing.assert_array_equal(sim.time, time)
+    np.testing.assert_array_equal(sim.muscles.state.act, act)
+    np.testing.assert_array_equal(sim.muscles.state.lce, lce)
+    with pytest.raises(ValueError, match="qvel holds non-finite"):
+        sim.set_dof_state([1], other, np.full(9, np.nan))
+
+
 def test_a_pelvis_push_changes_the_horizontal_momentum_by_its_impulse():
     """In the air (no ground force) a horizontal force F on the pelvis for t s changes the whole
     body's horizontal momentum by F·t (N·s); the unpushed simulation keeps its momentum."""
