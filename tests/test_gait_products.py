@@ -177,6 +177,8 @@ def test_weight_transfer_profile_refuses_a_walk_without_heel_strikes():
     ("docs/optimization/robust/healthy_r10_mean.yaml", "healthy_r10_mean.yaml", None),
     ("docs/optimization/robust/healthy_c2_mean.yaml", "healthy_c2_mean.yaml", None),
     ("docs/optimization/robust/healthy_c3_mean.yaml", "healthy_c3_mean.yaml", None),
+    ("docs/optimization/robust/healthy_c4_mean.yaml", "healthy_c4_mean.yaml", None),
+    ("docs/optimization/robust/healthy_c4_best.yaml", "healthy_c4_best.yaml", None),
     # `--vary liftoff_fade_load=...`: the trailing vasti fading with the leading leg's load lengthen
     # double support and stance
     ("params/reflex/healthy.yaml", "liftoff_fade_load = 0.5", ("liftoff_fade_load", 0.5)),
