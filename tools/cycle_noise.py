@@ -21,7 +21,7 @@ import argparse
 import numpy as np
 
 from exo_gait.gait.run import robustness_command
-from exo_gait.gait.walk import PELVIS_TX, PELVIS_TY, WalkConfig, Walker, walk
+from exo_gait.gait.walk import PELVIS_TY, Walker, state_noise, walk
 from exo_gait.reflex.params import STATE_NAMES, load_params
 from exo_gait.sim import BatchSim
 
@@ -40,8 +40,7 @@ def noise_at(params: np.ndarray, at: float, seeds: list[int], noise: float, dura
         raise SystemExit(f"the set falls at {np.nanmin(walker.fall_time):.2f} s from the exact start, before {at} s")
     sim, ids = walker.sim, np.arange(len(seeds))
     q, qd = sim.q.copy(), sim.qd.copy()
-    draws = np.stack([np.random.default_rng(s).normal(0.0, noise, size=(2, q.shape[1])) for s in seeds])
-    draws[:, :, [PELVIS_TX, PELVIS_TY]] = 0.0
+    draws = np.concatenate([state_noise(np.random.default_rng(s), 1, noise) for s in seeds])
     scratch = BatchSim(len(seeds))  # height_for_load resets the simulations it uses
     scratch.reset(ids, qpos=q, qvel=np.zeros_like(qd))
     q_noisy = q + draws[:, 0]

@@ -35,6 +35,14 @@ def reflex_sensors(sim: BatchSim) -> ReflexSensors:
     )
 
 
+def state_noise(rng: np.random.Generator, n: int, std: float) -> np.ndarray:
+    """Gaussian DoF-state noise (n, 2, 9): position and velocity offsets of std `std` rad and
+    rad/s (m, m/s on the pelvis translations, which get none), in DOF_NAMES order."""
+    noise = rng.normal(0.0, std, size=(n, 2, len(DOF_NAMES)))
+    noise[:, :, [PELVIS_TX, PELVIS_TY]] = 0.0
+    return noise
+
+
 @dataclass(frozen=True)
 class WalkConfig:
     """Episode settings of a reflex-controlled walk."""
@@ -119,7 +127,7 @@ class Walker:
         for dof, col in OFFSETS:
             qpos[:, dof] += self.params[ids, col]
         if noise is None and self.config.init_noise > 0.0 and rng is not None:
-            noise = rng.normal(0.0, self.config.init_noise, size=(ids.size, 2, len(DOF_NAMES)))
+            noise = state_noise(rng, ids.size, self.config.init_noise)
         if noise is not None:
             noise = np.array(np.broadcast_to(noise, (ids.size, 2, len(DOF_NAMES))))
             noise[:, :, [PELVIS_TX, PELVIS_TY]] = 0.0
