@@ -39,8 +39,7 @@ import numpy as np
 from tqdm import tqdm
 
 from exo_gait.gait.measure import OBJECTIVES, ObjectiveWeights, gait_stats, objective
-from exo_gait.gait.walk import Walker, WalkConfig, walk
-from exo_gait.model import DOF_NAMES
+from exo_gait.gait.walk import Walker, WalkConfig, state_noise, walk
 from exo_gait.reflex.params import GH2010, load_params, write_gains_yaml
 from exo_gait.sim import SimConfig
 
@@ -135,7 +134,7 @@ class Evaluator:
         for v in range(1, cfg.variants):  # every candidate meets the same perturbation in variant v
             ids = np.flatnonzero(variant == v)
             seed = (1000 + v) if not cfg.resample else (cfg.seed, generation, v)
-            noise = np.random.default_rng(seed).normal(0.0, cfg.init_noise, size=(2, len(DOF_NAMES)))
+            noise = state_noise(np.random.default_rng(seed), 1, cfg.init_noise)
             w.reset(ids, noise=noise)
             if cfg.push > 0 and v % 3 != 0:
                 w.push(ids, cfg.push_time + 0.13 * v, cfg.push if v % 3 == 1 else -cfg.push)
