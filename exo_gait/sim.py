@@ -251,14 +251,7 @@ class BatchSim:
         if idx.size == 0:
             return
         self.batch.reset(idx, stage=mujoco.mjtStage.mjSTAGE_NONE)
-        if qpos is not None:
-            qpos = np.broadcast_to(np.asarray(qpos, dtype=np.float64), (idx.size, NDOF))
-            self._check_finite("qpos", qpos)
-            self._qpos[np.ix_(idx, self._dof_qpos)] = qpos
-        if qvel is not None:
-            qvel = np.broadcast_to(np.asarray(qvel, dtype=np.float64), (idx.size, NDOF))
-            self._check_finite("qvel", qvel)
-            self._qvel[np.ix_(idx, self._dof_qvel)] = qvel
+        self._write_dofs(idx, qpos, qvel)
         self._ctrl[idx] = 0.0
         self._qfrc[idx] = 0.0
         self.batch.forward(idx)
@@ -272,13 +265,20 @@ class BatchSim:
         `ids`, keeping their time, muscle states and inputs: a state perturbation in mid-walk
         (reset() instead restarts them). Sensing reads the new state at once."""
         idx = np.atleast_1d(np.asarray(ids, dtype=np.int64))
-        qpos = np.broadcast_to(np.asarray(qpos, dtype=np.float64), (idx.size, NDOF))
-        qvel = np.broadcast_to(np.asarray(qvel, dtype=np.float64), (idx.size, NDOF))
-        self._check_finite("qpos", qpos)
-        self._check_finite("qvel", qvel)
-        self._qpos[np.ix_(idx, self._dof_qpos)] = qpos
-        self._qvel[np.ix_(idx, self._dof_qvel)] = qvel
+        self._write_dofs(idx, qpos, qvel)
         self.batch.forward(idx)
+
+    def _write_dofs(self, idx: np.ndarray, qpos: np.ndarray | None, qvel: np.ndarray | None) -> None:
+        """Write DoF positions/velocities (n, 9) in DOF_NAMES order, where given, into simulations
+        `idx` (ValueError on non-finite values)."""
+        if qpos is not None:
+            qpos = np.broadcast_to(np.asarray(qpos, dtype=np.float64), (idx.size, NDOF))
+            self._check_finite("qpos", qpos)
+            self._qpos[np.ix_(idx, self._dof_qpos)] = qpos
+        if qvel is not None:
+            qvel = np.broadcast_to(np.asarray(qvel, dtype=np.float64), (idx.size, NDOF))
+            self._check_finite("qvel", qvel)
+            self._qvel[np.ix_(idx, self._dof_qvel)] = qvel
 
     def height_for_load(self, qpos: np.ndarray, load: np.ndarray | float, ids=None, iterations: int = 40) -> np.ndarray:
         """Pelvis heights (n,) m at which the pose `qpos` (n, 9) at rest carries `load` body
