@@ -92,3 +92,33 @@ def test_a_policy_file_says_the_physics_it_was_trained_on_and_the_graph_takes_it
     assert physics_for_policy(str(old), "hyfydy") == "hyfydy"
     assert "trained on physics 'mujoco'" in capsys.readouterr().err
     assert physics_for_policy("zero", "") == "" and physics_for_policy(None, "gait10") == "gait10"
+
+
+MATRIX_POLICIES = {"hyfydy": REPO / "params" / "experiments" / "thesis_hyfydy.yaml",
+                   "wearable": REPO / "params" / "experiments" / "wearable.yaml"}
+"""params/policies/<folder>/: the policies of the sweeps that write there, and the matrix each comes from."""
+
+
+@pytest.mark.parametrize("folder", sorted(MATRIX_POLICIES))
+def test_every_sweep_policy_is_stripped_named_after_its_run_and_says_its_physics(folder):
+    """The sweeps' own policies (params/policies/hyfydy/, wearable/): stripped like the shipped ones,
+    named after a run of their matrix, with the config they trained on beside them, and trained on
+    the default physics (the one their matrices name)."""
+    from exo_gait.experiments.sweep import load_matrix
+    from exo_gait.learning.policy_file import trained_physics
+    from exo_gait.physics.hyfydy import physics_table
+
+    paths = sorted((REPO / "params" / "policies" / folder).glob("*.pt"))
+    if not paths:
+        pytest.skip(f"no policy in params/policies/{folder}/ yet")
+    runs = {run.name for run in load_matrix(MATRIX_POLICIES[folder]).runs}
+    for path in paths:
+        assert path.stem in runs, path
+        assert path.with_suffix(".config.yaml").is_file(), path
+        payload = torch.load(path, weights_only=True)
+        assert payload["inference_only"] is True, path
+        assert not [k for k in payload["state_dict"] if k.startswith("critic.") or k == "log_std"], path
+        assert trained_physics(path) == physics_table()["default"], path
+        runner = load_policy_file(path)
+        torque = runner.torque(np.zeros((2, int(payload["obs_dim"]))))
+        assert torque.shape == (2, 4) and np.all(np.isfinite(torque)), path
