@@ -25,7 +25,7 @@ from exo_gait.experiments.walks import walk_conditions
 from exo_gait.physics.sim import observation
 
 DEMO_CONDITIONS = ("healthy", "short_hamstring")
-DEMO_POLICY = Path("params") / "policies" / "gail_gp_short_hamstring_s0.pt"
+DEMO_POLICY = Path("params") / "policies" / "hyfydy" / "gail_gp_short_hamstring_s0.pt"
 """The committed policy the demo runs, in the package's data (exo_gait.resources)."""
 
 
@@ -88,10 +88,12 @@ def graph_demo(duration: float, condition: str = "short_hamstring") -> int:
     def num(x) -> str:
         return "n/a" if x is None else f"{x:.3f}"
 
-    print(f"  {'gait':<13}{'DTW':>9}{'MSE':>9}{'MAE':>9}{'falls':>7}{'RTF':>7}")
+    print(f"  {'gait':<13}{'DTW':>9}{'MSE':>9}{'MAE':>9}{'RTF':>7}  walk")
     for label, r in rows:
-        print(f"  {label:<13}{num(r['dtw']):>9}{num(r['mse']):>9}{num(r['mae']):>9}{r['falls'] or 0:>7}"
-              f"{num(r['real_time_factor']):>7}")
+        falls = r["falls"] or []  # the simulator's fall times (s); the graph stops at the first
+        walk = f"fell at {falls[0]:.2f} s" if falls else f"walked {duration:g} s"
+        print(f"  {label:<13}{num(r['dtw']):>9}{num(r['mse']):>9}{num(r['mae']):>9}"
+              f"{num(r['real_time_factor']):>7}  {walk}")
         if r["evaluation_problem"]:
             print(f"    evaluator: {r['evaluation_problem']}")
     return 0

@@ -18,6 +18,9 @@ from exo_gait.experiments.doc_tables import section
 REPO = Path(__file__).resolve().parents[1]
 MATRIX = REPO / "docs" / "results" / "matrix.json"
 RECORDS = json.loads(MATRIX.read_text())
+MATRICES = ["matrix.json", "matrix_hyfydy.json"]
+"""The matrices whose headline tables README.md holds: the adapted controllers (previous physics) and
+the thesis's setting (#30), each section's marker naming its file."""
 README = REPO / "README.md"
 RESULTS_DOC = REPO / "docs" / "results.md"
 LINKED_DOCS = ["README.md", "docs/ros.md", "docs/learning.md", "docs/results.md", "docs/gaits.md",
@@ -32,8 +35,11 @@ def _dtw(record: dict, kind: str) -> float:
     return record[kind]["dtw"]["mean"]
 
 
-def test_readme_results_table_is_the_rendering_of_the_matrix_records():
-    assert section(README.read_text(), mr.HEADLINE_TAG) == mr.headline_table(RECORDS, mr.load_thesis_numbers()).strip("\n")
+@pytest.mark.parametrize("matrix", MATRICES)
+def test_readme_results_table_is_the_rendering_of_the_matrix_records(matrix):
+    records = json.loads((REPO / "docs" / "results" / matrix).read_text())
+    assert section(README.read_text(), mr.HEADLINE_TAG, f"--matrix docs/results/{matrix} ") == \
+        mr.headline_table(records, mr.load_thesis_numbers()).strip("\n")
 
 
 def test_results_doc_records_table_is_the_rendering_of_the_matrix_records():
@@ -43,11 +49,12 @@ def test_results_doc_records_table_is_the_rendering_of_the_matrix_records():
 def test_readme_results_table_cells_are_the_records_over_seeds_beside_the_thesis():
     """Each row of the README's table, recomputed from the records and the thesis's numbers by hand:
     pathological DTW, corrected DTW mean ± std over seeds (ddof 0), both ratios, falls over all
-    rollouts; the rows are GAIL+GP on Table 5.2's patient and VAIL+GP on Tables 5.3 and 5.6's."""
+    rollouts; the ratio only where neither gait fell (else why not), a falling patient's cell with
+    its falls; the rows are GAIL+GP on Table 5.2's patient and VAIL+GP on Tables 5.3 and 5.6's."""
     thesis = {(t["id"], r["algorithm"], r["condition"]): r for t in mr.load_thesis_numbers() for r in t["rows"]}
     experiments = {"5.2": "single", "5.3": "unified", "5.6": "zero_shot"}
     rows = [[c.strip() for c in line.split("|")[1:-1]]
-            for line in section(README.read_text(), mr.HEADLINE_TAG).splitlines()[2:]]
+            for line in section(README.read_text(), mr.HEADLINE_TAG, "--matrix docs/results/matrix.json ").splitlines()[2:]]
     assert [r[1] for r in rows] == ["`short_hamstring`", "`short_hamstring`", "`weak_hamstring`", "`weak_iliopsoas`",
                                     "`short_hamstring_0.9`", "`weak_hamstring_0.4`",
                                     "`weak_hamstring_0.8+short_hamstring_0.9`", "`short_iliopsoas_0.7`"]
@@ -60,11 +67,15 @@ def test_readme_results_table_cells_are_the_records_over_seeds_beside_the_thesis
         p = np.mean([_dtw(r, "pathological") for r in recs])
         c = np.array([_dtw(r, "corrected") for r in recs])
         assert int(seeds) == len(recs) == 3, (policy, condition)
-        assert pathological == f"{p:.3f} / {th['pathological']['dtw']['mean']:.3f}", (policy, condition)
+        path_falls, corr_falls = (sum(r[kind]["falls"] for r in recs) for kind in ("pathological", "corrected"))
+        rollouts = sum(r["rollouts"] for r in recs)
+        ours = f"{p:.3f}" + (f", falls ({path_falls}/{rollouts})" if path_falls else "")  # these records keep no fall time
+        assert pathological == f"{ours} / {th['pathological']['dtw']['mean']:.3f}", (policy, condition)
         assert corrected == f"{c.mean():.3f} ± {c.std():.3f} / {th['corrected']['dtw']['mean']:.3f}", (policy, condition)
         th_ratio = th["corrected"]["dtw"]["mean"] / th["pathological"]["dtw"]["mean"]
-        assert ratio == f"{c.mean() / p:.2f} / {th_ratio:.2f}", (policy, condition)
-        assert falls == f"{sum(r['corrected']['falls'] for r in recs)}/{sum(r['rollouts'] for r in recs)}"
+        ours = "— (patient falls)" if path_falls else "— (corrected falls)" if corr_falls else f"{c.mean() / p:.2f}"
+        assert ratio == f"{ours} / {th_ratio:.2f}", (policy, condition)
+        assert falls == f"{corr_falls}/{rollouts}"
 
 
 def test_results_doc_readings_hold_in_the_records():
@@ -106,11 +117,16 @@ def test_report_rewrites_the_docs_tables_from_the_records(tmp_path, capsys):
     docs = []
     for path, tag in ((README, mr.HEADLINE_TAG), (RESULTS_DOC, mr.RECORDS_TAG)):
         text = path.read_text()
-        stale = text.replace(section(text, tag), "| stale |\n|---|")
+        stale = text
+        for matrix in MATRICES:  # README holds one table per matrix; docs/results.md the first only
+            if f"--matrix docs/results/{matrix} " in text:
+                stale = stale.replace(section(text, tag, f"--matrix docs/results/{matrix} "), f"| stale {matrix} |\n|---|")
         assert stale != text
         docs.append((tmp_path / path.name, text))
         docs[-1][0].write_text(stale)
     assert main(["report", "--matrix", str(MATRIX), "--readme", *(str(d) for d, _ in docs)]) == 0
+    assert "stale matrix.json" not in docs[0][0].read_text() and "stale matrix_hyfydy.json" in docs[0][0].read_text()
+    assert main(["report", "--matrix", str(MATRIX.with_name("matrix_hyfydy.json")), "--readme", str(docs[0][0])]) == 0
     for doc, committed in docs:
         assert doc.read_text() == committed, doc.name
     plain = tmp_path / "plain.md"

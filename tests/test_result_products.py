@@ -16,6 +16,8 @@ from exo_gait.learning.policy_file import load_policy_file
 
 REPO = Path(__file__).resolve().parents[1]
 MATRIX = REPO / "docs" / "results" / "matrix.json"
+THESIS_SETTING = REPO / "docs" / "results" / "matrix_hyfydy.json"
+"""#30's matrix: the thesis's setting on the default physics (params/experiments/thesis_hyfydy.yaml)."""
 SHIPPED = REPO / "docs" / "results" / "gail_gp_short_hamstring_s0.json"
 SHIPPED_POLICY = REPO / "params" / "policies" / "gail_gp_short_hamstring_s0.pt"
 
@@ -75,6 +77,34 @@ def test_committed_matrix_report_is_what_the_committed_records_and_curves_give(t
     fresh = matrix_report_command(MATRIX, tmp_path / "matrix").read_text(encoding="utf-8")
     committed = (REPO / "docs" / "results" / "matrix" / "matrix.md").read_text(encoding="utf-8")
     assert fresh.replace(str(MATRIX), "docs/results/matrix.json") == committed
+
+
+def test_committed_thesis_setting_report_is_what_its_records_and_curves_give(tmp_path):
+    """docs/results/matrix_hyfydy/matrix.md, the three-way report (`exo-gait report --matrix
+    docs/results/matrix_hyfydy.json --compare docs/results/matrix.json --out docs/results/matrix_hyfydy`),
+    is what the committed records and curves give, and every record is a run of its matrix on the
+    healthy reflex set and the default physics, with its policy committed."""
+    from exo_gait.experiments.matrix_report import matrix_report_command
+    from exo_gait.experiments.sweep import load_matrix
+    from exo_gait.physics.hyfydy import physics_table
+
+    runs = {run.name for run in load_matrix(REPO / "params/experiments/thesis_hyfydy.yaml").runs}
+    for record in json.loads(THESIS_SETTING.read_text()):
+        assert record["run"] in runs and (REPO / record["policy"]).is_file(), record["run"]
+        assert record["reflex"] == "params/reflex/healthy.yaml" and record["physics"] == physics_table()["default"]
+        assert record["features"] == "positions" and record["rollouts"] == 10 and record["duration"] == 10.0
+    fresh = matrix_report_command(THESIS_SETTING, tmp_path / "matrix", compare=MATRIX).read_text(encoding="utf-8")
+    committed = (REPO / "docs" / "results" / "matrix_hyfydy" / "matrix.md").read_text(encoding="utf-8")
+    assert fresh.replace(str(THESIS_SETTING), "docs/results/matrix_hyfydy.json").replace(
+        str(MATRIX), "docs/results/matrix.json") == committed
+
+
+@pytest.mark.benchmark
+@pytest.mark.parametrize("index", range(len(json.loads(THESIS_SETTING.read_text()))))
+def test_thesis_setting_record_reproduces(index):
+    record = json.loads(THESIS_SETTING.read_text())[index]
+    _assert_reproduces(record, _evaluate_as_recorded(record, REPO / record["policy"], record["eval_seed"]),
+                       f"{record['run']} on {record['condition']}")
 
 
 @pytest.mark.benchmark

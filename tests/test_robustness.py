@@ -113,3 +113,18 @@ def test_the_suite_table_goes_into_a_doc_between_its_markers(tmp_path, capsys):
     assert section(doc.read_text(), "robustness") == table and doc.read_text().endswith("tail\n")
     assert "| command latency 20 ms, with the noise | 20 | 3 † | 7 |" in table
     assert table in capsys.readouterr().out
+
+
+def test_the_shipped_policy_robustness_table_is_its_committed_record():
+    """params/policies/README.md's robustness table of the shipped policy is `render_markdown` of
+    docs/results/robustness_gail_gp_short_hamstring_s0.json (`exo-gait robustness --suite --from-json
+    ... --doc`), and that record walked the suite on the policy's patient with it."""
+    import json
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    record = json.loads((repo / "docs" / "results" / "robustness_gail_gp_short_hamstring_s0.json").read_text())
+    assert record["policy"] == "params/policies/hyfydy/gail_gp_short_hamstring_s0.pt"
+    assert record["condition"] == "short_hamstring"
+    assert section((repo / "params" / "policies" / "README.md").read_text(), robustness.DOC_TAG) == \
+        robustness.render_markdown(record).strip("\n")

@@ -1,31 +1,50 @@
 """Tables in docs that a command writes from a committed record: the text between
 `<!-- TAG:begin ... -->` and `<!-- TAG:end -->` is the command's rendering, and a test renders the
-committed record again and compares (so a doc's figures are the record's)."""
+committed record again and compares (so a doc's figures are the record's).
+
+A doc may hold one tag several times, each rendered from another record: the begin marker names its
+command, and `source` (a substring of that marker, e.g. "--matrix docs/results/matrix_hyfydy.json")
+picks the section."""
 from __future__ import annotations
 
 import re
 from pathlib import Path
 
 
-def _markers(tag: str) -> tuple[re.Pattern, str]:
-    return re.compile(r"<!-- " + re.escape(tag) + r":begin[^>]*-->"), f"<!-- {tag}:end -->"
+def _begin(doc_text: str, tag: str, source: str | None) -> re.Match | None:
+    """The first begin marker of `tag` (that names `source`, where given)."""
+    for m in re.finditer(r"<!-- " + re.escape(tag) + r":begin[^>]*-->", doc_text):
+        if source is None or source in m.group(0):
+            return m
+    return None
 
 
-def section(doc_text: str, tag: str) -> str:
-    """The text between a tag's markers (ValueError when they are missing)."""
-    begin, end = _markers(tag)
-    m = begin.search(doc_text)
-    if not m or end not in doc_text[m.end():]:
-        raise ValueError(f"the document lacks the markers <!-- {tag}:begin ... --> ... {end}")
-    return doc_text[m.end():].split(end, 1)[0].strip("\n")
+def _end(tag: str) -> str:
+    return f"<!-- {tag}:end -->"
 
 
-def write_section(doc_path: str | Path, tag: str, text: str) -> None:
-    """Replace the text between a tag's markers in `doc_path` with `text`."""
+def begin_markers(doc_text: str, tag: str) -> list[str]:
+    """Every begin marker of `tag` in the document, in order (the command each names)."""
+    return re.findall(r"<!-- " + re.escape(tag) + r":begin[^>]*-->", doc_text)
+
+
+def section(doc_text: str, tag: str, source: str | None = None) -> str:
+    """The text between a tag's markers (the section whose begin marker names `source`, where given);
+    ValueError when they are missing."""
+    m = _begin(doc_text, tag, source)
+    if not m or _end(tag) not in doc_text[m.end():]:
+        which = f" naming {source!r}" if source else ""
+        raise ValueError(f"the document lacks the markers <!-- {tag}:begin ... -->{which} ... {_end(tag)}")
+    return doc_text[m.end():].split(_end(tag), 1)[0].strip("\n")
+
+
+def write_section(doc_path: str | Path, tag: str, text: str, source: str | None = None) -> None:
+    """Replace the text between a tag's markers (those naming `source`, where given) in `doc_path`
+    with `text`."""
     path = Path(doc_path)
     doc = path.read_text()
-    old = section(doc, tag)
-    begin, _ = _markers(tag)
-    m = begin.search(doc)
+    section(doc, tag, source)  # the markers are there
+    m = _begin(doc, tag, source)
     head, rest = doc[:m.end()], doc[m.end():]
-    path.write_text(head + rest.replace(("\n" + old + "\n") if old else "\n", "\n" + text.strip("\n") + "\n", 1))
+    tail = rest.split(_end(tag), 1)[1]
+    path.write_text(head + "\n" + text.strip("\n") + "\n" + _end(tag) + tail)

@@ -25,6 +25,7 @@ position features); ours are on the feature set the records name (`features`).
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -739,7 +740,9 @@ def headline_table(records: Sequence[Mapping], thesis_numbers: Sequence[Mapping]
     per condition of that table: DTW to the healthy gait (joint positions) of the pathological gait
     (the same for every seed) and of the corrected gait (mean over seeds, ± std over seeds where
     several), ours beside the thesis's (its mean over 10 rollouts),
-    the corrected/pathological ratio of each, and our corrected falls (over all seeds' rollouts).
+    the corrected/pathological ratio of each (ours only where both gaits walk every rollout: ratio_text;
+    a falling patient's DTW is over its walked span, and the cell says when it falls), and our
+    corrected falls (over all seeds' rollouts); "—" for a cell not run yet.
 
     records: sweep records (docs/results/matrix.json); thesis_numbers: load_thesis_numbers()."""
     _check_records(list(records))
@@ -759,11 +762,13 @@ def headline_table(records: Sequence[Mapping], thesis_numbers: Sequence[Mapping]
                 o_p, o_c = ours["pathological"]["dtw"], ours["corrected"]["dtw"]
             ours_text = lambda s: MISSING if s is None else (_mean_std(s) if s["seeds"] > 1 else f"{s['mean']:.3f}")  # noqa: E731
             th_text = lambda s: MISSING if s is None else f"{s['mean']:.3f}"  # noqa: E731
+            # a patient that falls: its DTW over the walked span, and when it falls
+            path_text = th_text(o_p) if o_p is None or walks(o_p) else f"{th_text(o_p)}, {falls_text(o_p)}"
             lines.append("| " + " | ".join([
                 f"{SHORT_NAMES.get(algorithm, algorithm)} ({table_id}, {_HEADLINE_WHAT.get(table_id, table['experiment'])})",
-                f"`{row['condition']}`", str(len(c["seeds"])),
-                f"{th_text(o_p)} / {th_text(th_p)}", f"{ours_text(o_c)} / {th_text(th_c)}",
-                f"{_fmt(_ratio(o_c, o_p))} / {_fmt(_ratio(th_c, th_p))}", MISSING if o_c is None else _falls(o_c)]) + " |")
+                f"`{row['condition']}`", str(len(c["seeds"])) if c["seeds"] else MISSING,
+                f"{path_text} / {th_text(th_p)}", f"{ours_text(o_c)} / {th_text(th_c)}",
+                f"{ratio_text(o_c, o_p)} / {_fmt(_ratio(th_c, th_p))}", MISSING if o_c is None else _falls(o_c)]) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -800,32 +805,45 @@ DOC_SECTIONS = {HEADLINE_TAG: headline_table, RECORDS_TAG: lambda records, _thes
 """The tagged tables a doc may hold and their renderings of (records, thesis numbers)."""
 
 
-def render_doc_sections(doc_text: str, records: Sequence[Mapping], thesis_numbers: Sequence[Mapping] | None = None) -> dict[str, str]:
-    """{tag: rendering} for each DOC_SECTIONS tag whose markers `doc_text` holds."""
-    from exo_gait.experiments.doc_tables import section
+def _sources(doc_text: str, tag: str, matrix: str | Path | None) -> list[str | None]:
+    """The begin markers of `tag` that a rendering from `matrix` writes: those whose command names a
+    matrix of that file name (`--matrix docs/results/matrix_hyfydy.json`), or names none; with
+    matrix None, the first marker (source None)."""
+    from exo_gait.experiments.doc_tables import begin_markers
 
-    out = {}
-    for tag, render in DOC_SECTIONS.items():
-        try:
-            section(doc_text, tag)
-        except ValueError:
-            continue
-        out[tag] = render(records, load_thesis_numbers() if thesis_numbers is None else thesis_numbers)
+    if matrix is None:
+        return [None] if begin_markers(doc_text, tag) else []
+    out = []
+    for marker in begin_markers(doc_text, tag):
+        named = re.search(r"--matrix\s+(\S+)", marker)
+        if named is None or Path(named.group(1)).name == Path(matrix).name:
+            out.append(marker)
     return out
+
+
+def render_doc_sections(doc_text: str, records: Sequence[Mapping], thesis_numbers: Sequence[Mapping] | None = None,
+                        matrix: str | Path | None = None) -> dict[tuple[str, str | None], str]:
+    """{(tag, begin marker): rendering} for each DOC_SECTIONS section `doc_text` holds whose marker
+    names `matrix` (the records' file; None: the first section of each tag)."""
+    thesis = load_thesis_numbers() if thesis_numbers is None else thesis_numbers
+    return {(tag, source): render(records, thesis)
+            for tag, render in DOC_SECTIONS.items() for source in _sources(doc_text, tag, matrix)}
 
 
 def write_doc_tables(doc: str | Path, matrix: str | Path, thesis: str | Path = THESIS_NUMBERS) -> list[str]:
     """`exo-gait report --matrix FILE --doc DOC`: rewrite every matrix table DOC holds between its
-    markers from the records in FILE. Returns the tags written; UserError when DOC holds none."""
+    markers that names FILE (its file name) from the records in FILE. Returns the tags written;
+    UserError when DOC holds none."""
     from exo_gait.experiments.doc_tables import write_section
 
     path = Path(doc)
     if not path.is_file():
         raise MissingInput(f"{path}: no such document")
-    sections = render_doc_sections(path.read_text(encoding="utf-8"), load_matrix_records(matrix), load_thesis_numbers(thesis))
+    sections = render_doc_sections(path.read_text(encoding="utf-8"), load_matrix_records(matrix), load_thesis_numbers(thesis),
+                                   matrix=matrix)
     if not sections:
-        raise UserError(f"{path}: holds none of the markers <!-- TAG:begin --> ... <!-- TAG:end --> of "
-                        f"{', '.join(DOC_SECTIONS)}")
-    for tag, text in sections.items():
-        write_section(path, tag, text)
-    return list(sections)
+        raise UserError(f"{path}: holds none of the markers <!-- TAG:begin (... --matrix {Path(matrix).name} ...) --> "
+                        f"... <!-- TAG:end --> of {', '.join(DOC_SECTIONS)}")
+    for (tag, source), text in sections.items():
+        write_section(path, tag, text, source)
+    return [tag for tag, _ in sections]
