@@ -203,20 +203,27 @@ def test_the_wearable_config_trains_on_the_smoke_scale_with_randomization_and_bo
 
 # ----------------------------------------------------------------------------- matrix --
 def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_through_the_device():
+    """Nine cells of the two penalties on the device observation, and the default cell again on the
+    full observation (what losing the states a device does not measure costs)."""
     from exo_gait.experiments.sweep import load_matrix
 
     m = load_matrix(REPO / "params/experiments/wearable.yaml")
-    cells = {}
+    cells, full = {}, []
     for run in m.runs:
         cfg = load_config(run.config, list(run.set))
         assert run.trained_on == ("short_hamstring",) and run.seed == 0 and run.steps == 6_000_000
         assert Path(run.config).name == "wearable.yaml" and cfg.env.randomize.enabled
+        if cfg.env.observation == "full":
+            full.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
+            continue
+        assert cfg.env.observation == "device"
         cells[(cfg.ppo.smooth_coef, cfg.ppo.torque_coef)] = run.name
     smooth, torque = sorted({s for s, _ in cells}), sorted({t for _, t in cells})
     assert len(cells) == 9 == len(smooth) * len(torque) and len(smooth) == len(torque) == 3
     assert smooth[0] == 0.0 and torque[0] == 0.0  # each penalty's grid starts at none
     wearable = load_config(REPO / "params/train/wearable.yaml")
     assert (wearable.ppo.smooth_coef, wearable.ppo.torque_coef) in cells  # the default is a cell
+    assert full == [(wearable.ppo.smooth_coef, wearable.ppo.torque_coef)]  # and once more on the full observation
     assert m.evaluation["actuator"] == "realistic"
     for key in ("out_dir", "policies_dir", "park_dir", "results"):
         assert "wearable" in str(getattr(m, key)), key

@@ -38,3 +38,6 @@ runs:
   - {experiment: single, algorithm: wearable_smooth4_torque0, config: params/train/wearable.yaml, trained_on: [short_hamstring], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.0"]}
   - {experiment: single, algorithm: wearable_smooth4_torque0.01, config: params/train/wearable.yaml, trained_on: [short_hamstring], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.01"]}
   - {experiment: single, algorithm: wearable_smooth4_torque0.1, config: params/train/wearable.yaml, trained_on: [short_hamstring], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.1"]}
+  # item 2's question, what losing the other states costs: the wearable default with the full 18-d
+  # observation (pelvis height and velocities included) instead of the device's 10-d, beside its cell
+  - {experiment: single, algorithm: wearable_smooth1_torque0.01_full_observation, config: params/train/wearable.yaml, trained_on: [short_hamstring], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "env.observation=full"]}
