@@ -42,6 +42,9 @@ def run(duration: float = 10.0, out: str | Path = "out/demo") -> int:
     tr = walked.trace
     for s in walked.stats:
         status = f"fell at {s.fall_time:.2f} s" if s.fell else f"walked {s.duration:g} s"
+        if not s.steps:  # fell before a full stride: no gait statistics to give
+            print(f"{s.condition:>16}: {status}, before its first full step")
+            continue
         print(
             f"{s.condition:>16}: {status}, {s.mean_speed:.2f} m/s, {s.steps} steps, peak GRF {s.peak_grf_bw:.2f} BW, "
             f"stance {100 * s.stance_fraction:.0f} %, hip/knee/ankle {s.hip_range_deg:.0f}/"
