@@ -11,12 +11,14 @@ import re
 from pathlib import Path
 
 
+def _begins(doc_text: str, tag: str):
+    """The begin markers of `tag` in the document, as regex matches, in order."""
+    return re.finditer(r"<!-- " + re.escape(tag) + r":begin[^>]*-->", doc_text)
+
+
 def _begin(doc_text: str, tag: str, source: str | None) -> re.Match | None:
     """The first begin marker of `tag` (that names `source`, where given)."""
-    for m in re.finditer(r"<!-- " + re.escape(tag) + r":begin[^>]*-->", doc_text):
-        if source is None or source in m.group(0):
-            return m
-    return None
+    return next((m for m in _begins(doc_text, tag) if source is None or source in m.group(0)), None)
 
 
 def _end(tag: str) -> str:
@@ -25,7 +27,7 @@ def _end(tag: str) -> str:
 
 def begin_markers(doc_text: str, tag: str) -> list[str]:
     """Every begin marker of `tag` in the document, in order (the command each names)."""
-    return re.findall(r"<!-- " + re.escape(tag) + r":begin[^>]*-->", doc_text)
+    return [m.group(0) for m in _begins(doc_text, tag)]
 
 
 def section(doc_text: str, tag: str, source: str | None = None) -> str:
