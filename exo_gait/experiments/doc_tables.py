@@ -30,14 +30,22 @@ def begin_markers(doc_text: str, tag: str) -> list[str]:
     return [m.group(0) for m in _begins(doc_text, tag)]
 
 
+def _span(doc_text: str, tag: str, source: str | None) -> tuple[int, int]:
+    """(start, end) of the text between a tag's markers (those naming `source`, where given);
+    ValueError when they are missing."""
+    m = _begin(doc_text, tag, source)
+    end = doc_text.find(_end(tag), m.end()) if m else -1
+    if end < 0:
+        which = f" naming {source!r}" if source else ""
+        raise ValueError(f"the document lacks the markers <!-- {tag}:begin ... -->{which} ... {_end(tag)}")
+    return m.end(), end
+
+
 def section(doc_text: str, tag: str, source: str | None = None) -> str:
     """The text between a tag's markers (the section whose begin marker names `source`, where given);
     ValueError when they are missing."""
-    m = _begin(doc_text, tag, source)
-    if not m or _end(tag) not in doc_text[m.end():]:
-        which = f" naming {source!r}" if source else ""
-        raise ValueError(f"the document lacks the markers <!-- {tag}:begin ... -->{which} ... {_end(tag)}")
-    return doc_text[m.end():].split(_end(tag), 1)[0].strip("\n")
+    start, end = _span(doc_text, tag, source)
+    return doc_text[start:end].strip("\n")
 
 
 def write_section(doc_path: str | Path, tag: str, text: str, source: str | None = None) -> None:
@@ -45,8 +53,5 @@ def write_section(doc_path: str | Path, tag: str, text: str, source: str | None 
     with `text`."""
     path = Path(doc_path)
     doc = path.read_text()
-    section(doc, tag, source)  # the markers are there
-    m = _begin(doc, tag, source)
-    head, rest = doc[:m.end()], doc[m.end():]
-    tail = rest.split(_end(tag), 1)[1]
-    path.write_text(head + "\n" + text.strip("\n") + "\n" + _end(tag) + tail)
+    start, end = _span(doc, tag, source)
+    path.write_text(doc[:start] + "\n" + text.strip("\n") + "\n" + doc[end:])

@@ -805,14 +805,11 @@ DOC_SECTIONS = {HEADLINE_TAG: headline_table, RECORDS_TAG: lambda records, _thes
 """The tagged tables a doc may hold and their renderings of (records, thesis numbers)."""
 
 
-def _sources(doc_text: str, tag: str, matrix: str | Path | None) -> list[str | None]:
+def _sources(doc_text: str, tag: str, matrix: str | Path) -> list[str]:
     """The begin markers of `tag` that a rendering from `matrix` writes: those whose command names a
-    matrix of that file name (`--matrix docs/results/matrix_hyfydy.json`), or names none; with
-    matrix None, the first marker (source None)."""
+    matrix of that file name (`--matrix docs/results/matrix_hyfydy.json`), or names none."""
     from exo_gait.experiments.doc_tables import begin_markers
 
-    if matrix is None:
-        return [None] if begin_markers(doc_text, tag) else []
     out = []
     for marker in begin_markers(doc_text, tag):
         named = re.search(r"--matrix\s+(\S+)", marker)
@@ -821,10 +818,10 @@ def _sources(doc_text: str, tag: str, matrix: str | Path | None) -> list[str | N
     return out
 
 
-def render_doc_sections(doc_text: str, records: Sequence[Mapping], thesis_numbers: Sequence[Mapping] | None = None,
-                        matrix: str | Path | None = None) -> dict[tuple[str, str | None], str]:
+def render_doc_sections(doc_text: str, records: Sequence[Mapping], matrix: str | Path,
+                        thesis_numbers: Sequence[Mapping] | None = None) -> dict[tuple[str, str], str]:
     """{(tag, begin marker): rendering} for each DOC_SECTIONS section `doc_text` holds whose marker
-    names `matrix` (the records' file; None: the first section of each tag)."""
+    names `matrix` (the records' file)."""
     thesis = load_thesis_numbers() if thesis_numbers is None else thesis_numbers
     return {(tag, source): render(records, thesis)
             for tag, render in DOC_SECTIONS.items() for source in _sources(doc_text, tag, matrix)}
@@ -839,8 +836,8 @@ def write_doc_tables(doc: str | Path, matrix: str | Path, thesis: str | Path = T
     path = Path(doc)
     if not path.is_file():
         raise MissingInput(f"{path}: no such document")
-    sections = render_doc_sections(path.read_text(encoding="utf-8"), load_matrix_records(matrix), load_thesis_numbers(thesis),
-                                   matrix=matrix)
+    sections = render_doc_sections(path.read_text(encoding="utf-8"), load_matrix_records(matrix), matrix,
+                                   load_thesis_numbers(thesis))
     if not sections:
         raise UserError(f"{path}: holds none of the markers <!-- TAG:begin (... --matrix {Path(matrix).name} ...) --> "
                         f"... <!-- TAG:end --> of {', '.join(DOC_SECTIONS)}")
