@@ -23,13 +23,19 @@ RECORDED = REPO / "tests" / "data" / "shipped_policy_torques.npz"
 period, computed with the complete files (critic included) before they were stripped."""
 
 
+def _assert_stripped(path: Path) -> dict:
+    """A shipped file: the actor and normalizer only (no critic, no exploration std); its payload."""
+    payload = torch.load(path, weights_only=True)
+    assert payload["inference_only"] is True, path
+    assert not [k for k in payload["state_dict"] if k.startswith("critic.") or k == "log_std"], path
+    return payload
+
+
 def test_every_shipped_policy_is_stripped_and_acts_as_its_complete_file_did():
     recorded = np.load(RECORDED)
     assert len(SHIPPED) == len(recorded.files) - 1 >= 18
     for path in SHIPPED:
-        payload = torch.load(path, weights_only=True)
-        assert payload["inference_only"] is True, path
-        assert not [k for k in payload["state_dict"] if k.startswith("critic.") or k == "log_std"], path
+        payload = _assert_stripped(path)
         assert {"normalizer", "chunk_k", "chunk_m", "arch"} <= set(payload)
         policy = load_policy(str(path))  # what the assist_policy node loads
         torques = np.stack([policy(obs) for obs in recorded["observations"]])
@@ -115,9 +121,7 @@ def test_every_sweep_policy_is_stripped_named_after_its_run_and_says_its_physics
     for path in paths:
         assert path.stem in runs, path
         assert path.with_suffix(".config.yaml").is_file(), path
-        payload = torch.load(path, weights_only=True)
-        assert payload["inference_only"] is True, path
-        assert not [k for k in payload["state_dict"] if k.startswith("critic.") or k == "log_std"], path
+        payload = _assert_stripped(path)
         assert trained_physics(path) == physics_table()["default"], path
         runner = load_policy_file(path)
         torque = runner.torque(np.zeros((2, int(payload["obs_dim"]))))

@@ -72,11 +72,19 @@ def test_committed_matrix_report_is_what_the_committed_records_and_curves_give(t
     """docs/results/matrix/matrix.md (tables, disagreements, training curves and plateau checks) is
     `exo-gait report --matrix docs/results/matrix.json` of the committed records and the eval curves
     beside their policies: no figure in it is stale."""
+    _assert_report_is_committed(MATRIX, tmp_path, REPO / "docs" / "results" / "matrix" / "matrix.md")
+
+
+def _assert_report_is_committed(matrix: Path, tmp_path: Path, committed: Path, compare: Path | None = None) -> None:
+    """`exo-gait report --matrix <matrix> [--compare <compare>]` renders `committed` again (paths
+    written as the repository's)."""
     from exo_gait.experiments.matrix_report import matrix_report_command
 
-    fresh = matrix_report_command(MATRIX, tmp_path / "matrix").read_text(encoding="utf-8")
-    committed = (REPO / "docs" / "results" / "matrix" / "matrix.md").read_text(encoding="utf-8")
-    assert fresh.replace(str(MATRIX), "docs/results/matrix.json") == committed
+    fresh = matrix_report_command(matrix, tmp_path / "matrix", compare=compare).read_text(encoding="utf-8")
+    for path in (matrix, compare):
+        if path is not None:
+            fresh = fresh.replace(str(path), str(path.relative_to(REPO)))
+    assert fresh == committed.read_text(encoding="utf-8")
 
 
 def test_committed_thesis_setting_report_is_what_its_records_and_curves_give(tmp_path):
@@ -84,7 +92,6 @@ def test_committed_thesis_setting_report_is_what_its_records_and_curves_give(tmp
     docs/results/matrix_hyfydy.json --compare docs/results/matrix.json --out docs/results/matrix_hyfydy`),
     is what the committed records and curves give, and every record is a run of its matrix on the
     healthy reflex set and the default physics, with its policy committed."""
-    from exo_gait.experiments.matrix_report import matrix_report_command
     from exo_gait.experiments.sweep import load_matrix
     from exo_gait.physics.hyfydy import physics_table
 
@@ -93,10 +100,7 @@ def test_committed_thesis_setting_report_is_what_its_records_and_curves_give(tmp
         assert record["run"] in runs and (REPO / record["policy"]).is_file(), record["run"]
         assert record["reflex"] == "params/reflex/healthy.yaml" and record["physics"] == physics_table()["default"]
         assert record["features"] == "positions" and record["rollouts"] == 10 and record["duration"] == 10.0
-    fresh = matrix_report_command(THESIS_SETTING, tmp_path / "matrix", compare=MATRIX).read_text(encoding="utf-8")
-    committed = (REPO / "docs" / "results" / "matrix_hyfydy" / "matrix.md").read_text(encoding="utf-8")
-    assert fresh.replace(str(THESIS_SETTING), "docs/results/matrix_hyfydy.json").replace(
-        str(MATRIX), "docs/results/matrix.json") == committed
+    _assert_report_is_committed(THESIS_SETTING, tmp_path, REPO / "docs" / "results" / "matrix_hyfydy" / "matrix.md", MATRIX)
 
 
 @pytest.mark.benchmark
