@@ -169,6 +169,17 @@ def test_exo_cost_of_a_known_torque_profile_over_walked_spans():
         exo_cost([dataclasses.replace(gait(square, 0.0), exo_torque=None)])
 
 
+def test_a_run_is_named_after_its_one_patient_with_the_healthy_model_beside_it_or_unified():
+    from exo_gait.experiments.sweep import Run
+
+    def name(*trained_on):
+        return Run("single", "wearable", "params/train/wearable.yaml", trained_on, 64).name
+
+    assert name("short_hamstring") == name("short_hamstring", "healthy") == "wearable_short_hamstring_s0"
+    assert name("short_hamstring", "weak_hamstring", "healthy") == "wearable_unified_s0"
+    assert name("healthy") == "wearable_healthy_s0"
+
+
 def test_runs_are_selected_by_glob_patterns_and_an_unmatched_pattern_is_refused():
     from exo_gait.experiments.sweep import load_matrix, select_runs
 

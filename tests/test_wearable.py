@@ -40,8 +40,9 @@ def test_the_thesis_configs_keep_the_thesis_loss_and_device_and_wearable_turns_a
     assert w.ppo.smooth_coef > 0 and w.ppo.torque_coef > 0
     assert w.env.actuator == "realistic" and w.env.observation == "device" and w.env.disc_observation == "full"
     assert w.env.randomize.device and w.env.randomize.patient
-    # GAIL+GP otherwise: the same algorithm, discriminator and patient
-    assert (w.algo, w.lstm, w.disc, w.env.conditions) == (gp.algo, gp.lstm, gp.disc, gp.env.conditions)
+    # GAIL+GP otherwise: the same algorithm, discriminator and patient, with the healthy model beside it
+    assert (w.algo, w.lstm, w.disc) == (gp.algo, gp.lstm, gp.disc)
+    assert w.env.conditions == (*gp.env.conditions, "healthy")
 
 
 @pytest.mark.parametrize("bad, message", [
@@ -203,16 +204,22 @@ def test_the_wearable_config_trains_on_the_smoke_scale_with_randomization_and_bo
 
 # ----------------------------------------------------------------------------- matrix --
 def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_through_the_device():
-    """Nine cells of the two penalties on the device observation, and the default cell again on the
-    full observation (what losing the states a device does not measure costs)."""
+    """Nine cells of the two penalties on the device observation, each trained with the healthy model
+    beside the patient; the default cell again on the full observation (what losing the states a
+    device does not measure costs) and trained on the patient alone (what the healthy model buys)."""
     from exo_gait.experiments.sweep import load_matrix
 
     m = load_matrix(REPO / "params/experiments/wearable.yaml")
-    cells, full = {}, []
+    cells, full, patient_only = {}, [], []
     for run in m.runs:
         cfg = load_config(run.config, list(run.set))
-        assert run.trained_on == ("short_hamstring",) and run.seed == 0 and run.steps == 6_000_000
+        assert run.seed == 0 and run.steps == 6_000_000 and run.name.endswith("_short_hamstring_s0")
         assert Path(run.config).name == "wearable.yaml" and cfg.env.randomize.enabled
+        if run.trained_on == ("short_hamstring",):  # the comparison: the healthy model only evaluated
+            assert run.zero_shot == ("healthy",)
+            patient_only.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
+            continue
+        assert run.trained_on == ("short_hamstring", "healthy") and not run.zero_shot
         if cfg.env.observation == "full":
             full.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
             continue
@@ -224,19 +231,21 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     wearable = load_config(REPO / "params/train/wearable.yaml")
     assert (wearable.ppo.smooth_coef, wearable.ppo.torque_coef) in cells  # the default is a cell
     assert full == [(wearable.ppo.smooth_coef, wearable.ppo.torque_coef)]  # and once more on the full observation
+    assert patient_only == full  # and once trained on the patient alone
     assert m.evaluation["actuator"] == "realistic"
     for key in ("out_dir", "policies_dir", "park_dir", "results"):
         assert "wearable" in str(getattr(m, key)), key
 
 
 # ----------------------------------------------------------------------------- Pareto --
-def _record(algorithm: str, ratio: float, hip_rms: float, hip_dtau: float, falls: int = 0) -> dict:
+def _record(algorithm: str, ratio: float, hip_rms: float, hip_dtau: float, falls: int = 0,
+            condition: str = "short_hamstring") -> dict:
     """A sweep record of one cell with a pathological DTW of 1 (so the ratio is the corrected DTW),
     both hips alike; the knees carry ten times the torque (the figure reads only the hips)."""
     joint = {"rms_torque_nm": hip_rms, "mean_abs_power_w": 1.0, "mean_abs_dtorque_nm": hip_dtau}
     knee = {k: 10 * v for k, v in joint.items()}
     gait = lambda dtw, f: {"mse": dtw, "mae": dtw, "dtw": {"mean": dtw, "std": 0.0}, "falls": f}  # noqa: E731
-    return {"experiment": "single", "algorithm": algorithm, "condition": "short_hamstring", "seed": 0,
+    return {"experiment": "single", "algorithm": algorithm, "condition": condition, "seed": 0,
             "rollouts": 10, "run": f"{algorithm}_short_hamstring_s0",
             "pathological": gait(1.0, 10), "corrected": gait(ratio, falls),
             "exo": {"hip_flexion_r": joint, "hip_flexion_l": joint, "knee_angle_r": knee, "knee_angle_l": knee}}
@@ -271,6 +280,28 @@ def test_the_front_holds_the_cells_no_walking_cell_beats_on_both_axes():
     assert labels == ["smooth1_torque0", "smooth4_torque0"]  # the prefix every cell shares goes
     # without the fallen cell's exclusion it would dominate every other
     assert non_dominated(np.array([[0.3, 20.0], [0.1, 5.0]])).tolist() == [False, True]
+
+
+def test_the_healthy_models_torque_is_a_third_cost_beside_each_patients_point():
+    """The wearable matrix's cells are evaluated on the healthy model too: the points stay the
+    patient's, each with its healthy-model hip torque and falls, a third axis of the front."""
+    from exo_gait.experiments.pareto import cost_axes, mark_fronts, pareto_points
+
+    records = [_record("strong", 0.30, 20.0, 2.0), _record("gentle", 0.45, 10.0, 1.0),
+               _record("strong", 0.9, 18.0, 2.0, falls=4, condition="healthy"),
+               _record("gentle", 1.1, 2.0, 0.3, condition="healthy")]
+    points = {p["label"]: p for p in mark_fronts(pareto_points(records))}
+    assert set(points) == {"strong", "gentle"} and {p["condition"] for p in points.values()} == {"short_hamstring"}
+    assert points["strong"]["healthy_hip_rms_nm"] == pytest.approx(18.0) and points["strong"]["healthy_falls"] == 4
+    assert points["gentle"]["healthy_hip_rms_nm"] == pytest.approx(2.0) and points["gentle"]["healthy_falls"] == 0
+    assert points["strong"]["dtw_ratio"] == pytest.approx(0.30)  # the patient's, not pooled with the healthy record
+    assert "healthy_hip_rms_nm" in cost_axes(points.values())
+    assert all(p["front"]["healthy_hip_rms_nm"] for p in points.values())  # one is better on each axis
+    # a cell with no healthy record is on no front of that cost; without any, the axis is not drawn
+    [lone] = mark_fronts(pareto_points([_record("strong", 0.3, 20.0, 2.0)]))
+    assert lone["healthy_hip_rms_nm"] is None and "healthy_hip_rms_nm" not in lone["front"]
+    # asked for the healthy model itself, it is one condition among the records like any other
+    assert [p["healthy_hip_rms_nm"] for p in pareto_points(records, "healthy")] == [None, None]
 
 
 def test_exo_gait_report_pareto_writes_the_figure_and_its_points(tmp_path):

@@ -331,7 +331,7 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     fig, axes = plt.subplots(1, len(costs), figsize=(5.2 * len(costs), 4.4), squeeze=False)
     for ax, (key, xlabel) in zip(axes[0], costs.items()):
         for p in points:
-            if p["dtw_ratio"] is None:
+            if p["dtw_ratio"] is None or p.get(key) is None:
                 continue
             x, y = p[key], p["dtw_ratio"]
             if p["corrected_falls"]:

@@ -13,6 +13,11 @@ beats on both axes of a panel (lower or equal on both, lower on one); a cell who
 fell in any rollout is drawn but is no candidate. Where the unassisted patient falls, its DTW is
 over the span it walked (as the training's eval/dtw_ratio), which the figure's note says.
 
+Where the records also evaluate the cells on the healthy model (condition "healthy", the wearable
+matrix's second record per cell), the points are the patients' and each carries the healthy model's
+figures beside it (`healthy_hip_rms_nm`, `healthy_falls`): a third cost, the torque the policy puts
+on a gait that needs none, with its own panel and part of the front of all costs.
+
 `write_pareto(records, path)` draws the figure (exo_gait.evaluation.plots.plot_pareto) and writes
 the points beside it (<path>.json: each cell's figures and whether it is on each front).
 """
@@ -30,6 +35,19 @@ from exo_gait.errors import UserError
 HIPS = ("hip_flexion_r", "hip_flexion_l")
 COSTS = {"hip_rms_nm": "hip RMS torque (N·m)", "hip_dtorque_nm": "hip mean |Δτ| (N·m per 10 ms)"}
 """The two cost axes: each point's key and its axis label."""
+HEALTHY = "healthy"
+HEALTHY_COST = {"healthy_hip_rms_nm": "hip RMS torque on the healthy model (N·m)"}
+"""The third cost axis, where the records evaluate the cells on the healthy model too."""
+
+
+def cost_axes(points: Sequence[Mapping]) -> dict[str, str]:
+    """COSTS, with HEALTHY_COST where any point carries the healthy model's torque."""
+    return COSTS | HEALTHY_COST if any(p.get("healthy_hip_rms_nm") is not None for p in points) else COSTS
+
+
+def _hip_rms(record: Mapping) -> float:
+    """The RMS torque of both hips pooled, √((rms_r² + rms_l²) / 2) N·m, of a record's `exo`."""
+    return math.sqrt(np.mean([record["exo"][h]["rms_torque_nm"] ** 2 for h in HIPS]))
 
 
 def _mean(x) -> float:
@@ -48,15 +66,27 @@ def _short_labels(algorithms: Sequence[str]) -> dict[str, str]:
 
 def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> list[dict]:
     """One point per cell (algorithm, condition; a cell of several seeds averaged over them) of the
-    records of `condition` (all when None): label (the algorithm without the prefix all share, with
-    the condition where several), algorithm,
-    condition, seeds, dtw_ratio (mean corrected DTW / mean pathological DTW), hip_rms_nm,
-    hip_dtorque_nm (see the module docstring), corrected_falls, pathological_falls, rollouts.
-    Raises UserError for a record without the exoskeleton's cost (`exo`)."""
-    chosen = [r for r in records if condition is None or r["condition"] == condition]
+    records of `condition` (all when None; then, where the records hold the healthy model beside
+    patients, the patients'): label (the algorithm without the prefix all share, with the condition
+    where several), algorithm, condition, seeds, dtw_ratio (mean corrected DTW / mean pathological
+    DTW), hip_rms_nm, hip_dtorque_nm (see the module docstring), corrected_falls, pathological_falls,
+    rollouts, and healthy_hip_rms_nm and healthy_falls (the cell's healthy-model records; None
+    without). Raises UserError for a record without the exoskeleton's cost (`exo`)."""
+    for r in records:
+        exo = r.get("exo") or {}
+        if not all(h in exo for h in HIPS):
+            raise UserError(f"record {r.get('run', r.get('algorithm'))} ({r.get('condition')}): no exoskeleton "
+                            f"cost of both hips (`exo` has {sorted(exo)}); records made by `exo-gait sweep` carry it")
+    conditions = {r["condition"] for r in records}
+    patients_beside_healthy = condition is None and HEALTHY in conditions and len(conditions) > 1
+    chosen = [r for r in records if (r["condition"] != HEALTHY if patients_beside_healthy else
+                                     condition is None or r["condition"] == condition)]
     if not chosen:
-        have = sorted({r["condition"] for r in records})
-        raise UserError(f"no records of condition {condition!r} (the records have {have})")
+        raise UserError(f"no records of condition {condition!r} (the records have {sorted(conditions)})")
+    healthy: dict[str, list[Mapping]] = {}
+    for r in records:
+        if patients_beside_healthy and r["condition"] == HEALTHY:
+            healthy.setdefault(r["algorithm"], []).append(r)
     cells: dict[tuple[str, str], list[Mapping]] = {}
     for r in chosen:
         cells.setdefault((r["algorithm"], r["condition"]), []).append(r)
@@ -64,15 +94,11 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
     short = _short_labels([a for a, _ in cells])
     points = []
     for (algorithm, cond), rs in cells.items():
-        for r in rs:
-            exo = r.get("exo") or {}
-            if not all(h in exo for h in HIPS):
-                raise UserError(f"record {r.get('run', algorithm)} ({cond}): no exoskeleton cost of both hips "
-                                f"(`exo` has {sorted(exo)}); records made by `exo-gait sweep` carry it")
         corrected = np.mean([_mean(r["corrected"]["dtw"]) for r in rs])
         pathological = np.mean([_mean(r["pathological"]["dtw"]) for r in rs])
-        rms = np.mean([math.sqrt(np.mean([r["exo"][h]["rms_torque_nm"] ** 2 for h in HIPS])) for r in rs])
+        rms = np.mean([_hip_rms(r) for r in rs])
         dtau = np.mean([np.mean([r["exo"][h]["mean_abs_dtorque_nm"] for h in HIPS]) for r in rs])
+        on_healthy = healthy.get(algorithm)
         points.append({
             "label": f"{short[algorithm]} ({cond})" if several else short[algorithm], "algorithm": algorithm,
             "condition": cond,
@@ -82,6 +108,8 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
             "corrected_falls": int(sum(int(r["corrected"].get("falls", 0)) for r in rs)),
             "pathological_falls": int(sum(int(r["pathological"].get("falls", 0)) for r in rs)),
             "rollouts": int(sum(int(r.get("rollouts") or 0) for r in rs)),
+            "healthy_hip_rms_nm": float(np.mean([_hip_rms(r) for r in on_healthy])) if on_healthy else None,
+            "healthy_falls": int(sum(int(r["corrected"].get("falls", 0)) for r in on_healthy)) if on_healthy else None,
         })
     return points
 
@@ -104,13 +132,18 @@ def non_dominated(costs: np.ndarray, eligible: np.ndarray | None = None) -> np.n
 
 
 def mark_fronts(points: list[dict]) -> list[dict]:
-    """The points with `front` {cost key: on the ratio-vs-that-cost front} and `front_all` (on the
-    front of the ratio and both costs together); a point whose corrected gait fell is on none."""
-    ratio = np.array([np.nan if p["dtw_ratio"] is None else p["dtw_ratio"] for p in points])
+    """The points with `front` {cost key (cost_axes): on the ratio-vs-that-cost front} and
+    `front_all` (on the front of the ratio and every cost together); a point whose corrected gait
+    fell, or whose cost is missing, is on none of the fronts that cost is part of."""
+    def column(key):
+        return [np.nan if p.get(key) is None else p[key] for p in points]
+
+    costs = cost_axes(points)
+    ratio = np.array(column("dtw_ratio"))
     ok = np.array([p["corrected_falls"] == 0 for p in points])
-    fronts = {k: non_dominated(np.column_stack([ratio, [p[k] for p in points]]), ok) for k in COSTS}
-    every = non_dominated(np.column_stack([ratio] + [[p[k] for p in points] for k in COSTS]), ok)
-    return [dict(p, front={k: bool(fronts[k][i]) for k in COSTS}, front_all=bool(every[i]))
+    fronts = {k: non_dominated(np.column_stack([ratio, column(k)]), ok) for k in costs}
+    every = non_dominated(np.column_stack([ratio] + [column(k) for k in costs]), ok)
+    return [dict(p, front={k: bool(fronts[k][i]) for k in costs}, front_all=bool(every[i]))
             for i, p in enumerate(points)]
 
 
@@ -124,6 +157,6 @@ def write_pareto(records: Sequence[Mapping], path: str | Path, condition: str | 
     path = Path(path)
     note = ("the unassisted patient falls: its DTW is over the span it walked"
             if any(p["pathological_falls"] for p in points) else "")
-    plot_pareto(points, COSTS, path, title=title or "Correction against the assistance it costs", note=note)
+    plot_pareto(points, cost_axes(points), path, title=title or "Correction against the assistance it costs", note=note)
     path.with_suffix(".json").write_text(json.dumps(points, indent=2) + "\n", encoding="utf-8")
     return path

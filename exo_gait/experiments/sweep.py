@@ -88,7 +88,10 @@ class Run:
 
     @property
     def name(self) -> str:
-        target = self.trained_on[0] if len(self.trained_on) == 1 else "unified"
+        """<algorithm>_<patient>_s<seed>: the one patient trained on (the healthy model trained beside
+        it, as the wearable policy's, does not count), else "unified"."""
+        patients = [c for c in self.trained_on if c != "healthy"] or list(self.trained_on)
+        target = patients[0] if len(patients) == 1 else "unified"
         return f"{self.algorithm}_{target}_s{self.seed}"
 
 

@@ -1,4 +1,4 @@
-name: wearable_smooth1_torque0.01_short_hamstring_s0
+name: wearable_smooth1_torque0.01_patient_only_short_hamstring_s0
 seed: 0
 total_steps: 6000000
 expert_bag: bags/healthy
