@@ -15,7 +15,7 @@ import yaml
 from ros_graph import Graph, domain_for
 
 from exo_gait.errors import MissingInput
-from exo_gait.ros.graph import build_parser, check_graph_inputs, resolve_actuator, up
+from exo_gait.ros.graph import actuator_for_policy, build_parser, check_graph_inputs, resolve_actuator, up
 
 pytestmark = pytest.mark.ros
 REPO = Path(__file__).resolve().parents[1]
@@ -138,6 +138,26 @@ def test_the_graph_takes_an_actuator_by_name_or_file(tmp_path):
            actuator="realistic")
     assert all(c in (0, None) for c in r["exit_codes"].values()) and r["actuator"] == "realistic", r
     assert "actuator realistic" in (tmp_path / "run" / "simulator.log").read_text()
+
+
+def test_a_policy_trained_through_a_device_walks_the_graph_through_it_unless_told_otherwise(tmp_path):
+    """`exo-gait up --policy P` without --actuator: the drive and sensors P was trained with (a
+    wearable policy's realistic device, as robustness and evaluate take it); --actuator ideal or a
+    name overrides it; a policy trained on ideal motors keeps them."""
+    from exo_gait.control.actuator import load_actuator
+    from exo_gait.learning.policy_file import as_plain
+
+    wearable = str(sorted((REPO / "params/policies/wearable").glob("*.pt"))[0])
+    assert load_actuator(actuator_for_policy(wearable, "")) == load_actuator("realistic")
+    assert actuator_for_policy(wearable, "ideal") == "ideal" and actuator_for_policy(wearable, "x.yaml") == "x.yaml"
+    assert actuator_for_policy(str(REPO / "params/policies/hyfydy/gail_gp_short_hamstring_s0.pt"), "") == ""
+    assert actuator_for_policy("zero", "") == actuator_for_policy(None, "") == ""
+    r = up("short_hamstring", wearable, "lockstep", 0.2, domain_id=domain_for("test_rt_policy_device"),
+           run_dir=str(tmp_path / "run"))
+    assert all(c in (0, None) for c in r["exit_codes"].values()), r
+    written = tmp_path / "run" / "actuator.yaml"
+    assert r["actuator"] == str(written) and yaml.safe_load(written.read_text()) == as_plain(load_actuator("realistic"))
+    assert f"actuator {written}" in (tmp_path / "run" / "simulator.log").read_text()
 
 
 def test_the_assist_policy_can_start_under_sched_fifo_below_the_body(tmp_path, caplog):

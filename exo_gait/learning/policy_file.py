@@ -234,6 +234,12 @@ def trained_physics(path: str | Path) -> str:
     return str(env["physics"] or physics_table()["default"])
 
 
+def trained_actuator(path: str | Path) -> dict:
+    """The drive and sensors a policy file was trained with: its `actuator` (ActuatorConfig
+    fields), {} for an ideal device (none recorded)."""
+    return dict(_read_payload(Path(path)).get("actuator") or {})
+
+
 def load_policy_file(path: str | Path) -> PolicyRunner:
     """Load a policy file written by export_policy (complete) or strip_policy_file (shipped)."""
     return PolicyRunner(_read_payload(Path(path)))

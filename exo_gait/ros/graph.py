@@ -323,6 +323,17 @@ def physics_for_policy(policy: str | None, physics: str) -> str:
     return physics
 
 
+def actuator_for_policy(policy: str | None, actuator: str) -> str | dict:
+    """The graph's exoskeleton drive: `actuator` when given ("ideal": none), else the drive and
+    sensors the policy file was trained with (its `actuator` fields, a dict), else "" (ideal), as
+    `exo-gait robustness` and `evaluate` take a policy's device."""
+    if str(actuator or "").strip() or not policy or policy in BUILTIN_POLICIES or not Path(policy).is_file():
+        return actuator
+    from exo_gait.learning.policy_file import trained_actuator
+
+    return trained_actuator(policy) or ""
+
+
 def resolve_actuator(actuator: str | None) -> str:
     """An actuator as the simulator node takes it: "" (ideal), a name of params/actuator/ as it
     is, a YAML file made absolute (the working directory's, else the package's)."""
@@ -355,8 +366,8 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     of the assist policy (0: normal priority). physics: a name
     of params/physics.yaml or a .scone/.zml file for the simulator and the reflex controller ("":
     the one a policy file was trained on, else the default: physics_for_policy). actuator: the exoskeleton's drive between the guarded command and the joints, a
-    name of params/actuator/ ("realistic") or a YAML file of exo_gait.control.actuator.ActuatorConfig
-    fields ("": ideal).
+    name of params/actuator/ ("realistic"), a YAML file of exo_gait.control.actuator.ActuatorConfig
+    fields, or "ideal" ("": the one a policy file was trained with, else ideal: actuator_for_policy).
     """
     if mode not in ("lockstep", "realtime"):
         raise UserError(f"mode {mode!r}: expected 'lockstep' or 'realtime'")
@@ -368,9 +379,14 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
         from exo_gait.evaluation.evaluate import default_reference
 
         reference_bag = str(resources.input_path(default_reference(physics or None)))
-    actuator = resolve_actuator(actuator)
+    actuator = actuator_for_policy(policy, actuator)
+    actuator = actuator if isinstance(actuator, dict) else resolve_actuator(actuator)
     check_graph_inputs(condition, policy, reference_bag, record, overwrite, physics, actuator)
     graph = Graph(domain_id, run_dir)
+    if isinstance(actuator, dict):  # the policy's own device, as a file the simulator node reads
+        device_file = graph.run_dir / "actuator.yaml"
+        device_file.write_text(yaml.safe_dump(actuator, sort_keys=False))
+        actuator = str(device_file)
     if announce is not None:
         announce(graph.domain_id)
     common = {"condition": condition, "physics": str(physics or "")}
@@ -483,7 +499,8 @@ def build_parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentP
                         ".scone/.zml file (default: the one --policy was trained on, else params/physics.yaml's default)")
     p.add_argument("--actuator", default="", metavar="NAME|FILE",
                    help="the exoskeleton's drive model between the command and the joints (latency, bandwidth, "
-                        "rate limit, friction): a name of params/actuator/ (realistic) or a YAML file (default: ideal)")
+                        "rate limit, friction): a name of params/actuator/ (realistic), a YAML file, or ideal (default: "
+                        "the one --policy was trained with, else ideal)")
     p.add_argument("--json", action="store_true", help="print JSON")
     return p
 
