@@ -314,4 +314,10 @@ def test_exo_gait_report_pareto_writes_the_figure_and_its_points(tmp_path):
     assert figure.stat().st_size > 10_000
     points = json.loads(figure.with_suffix(".json").read_text())
     assert [p["label"] for p in points if p["front_all"]] == ["strong", "gentle"]
+    # with the healthy model's records beside them: a third panel, and the cells without one off its fronts
+    records.write_text(json.dumps(FAKE + [_record("gentle", 1.0, 2.0, 0.2, condition="healthy")]))
+    assert main(["report", "--matrix", str(records), "--pareto", str(figure)]) == 0
+    points = json.loads(figure.with_suffix(".json").read_text())
+    assert [p["label"] for p in points if p["front_all"]] == ["gentle"]
+    assert [p["healthy_hip_rms_nm"] for p in points if p["label"] == "gentle"] == [2.0]
     assert main(["report", "--pareto", str(figure)]) == 2  # --pareto needs --matrix: refused, saying so
