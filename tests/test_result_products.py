@@ -18,6 +18,8 @@ REPO = Path(__file__).resolve().parents[1]
 MATRIX = REPO / "docs" / "results" / "matrix.json"
 THESIS_SETTING = REPO / "docs" / "results" / "matrix_hyfydy.json"
 """#30's matrix: the thesis's setting on the default physics (params/experiments/thesis_hyfydy.yaml)."""
+WEARABLE = REPO / "docs" / "results" / "wearable.json"
+WEARABLE_PARETO = REPO / "docs" / "results" / "wearable_pareto.png"
 SHIPPED = REPO / "docs" / "results" / "gail_gp_short_hamstring_s0.json"
 SHIPPED_POLICY = REPO / "params" / "policies" / "gail_gp_short_hamstring_s0.pt"
 
@@ -35,9 +37,11 @@ def _assert_reproduces(recorded: dict, fresh: dict, where: str) -> None:
 
 
 def _evaluate_as_recorded(record: dict, policy: Path, seed: int) -> dict:
+    """The record's evaluation again: its policy, rollouts, physics, reflex set and device."""
     return evaluate(record["condition"], exo_policy=load_policy_file(policy).torque, rollouts=record["rollouts"],
                     seed=seed, duration=record["duration"], noise=record.get("noise", 0.01),
-                    features=record["features"], physics=record["physics"])
+                    features=record["features"], physics=record["physics"], reflex=record.get("reflex"),
+                    actuator=record.get("actuator"))
 
 
 def test_shipped_policy_evaluation_reproduces():
@@ -116,6 +120,39 @@ def test_thesis_setting_record_reproduces(index):
 def test_matrix_record_reproduces(index):
     record = json.loads(MATRIX.read_text())[index]
     _assert_reproduces(record, _evaluate_as_recorded(record, REPO / record["policy"], record["eval_seed"]), f"{record['run']} on {record['condition']}")
+
+
+def test_every_wearable_record_is_a_cell_of_its_matrix_through_the_realistic_device_and_its_pareto_is_committed(tmp_path):
+    """docs/results/wearable.json (`exo-gait sweep --matrix params/experiments/wearable.yaml`): each
+    record a run of the matrix, its policy committed, evaluated through params/actuator/realistic.yaml
+    on the patient and the healthy model; docs/results/wearable_pareto.{png,json,md} (`exo-gait report
+    --matrix docs/results/wearable.json --pareto docs/results/wearable_pareto.png`) are what they give."""
+    from exo_gait.control.actuator import load_actuator
+    from exo_gait.experiments.pareto import write_pareto
+    from exo_gait.experiments.sweep import load_matrix
+
+    runs = {run.name: run for run in load_matrix(REPO / "params/experiments/wearable.yaml").runs}
+    records = json.loads(WEARABLE.read_text())
+    for record in records:
+        run = runs[record["run"]]
+        assert record["condition"] in (*run.trained_on, *run.zero_shot) and (REPO / record["policy"]).is_file()
+        assert load_actuator(record["actuator"]) == load_actuator("realistic"), record["run"]
+        assert record["rollouts"] == 10 and record["duration"] == 10.0 and record["features"] == "positions"
+    for name in {r["run"] for r in records}:
+        assert {r["condition"] for r in records if r["run"] == name} == {*runs[name].trained_on, *runs[name].zero_shot}
+    write_pareto(records, tmp_path / WEARABLE_PARETO.name)
+    for suffix in (".json", ".md"):
+        assert (tmp_path / WEARABLE_PARETO.name).with_suffix(suffix).read_text() == \
+            WEARABLE_PARETO.with_suffix(suffix).read_text(), suffix
+    assert WEARABLE_PARETO.stat().st_size > 10_000
+
+
+@pytest.mark.benchmark
+@pytest.mark.parametrize("index", range(len(json.loads(WEARABLE.read_text()))))
+def test_wearable_record_reproduces(index):
+    record = json.loads(WEARABLE.read_text())[index]
+    _assert_reproduces(record, _evaluate_as_recorded(record, REPO / record["policy"], record["eval_seed"]),
+                       f"{record['run']} on {record['condition']}")
 
 
 def test_dtw_scale_table_agrees_with_the_matrix_and_the_thesis():

@@ -40,9 +40,8 @@ def test_the_thesis_configs_keep_the_thesis_loss_and_device_and_wearable_turns_a
     assert w.ppo.smooth_coef > 0 and w.ppo.torque_coef > 0
     assert w.env.actuator == "realistic" and w.env.observation == "device" and w.env.disc_observation == "full"
     assert w.env.randomize.device and w.env.randomize.patient
-    # GAIL+GP otherwise: the same algorithm, discriminator and patient, with the healthy model beside it
-    assert (w.algo, w.lstm, w.disc) == (gp.algo, gp.lstm, gp.disc)
-    assert w.env.conditions == (*gp.env.conditions, "healthy")
+    # GAIL+GP otherwise: the same algorithm, discriminator and patient
+    assert (w.algo, w.lstm, w.disc, w.env.conditions) == (gp.algo, gp.lstm, gp.disc, gp.env.conditions)
 
 
 @pytest.mark.parametrize("bad, message", [
@@ -204,22 +203,21 @@ def test_the_wearable_config_trains_on_the_smoke_scale_with_randomization_and_bo
 
 # ----------------------------------------------------------------------------- matrix --
 def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_through_the_device():
-    """Nine cells of the two penalties on the device observation, each trained with the healthy model
-    beside the patient; the default cell again on the full observation (what losing the states a
-    device does not measure costs) and trained on the patient alone (what the healthy model buys)."""
+    """Nine cells of the two penalties on the device observation, each evaluated on the healthy model
+    too; the default cell again on the full observation (what losing the states a device does not
+    measure costs) and with the healthy model trained beside the patient."""
     from exo_gait.experiments.sweep import load_matrix
 
     m = load_matrix(REPO / "params/experiments/wearable.yaml")
-    cells, full, patient_only = {}, [], []
+    cells, full, with_healthy = {}, [], []
     for run in m.runs:
         cfg = load_config(run.config, list(run.set))
         assert run.seed == 0 and run.steps == 6_000_000 and run.name.endswith("_short_hamstring_s0")
         assert Path(run.config).name == "wearable.yaml" and cfg.env.randomize.enabled
-        if run.trained_on == ("short_hamstring",):  # the comparison: the healthy model only evaluated
-            assert run.zero_shot == ("healthy",)
-            patient_only.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
+        if run.trained_on == ("short_hamstring", "healthy"):  # the comparison: the healthy model trained beside
+            with_healthy.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
             continue
-        assert run.trained_on == ("short_hamstring", "healthy") and not run.zero_shot
+        assert run.trained_on == ("short_hamstring",) and run.zero_shot == ("healthy",)
         if cfg.env.observation == "full":
             full.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
             continue
@@ -231,7 +229,7 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     wearable = load_config(REPO / "params/train/wearable.yaml")
     assert (wearable.ppo.smooth_coef, wearable.ppo.torque_coef) in cells  # the default is a cell
     assert full == [(wearable.ppo.smooth_coef, wearable.ppo.torque_coef)]  # and once more on the full observation
-    assert patient_only == full  # and once trained on the patient alone
+    assert with_healthy == full  # and once with the healthy model trained beside the patient
     assert m.evaluation["actuator"] == "realistic"
     for key in ("out_dir", "policies_dir", "park_dir", "results"):
         assert "wearable" in str(getattr(m, key)), key
@@ -320,4 +318,8 @@ def test_exo_gait_report_pareto_writes_the_figure_and_its_points(tmp_path):
     points = json.loads(figure.with_suffix(".json").read_text())
     assert [p["label"] for p in points if p["front_all"]] == ["gentle"]
     assert [p["healthy_hip_rms_nm"] for p in points if p["label"] == "gentle"] == [2.0]
+    table = figure.with_suffix(".md").read_text().splitlines()
+    assert len(table) == 2 + len(FAKE) and "healthy model" in table[0]
+    assert table[3] == "| gentle | 0.450 | 0.45 | 0/10 | 10.0 | 1.00 | 2.0, 0 | yes |"
+    assert table[2].endswith("| 20.0 | 2.00 | — |  |")  # strong: no healthy record, so on no front of all
     assert main(["report", "--pareto", str(figure)]) == 2  # --pareto needs --matrix: refused, saying so

@@ -103,6 +103,7 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
             "label": f"{short[algorithm]} ({cond})" if several else short[algorithm], "algorithm": algorithm,
             "condition": cond,
             "seeds": sorted(int(r["seed"]) for r in rs),
+            "corrected_dtw": float(corrected), "pathological_dtw": float(pathological),
             "dtw_ratio": float(corrected / pathological) if pathological > 0 else None,
             "hip_rms_nm": float(rms), "hip_dtorque_nm": float(dtau),
             "corrected_falls": int(sum(int(r["corrected"].get("falls", 0)) for r in rs)),
@@ -147,10 +148,30 @@ def mark_fronts(points: list[dict]) -> list[dict]:
             for i, p in enumerate(points)]
 
 
+def pareto_table(points: Sequence[Mapping]) -> str:
+    """The points (mark_fronts) as a Markdown table, one row per cell in the points' order: corrected
+    DTW and its ratio to the unassisted patient's, the corrected rollouts' falls, the hips' costs, the
+    healthy model's hip torque and falls where evaluated, and whether the cell is on the front of all."""
+    healthy = any(p.get("healthy_hip_rms_nm") is not None for p in points)
+    head = ["cell", "corrected DTW", "corrected / pathological", "falls", "hip RMS (N·m)", "hip \\|Δτ\\| (N·m per 10 ms)"]
+    head += ["healthy model: hip RMS (N·m), falls"] if healthy else []
+    rows = ["| " + " | ".join(head + ["front of all"]) + " |", "|" + "---|" * (len(head) + 1)]
+    for p in points:
+        ratio = "—" if p["dtw_ratio"] is None else f"{p['dtw_ratio']:.2f}"
+        cells = [p["label"], f"{p['corrected_dtw']:.3f}", ratio, f"{p['corrected_falls']}/{p['rollouts']}",
+                 f"{p['hip_rms_nm']:.1f}", f"{p['hip_dtorque_nm']:.2f}"]
+        if healthy:
+            cells.append("—" if p.get("healthy_hip_rms_nm") is None else
+                         f"{p['healthy_hip_rms_nm']:.1f}, {p['healthy_falls']}")
+        rows.append("| " + " | ".join(cells + ["yes" if p["front_all"] else ""]) + " |")
+    return "\n".join(rows) + "\n"
+
+
 def write_pareto(records: Sequence[Mapping], path: str | Path, condition: str | None = None,
                  title: str = "") -> Path:
-    """The Pareto figure of the records (one point per cell, fronts marked) at `path` (.png), and its
-    points (mark_fronts) at `path` with suffix .json. Returns the figure's path."""
+    """The Pareto figure of the records (one point per cell, fronts marked) at `path` (.png), its
+    points (mark_fronts) at `path` with suffix .json and their table (pareto_table) with suffix .md.
+    Returns the figure's path."""
     from exo_gait.evaluation.plots import plot_pareto
 
     points = mark_fronts(pareto_points(records, condition))
@@ -159,4 +180,5 @@ def write_pareto(records: Sequence[Mapping], path: str | Path, condition: str | 
             if any(p["pathological_falls"] for p in points) else "")
     plot_pareto(points, cost_axes(points), path, title=title or "Correction against the assistance it costs", note=note)
     path.with_suffix(".json").write_text(json.dumps(points, indent=2) + "\n", encoding="utf-8")
+    path.with_suffix(".md").write_text(pareto_table(points), encoding="utf-8")
     return path

@@ -6,9 +6,9 @@
 #   exo-gait report --matrix docs/results/wearable.json --pareto docs/results/wearable_pareto.png
 # The figure: corrected/pathological DTW ratio against the hips' RMS torque (N·m) and against their
 # mean |Δτ| per 10 ms, one point per cell, the non-dominated front marked (exo_gait/experiments/pareto.py).
-# Each cell trains on short_hamstring with the healthy model beside it (params/train/wearable.yaml's
-# env.conditions) and is evaluated on both: the patient's record is the figure's point, the healthy
-# model's says how far the policy gets out of the way of a gait that needs no help (#31: <= 3 N·m RMS).
+# Each cell trains on short_hamstring and is evaluated on it and on the healthy model (its zero-shot
+# record): the patient's record is the figure's point, the healthy model's says how far the policy
+# gets out of the way of a gait that needs no help (#31: <= 3 N·m RMS), the figure's third panel.
 # Every cell is evaluated through the realistic device (evaluation.actuator: the drive and sensors it
 # was trained with, no randomization), 10 rollouts x 10 s, the same seeds for both gaits.
 #
@@ -32,18 +32,18 @@ park_dir: params/parked/wearable          # `--park`: runs trained part-way, com
 results: docs/results/wearable.json       # the records, one per cell
 runs:
   # the wearable default first (params/train/wearable.yaml as it is), then the rest of the grid
-  - {experiment: single, algorithm: wearable_smooth1_torque0.01, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01"]}
-  - {experiment: single, algorithm: wearable_smooth0_torque0, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=0.0", "ppo.torque_coef=0.0"]}
-  - {experiment: single, algorithm: wearable_smooth0_torque0.01, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=0.0", "ppo.torque_coef=0.01"]}
-  - {experiment: single, algorithm: wearable_smooth0_torque0.1, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=0.0", "ppo.torque_coef=0.1"]}
-  - {experiment: single, algorithm: wearable_smooth1_torque0, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.0"]}
-  - {experiment: single, algorithm: wearable_smooth1_torque0.1, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.1"]}
-  - {experiment: single, algorithm: wearable_smooth4_torque0, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.0"]}
-  - {experiment: single, algorithm: wearable_smooth4_torque0.01, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.01"]}
-  - {experiment: single, algorithm: wearable_smooth4_torque0.1, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.1"]}
-  # why the healthy model trains beside the patient (params/train/wearable.yaml): the default cell trained
-  # on the patient alone, evaluated on the healthy model too (its `healthy` record, experiment zero_shot)
-  - {experiment: single, algorithm: wearable_smooth1_torque0.01_patient_only, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01"]}
+  - {experiment: single, algorithm: wearable_smooth1_torque0.01, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01"]}
+  - {experiment: single, algorithm: wearable_smooth0_torque0, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=0.0", "ppo.torque_coef=0.0"]}
+  - {experiment: single, algorithm: wearable_smooth0_torque0.01, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=0.0", "ppo.torque_coef=0.01"]}
+  - {experiment: single, algorithm: wearable_smooth0_torque0.1, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=0.0", "ppo.torque_coef=0.1"]}
+  - {experiment: single, algorithm: wearable_smooth1_torque0, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.0"]}
+  - {experiment: single, algorithm: wearable_smooth1_torque0.1, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.1"]}
+  - {experiment: single, algorithm: wearable_smooth4_torque0, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.0"]}
+  - {experiment: single, algorithm: wearable_smooth4_torque0.01, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.01"]}
+  - {experiment: single, algorithm: wearable_smooth4_torque0.1, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.1"]}
+  # the healthy model trained beside the patient (every other simulation), the default cell otherwise:
+  # a policy that saw a gait needing no help, to learn to stay out of its way (#31: <= 3 N·m RMS there)
+  - {experiment: single, algorithm: wearable_smooth1_torque0.01_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01"]}
   # item 2's question, what losing the other states costs: the wearable default with the full 18-d
   # observation (pelvis height and velocities included) instead of the device's 10-d, beside its cell
-  - {experiment: single, algorithm: wearable_smooth1_torque0.01_full_observation, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "env.observation=full"]}
+  - {experiment: single, algorithm: wearable_smooth1_torque0.01_full_observation, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "env.observation=full"]}

@@ -14,14 +14,6 @@
 #   squared torque Σ_j (τ_j/50)²: ≈ 0.67 at the smooth_coef-1 policy's RMS torques, hip 26 and knee
 #   13 N·m, so 0.01 weighs ~0.007 in the loss, the order of its smoothness term, Σ_j (Δτ_j/50)² ≈ 0.005
 #   at 2.2 and 1.4 N·m per 10 ms). params/experiments/wearable.yaml measures the trade-off around them.
-# - the healthy model trained beside the patient (env.conditions, every other simulation; the
-#   healthy model's randomized F_max and l_opt +-10 % around its own): a device is put on people whose
-#   gait may need no help, and there it should get out of the way (#31: <= 3 N·m RMS). Trained on the
-#   patient alone, the default cell (smooth 1, torque 0.01, 6e6 steps) corrected short_hamstring (DTW
-#   0.031, 0 falls of 10) but made the healthy model fall in 4 of 4 rollouts at 1.2 s with 21 and
-#   25 N·m RMS at the hips (the thesis-setting GAIL+GP policy: 4 of 4 at 0.65 s); the discriminator
-#   rewards the healthy model's own gait, which it walks with no torque, and the torque penalty asks
-#   for none, so the policy learns to tell the two apart by the device's sensors.
 # The thesis's configs (gail*.yaml, vail_gp.yaml) keep the thesis's loss and device: none of this.
 expert_bag: bags/healthy
 out_dir: runs/train
@@ -37,7 +29,7 @@ algo: gail
 lstm: false
 chunk_k: 1
 env:
-  conditions: [short_hamstring, healthy]
+  conditions: [short_hamstring]
   nsim: 128
   nthread: 2
   episode_seconds: 10.0

@@ -1,4 +1,4 @@
-name: wearable_smooth1_torque0.01_patient_only_short_hamstring_s0
+name: wearable_smooth1_torque0.01_with_healthy_short_hamstring_s0
 seed: 0
 total_steps: 6000000
 expert_bag: bags/healthy
@@ -16,6 +16,7 @@ eval_seconds: 5.0
 env:
   conditions:
   - short_hamstring
+  - healthy
   nsim: 128
   control_period: 0.01
   episode_seconds: 10.0
