@@ -131,6 +131,19 @@ def _evaluation_summary(result: dict) -> dict:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
+    if args.pareto:  # the wearable trade-off: DTW ratio against the hips' torque, one point per cell
+        if not args.matrix:
+            raise UserError("--pareto needs --matrix FILE (e.g. docs/results/wearable.json)")
+        from exo_gait.experiments.doc_tables import write_section
+        from exo_gait.experiments.matrix_report import load_matrix_records
+        from exo_gait.experiments.pareto import DOC_TAG, write_pareto
+
+        figure = write_pareto(load_matrix_records(args.matrix), args.pareto)
+        print(f"wrote {figure}")
+        for doc in args.docs:  # the figure's table into the doc's <!-- wearable-pareto --> section
+            write_section(doc, DOC_TAG, figure.with_suffix(".md").read_text(encoding="utf-8"))
+            print(f"wrote {DOC_TAG} in {doc}")
+        return 0
     if args.matrix and args.docs:  # only the tagged tables of README.md / docs/results.md
         from exo_gait.experiments.matrix_report import write_doc_tables
 
@@ -139,14 +152,6 @@ def cmd_report(args: argparse.Namespace) -> int:
         return 0
     if args.docs:
         raise UserError("--doc/--readme needs --matrix FILE")
-    if args.pareto:  # the wearable trade-off: DTW ratio against the hips' torque, one point per cell
-        if not args.matrix:
-            raise UserError("--pareto needs --matrix FILE (e.g. docs/results/wearable.json)")
-        from exo_gait.experiments.matrix_report import load_matrix_records
-        from exo_gait.experiments.pareto import write_pareto
-
-        print(f"wrote {write_pareto(load_matrix_records(args.matrix), args.pareto)}")
-        return 0
     if args.matrix:  # the sweep's records beside the thesis's tables; evaluated again only with --gaits
         from exo_gait.experiments.matrix_report import matrix_report_command
 
@@ -329,9 +334,10 @@ def physics_arg(p: argparse.ArgumentParser) -> None:
 
 def _record(args: argparse.Namespace, compute, module) -> dict:
     """A record command's result: walked by `compute()`, or read from --from-json; written to --out
-    as JSON and rendered into --doc's section (module.DOC_TAG, module.render_markdown)."""
+    as JSON and rendered into --doc's section (module.DOC_TAG, module.render_markdown): where the doc
+    holds several, the one whose begin marker names the record's file (--from-json, else --out)."""
     from exo_gait import resources
-    from exo_gait.experiments.doc_tables import write_section
+    from exo_gait.experiments.doc_tables import begin_markers, write_section
 
     result = json.loads(resources.input_path(args.from_json).read_text()) if args.from_json else compute()
     if args.out:
@@ -339,7 +345,9 @@ def _record(args: argparse.Namespace, compute, module) -> dict:
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(result, indent=1) + "\n")
     if args.doc:
-        write_section(resources.output_path(args.doc), module.DOC_TAG, module.render_markdown(result))
+        doc = resources.output_path(args.doc)
+        several = doc.is_file() and len(begin_markers(doc.read_text(), module.DOC_TAG)) > 1
+        write_section(doc, module.DOC_TAG, module.render_markdown(result), (args.from_json or args.out) if several else None)
     return result
 
 

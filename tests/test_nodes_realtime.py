@@ -20,6 +20,7 @@ from exo_gait.ros.graph import actuator_for_policy, build_parser, check_graph_in
 pytestmark = pytest.mark.ros
 REPO = Path(__file__).resolve().parents[1]
 POLICY = REPO / "params/policies/gail_gp_short_hamstring_s0.pt"
+WEARABLE = REPO / "params/policies/wearable_short_hamstring_s0.pt"  # through its own device: 20 ms latency
 
 BUSY_LOOP = """
 import sys, time
@@ -97,7 +98,7 @@ def test_a_realtime_walk_beside_a_cpu_hog_slips_the_clock_and_never_falls(tmp_pa
 
 @pytest.mark.benchmark  # fast twin: test_a_realtime_walk_beside_a_cpu_hog_slips_the_clock_and_never_falls
 @pytest.mark.parametrize("priority", [0, 50])
-@pytest.mark.parametrize("condition, policy", [("healthy", None), ("short_hamstring", POLICY)])
+@pytest.mark.parametrize("condition, policy", [("healthy", None), ("short_hamstring", POLICY), ("short_hamstring", WEARABLE)])
 def test_ten_realtime_walks_beside_a_cpu_hog(tmp_path, condition, policy, priority):
     """The issue's target: 10 of 10 real-time walks of 15 s, healthy and short_hamstring with its
     shipped policy, with a CPU hog on both cores; prints the figures (falls, real-time factor, slip,

@@ -128,6 +128,8 @@ def test_every_wearable_record_is_a_cell_of_its_matrix_through_the_realistic_dev
     on the patient and the healthy model; docs/results/wearable_pareto.{png,json,md} (`exo-gait report
     --matrix docs/results/wearable.json --pareto docs/results/wearable_pareto.png`) are what they give."""
     from exo_gait.control.actuator import load_actuator
+    from exo_gait.experiments import pareto
+    from exo_gait.experiments.doc_tables import section
     from exo_gait.experiments.pareto import write_pareto
     from exo_gait.experiments.sweep import load_matrix
 
@@ -145,6 +147,18 @@ def test_every_wearable_record_is_a_cell_of_its_matrix_through_the_realistic_dev
         assert (tmp_path / WEARABLE_PARETO.name).with_suffix(suffix).read_text() == \
             WEARABLE_PARETO.with_suffix(suffix).read_text(), suffix
     assert WEARABLE_PARETO.stat().st_size > 10_000
+    readme = section((REPO / "README.md").read_text(), pareto.DOC_TAG)  # `--readme README.md`: the same table
+    assert readme == WEARABLE_PARETO.with_suffix(".md").read_text().strip("\n")
+
+
+def test_the_shipped_wearable_policy_is_the_cell_its_pareto_picks():
+    """params/policies/wearable_short_hamstring_s0.{pt,config.yaml,eval_curve.csv} are the files of
+    the cell docs/results/wearable_pareto.json marks `picked` (experiments/pareto.pick)."""
+    [picked] = [p for p in json.loads(WEARABLE_PARETO.with_suffix(".json").read_text()) if p["picked"]]
+    cell = REPO / "params" / "policies" / "wearable" / f"{picked['algorithm']}_{picked['condition']}_s{picked['seeds'][0]}"
+    for suffix in (".pt", ".config.yaml", ".eval_curve.csv"):
+        shipped = REPO / "params" / "policies" / f"wearable_short_hamstring_s0{suffix}"
+        assert shipped.read_bytes() == cell.with_name(cell.name + suffix).read_bytes(), suffix
 
 
 @pytest.mark.benchmark

@@ -115,16 +115,24 @@ def test_the_suite_table_goes_into_a_doc_between_its_markers(tmp_path, capsys):
     assert table in capsys.readouterr().out
 
 
-def test_the_shipped_policy_robustness_table_is_its_committed_record():
-    """params/policies/README.md's robustness table of the shipped policy is `render_markdown` of
-    docs/results/robustness_gail_gp_short_hamstring_s0.json (`exo-gait robustness --suite --from-json
-    ... --doc`), and that record walked the suite on the policy's patient with it."""
+@pytest.mark.parametrize("name, policy", [
+    ("gail_gp_short_hamstring_s0", "params/policies/hyfydy/gail_gp_short_hamstring_s0.pt"),
+    ("wearable_short_hamstring_s0", "params/policies/wearable_short_hamstring_s0.pt")])
+def test_each_shipped_policy_robustness_table_is_its_committed_record(name, policy):
+    """params/policies/README.md's robustness tables of the shipped policy and of the wearable one
+    are `render_markdown` of docs/results/robustness_<name>.json (`exo-gait robustness --suite
+    --from-json ... --doc`, the section naming that file), and each record walked the suite on the
+    policy's patient with it, through the device it was trained with."""
     import json
     from pathlib import Path
 
+    from exo_gait.control.actuator import describe, load_actuator
+    from exo_gait.learning.policy_file import trained_actuator
+
     repo = Path(__file__).resolve().parents[1]
-    record = json.loads((repo / "docs" / "results" / "robustness_gail_gp_short_hamstring_s0.json").read_text())
-    assert record["policy"] == "params/policies/hyfydy/gail_gp_short_hamstring_s0.pt"
-    assert record["condition"] == "short_hamstring"
-    assert section((repo / "params" / "policies" / "README.md").read_text(), robustness.DOC_TAG) == \
+    source = f"docs/results/robustness_{name}.json"
+    record = json.loads((repo / source).read_text())
+    assert record["policy"] == policy and record["condition"] == "short_hamstring"
+    assert record["actuator"] == describe(load_actuator(trained_actuator(repo / policy) or None))
+    assert section((repo / "params" / "policies" / "README.md").read_text(), robustness.DOC_TAG, source) == \
         robustness.render_markdown(record).strip("\n")

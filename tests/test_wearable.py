@@ -302,6 +302,17 @@ def test_the_healthy_models_torque_is_a_third_cost_beside_each_patients_point():
     assert [p["healthy_hip_rms_nm"] for p in pareto_points(records, "healthy")] == [None, None]
 
 
+def test_the_pick_is_the_lightest_walking_cell_within_ten_percent_of_the_best_ratio():
+    from exo_gait.experiments.pareto import mark_fronts, pareto_points, pick
+
+    points = mark_fronts(pareto_points(FAKE))
+    labels = [p["label"] for p in points]
+    assert labels[pick(points)] == "strong"  # gentle (0.45) is 50 % worse than strong (0.30); falls fell
+    near = mark_fronts(pareto_points(FAKE + [_record("light", 0.32, 12.0, 0.8), _record("lighter", 0.34, 8.0, 0.5)]))
+    assert near[pick(near)]["label"] == "light"  # 0.34 is 13 % above 0.30: out; 0.32 within 10 %, 12 < 20 N·m
+    assert pick(mark_fronts(pareto_points([_record("falls", 0.1, 5.0, 0.5, falls=1)]))) is None
+
+
 def test_exo_gait_report_pareto_writes_the_figure_and_its_points(tmp_path):
     from exo_gait.cli import main
 
@@ -321,5 +332,6 @@ def test_exo_gait_report_pareto_writes_the_figure_and_its_points(tmp_path):
     table = figure.with_suffix(".md").read_text().splitlines()
     assert len(table) == 2 + len(FAKE) and "healthy model" in table[0]
     assert table[3] == "| gentle | 0.450 | 0.45 | 0/10 | 10.0 | 1.00 | 2.0, 0 | yes |"
-    assert table[2].endswith("| 20.0 | 2.00 | — |  |")  # strong: no healthy record, so on no front of all
+    assert [p["label"] for p in points if p["picked"]] == ["strong"] and "**picked**" in table[2]
+    assert table[2].endswith("| 20.0 | 2.00 | — | **picked** |")  # strong: no healthy record, so on no front of all
     assert main(["report", "--pareto", str(figure)]) == 2  # --pareto needs --matrix: refused, saying so

@@ -324,7 +324,8 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
                 note: str = "") -> Path:
     """Corrected/pathological DTW ratio (y) against each cost (x), one panel per cost: one point per
     cell, labelled; the cells on that panel's non-dominated front (point["front"][cost]) filled and
-    joined by a step line, the others hollow, cells whose corrected gait fell drawn as crosses.
+    joined by a step line, the others hollow, cells whose corrected gait fell drawn as crosses, the
+    picked cell (point["picked"]) starred.
 
     points: dicts with "label", "dtw_ratio", "corrected_falls", "front" and each key of `costs`
     (experiments/pareto.mark_fronts); costs: {key: axis label}. Returns the PNG path."""
@@ -340,6 +341,8 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
                 ax.scatter([x], [y], s=44, color="tab:green", edgecolors="black", zorder=4)
             else:
                 ax.scatter([x], [y], s=36, color="white", edgecolors="tab:gray", zorder=3)
+            if p.get("picked"):
+                ax.scatter([x], [y], s=180, marker="*", color="gold", edgecolors="black", zorder=5)
             ax.annotate(p["label"], (x, y), xytext=(4, 4), textcoords="offset points", fontsize=7)
         front = sorted((p[key], p["dtw_ratio"]) for p in points if p["front"][key])
         if len(front) > 1:
@@ -352,6 +355,8 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     ax.scatter([], [], s=44, color="tab:green", edgecolors="black", label="non-dominated")
     ax.scatter([], [], s=36, color="white", edgecolors="tab:gray", label="dominated")
     ax.scatter([], [], marker="x", color="tab:red", label="corrected gait falls")
+    if any(p.get("picked") for p in points):
+        ax.scatter([], [], s=120, marker="*", color="gold", edgecolors="black", label="picked (shipped)")
     ax.legend(fontsize=8, loc="best")
     fig.suptitle(title + (f"\n({note})" if note else ""), fontsize=10)
     fig.tight_layout()

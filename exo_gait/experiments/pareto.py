@@ -148,6 +148,25 @@ def mark_fronts(points: list[dict]) -> list[dict]:
             for i, p in enumerate(points)]
 
 
+DOC_TAG = "wearable-pareto"
+"""The docs' section of the table (`exo-gait report --matrix ... --pareto ... --readme README.md`)."""
+PICK_TOLERANCE = 0.10
+"""The default's rule (#31): within this fraction of the best walking cell's DTW ratio."""
+
+
+def pick(points: Sequence[Mapping], tolerance: float = PICK_TOLERANCE) -> int | None:
+    """The index of the cell to ship: of the cells whose corrected gait never fell, those within
+    `tolerance` of the best DTW ratio among them, the one with the least hip RMS torque (then the
+    least hip |Δτ|). The correction is the point of the device; among cells that correct as well,
+    the lightest. None when every cell fell."""
+    walking = [i for i, p in enumerate(points) if p["corrected_falls"] == 0 and p["dtw_ratio"] is not None]
+    if not walking:
+        return None
+    best = min(points[i]["dtw_ratio"] for i in walking)
+    close = [i for i in walking if points[i]["dtw_ratio"] <= (1.0 + tolerance) * best]
+    return min(close, key=lambda i: (points[i]["hip_rms_nm"], points[i]["hip_dtorque_nm"]))
+
+
 def pareto_table(points: Sequence[Mapping]) -> str:
     """The points (mark_fronts) as a Markdown table, one row per cell in the points' order: corrected
     DTW and its ratio to the unassisted patient's, the corrected rollouts' falls, the hips' costs, the
@@ -157,24 +176,27 @@ def pareto_table(points: Sequence[Mapping]) -> str:
     head += ["healthy model: hip RMS (N·m), falls"] if healthy else []
     rows = ["| " + " | ".join(head + ["front of all"]) + " |", "|" + "---|" * (len(head) + 1)]
     for p in points:
+        front = ("yes" if p["front_all"] else "") + (", **picked**" if p.get("picked") else "")
         ratio = "—" if p["dtw_ratio"] is None else f"{p['dtw_ratio']:.2f}"
         cells = [p["label"], f"{p['corrected_dtw']:.3f}", ratio, f"{p['corrected_falls']}/{p['rollouts']}",
                  f"{p['hip_rms_nm']:.1f}", f"{p['hip_dtorque_nm']:.2f}"]
         if healthy:
             cells.append("—" if p.get("healthy_hip_rms_nm") is None else
                          f"{p['healthy_hip_rms_nm']:.1f}, {p['healthy_falls']}")
-        rows.append("| " + " | ".join(cells + ["yes" if p["front_all"] else ""]) + " |")
+        rows.append("| " + " | ".join(cells + [front.lstrip(", ")]) + " |")
     return "\n".join(rows) + "\n"
 
 
 def write_pareto(records: Sequence[Mapping], path: str | Path, condition: str | None = None,
                  title: str = "") -> Path:
     """The Pareto figure of the records (one point per cell, fronts marked) at `path` (.png), its
-    points (mark_fronts) at `path` with suffix .json and their table (pareto_table) with suffix .md.
-    Returns the figure's path."""
+    points (mark_fronts, with `picked`: the cell `pick` ships) at `path` with suffix .json and their
+    table (pareto_table) with suffix .md. Returns the figure's path."""
     from exo_gait.evaluation.plots import plot_pareto
 
     points = mark_fronts(pareto_points(records, condition))
+    chosen = pick(points)
+    points = [dict(p, picked=i == chosen) for i, p in enumerate(points)]
     path = Path(path)
     note = ("the unassisted patient falls: its DTW is over the span it walked"
             if any(p["pathological_falls"] for p in points) else "")

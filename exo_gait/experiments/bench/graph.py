@@ -115,7 +115,9 @@ def realtime(runs: int = 10, duration: float = 15.0, condition: str = "healthy",
     body waits for its own excitations, so a busy host slows the walk and never fells it), step
     lateness (each step's start against its wall-clock slot, µs, p50/p99 per run), steps that
     held stale excitations (0 by construction since #31), and (with `record`) messages lost by
-    the recorder."""
+    the recorder. The exoskeleton's device is the policy's own (`exo-gait up`'s default), named in
+    `actuator` ("ideal", else its fields)."""
+    from exo_gait.control.actuator import describe, load_actuator
     from exo_gait.ros.graph import up
 
     per_run = []
@@ -131,11 +133,12 @@ def realtime(runs: int = 10, duration: float = 15.0, condition: str = "healthy",
             recorded = r["recorded"] or {}
             item["lost"] = {t: published[t] - recorded.get(t, 0) for t in published if t in recorded}
         per_run.append(item)
+        device = describe(load_actuator(r["actuator"]))
     rtf = np.array([p["real_time_factor"] or np.nan for p in per_run])
     late = [p["lateness_us"] or {} for p in per_run]
     return {
-        "condition": condition, "policy": policy, "duration_s": duration, "runs": runs,
-        "walked": sum(p["walked"] for p in per_run),
+        "condition": condition, "policy": policy, "actuator": device if runs else None, "duration_s": duration,
+        "runs": runs, "walked": sum(p["walked"] for p in per_run),
         "real_time_factor": {"mean": float(np.nanmean(rtf)), "min": float(np.nanmin(rtf)), "max": float(np.nanmax(rtf))},
         "slip_s": {"mean": float(np.mean([(p["slip"] or {}).get("total_s", 0.0) for p in per_run])),
                    "max": float(np.max([(p["slip"] or {}).get("total_s", 0.0) for p in per_run]))},
