@@ -107,21 +107,6 @@ def test_committed_thesis_setting_report_is_what_its_records_and_curves_give(tmp
     _assert_report_is_committed(THESIS_SETTING, tmp_path, REPO / "docs" / "results" / "matrix_hyfydy" / "matrix.md", MATRIX)
 
 
-@pytest.mark.benchmark
-@pytest.mark.parametrize("index", range(len(json.loads(THESIS_SETTING.read_text()))))
-def test_thesis_setting_record_reproduces(index):
-    record = json.loads(THESIS_SETTING.read_text())[index]
-    _assert_reproduces(record, _evaluate_as_recorded(record, REPO / record["policy"], record["eval_seed"]),
-                       f"{record['run']} on {record['condition']}")
-
-
-@pytest.mark.benchmark
-@pytest.mark.parametrize("index", range(len(json.loads(MATRIX.read_text()))))
-def test_matrix_record_reproduces(index):
-    record = json.loads(MATRIX.read_text())[index]
-    _assert_reproduces(record, _evaluate_as_recorded(record, REPO / record["policy"], record["eval_seed"]), f"{record['run']} on {record['condition']}")
-
-
 def test_every_wearable_record_is_a_cell_of_its_matrix_through_the_realistic_device_and_its_pareto_is_committed(tmp_path):
     """docs/results/wearable.json (`exo-gait sweep --matrix params/experiments/wearable.yaml`): each
     record a run of the matrix, its policy committed, evaluated through params/actuator/realistic.yaml
@@ -161,10 +146,15 @@ def test_the_shipped_wearable_policy_is_the_cell_its_pareto_picks():
         assert shipped.read_bytes() == cell.with_name(cell.name + suffix).read_bytes(), suffix
 
 
+SWEEP_RECORDS = (THESIS_SETTING, MATRIX, WEARABLE)
+"""The sweeps' record files, each record of which `exo-gait evaluate` gives again."""
+
+
 @pytest.mark.benchmark
-@pytest.mark.parametrize("index", range(len(json.loads(WEARABLE.read_text()))))
-def test_wearable_record_reproduces(index):
-    record = json.loads(WEARABLE.read_text())[index]
+@pytest.mark.parametrize("path, index", [(path, i) for path in SWEEP_RECORDS for i in range(len(json.loads(path.read_text())))],
+                         ids=lambda x: x.stem if isinstance(x, Path) else str(x))
+def test_sweep_record_reproduces(path, index):
+    record = json.loads(path.read_text())[index]
     _assert_reproduces(record, _evaluate_as_recorded(record, REPO / record["policy"], record["eval_seed"]),
                        f"{record['run']} on {record['condition']}")
 
