@@ -19,7 +19,8 @@ figures beside it (`healthy_hip_rms_nm`, `healthy_falls`): a third cost, the tor
 on a gait that needs none, with its own panel and part of the front of all costs.
 
 `write_pareto(records, path)` draws the figure (exo_gait.evaluation.plots.plot_pareto) and writes
-the points beside it (<path>.json: each cell's figures and whether it is on each front).
+the points beside it (<path>.json: each cell's figures, whether it is on each front and whether
+`pick` ships it) and their table (<path>.md, which `--readme` puts into README.md).
 """
 from __future__ import annotations
 
