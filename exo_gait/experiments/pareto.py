@@ -80,14 +80,16 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
                             f"cost of both hips (`exo` has {sorted(exo)}); records made by `exo-gait sweep` carry it")
     conditions = {r["condition"] for r in records}
     patients_beside_healthy = condition is None and HEALTHY in conditions and len(conditions) > 1
-    chosen = [r for r in records if (r["condition"] != HEALTHY if patients_beside_healthy else
-                                     condition is None or r["condition"] == condition)]
+    healthy: dict[str, list[Mapping]] = {}
+    if patients_beside_healthy:
+        chosen = [r for r in records if r["condition"] != HEALTHY]
+        for r in records:
+            if r["condition"] == HEALTHY:
+                healthy.setdefault(r["algorithm"], []).append(r)
+    else:
+        chosen = [r for r in records if condition in (None, r["condition"])]
     if not chosen:
         raise UserError(f"no records of condition {condition!r} (the records have {sorted(conditions)})")
-    healthy: dict[str, list[Mapping]] = {}
-    for r in records:
-        if patients_beside_healthy and r["condition"] == HEALTHY:
-            healthy.setdefault(r["algorithm"], []).append(r)
     cells: dict[tuple[str, str], list[Mapping]] = {}
     for r in chosen:
         cells.setdefault((r["algorithm"], r["condition"]), []).append(r)

@@ -118,8 +118,9 @@ def realtime(runs: int = 10, duration: float = 15.0, condition: str = "healthy",
     the recorder. The exoskeleton's device is the policy's own (`exo-gait up`'s default), named in
     `actuator` ("ideal", else its fields)."""
     from exo_gait.control.actuator import describe, load_actuator
-    from exo_gait.ros.graph import up
+    from exo_gait.ros.graph import actuator_for_policy, resolve_graph_paths, up
 
+    device = describe(load_actuator(actuator_for_policy(resolve_graph_paths(policy, None, None)[0], "") or None))
     per_run = []
     for i in range(runs):
         run_dir = Path(tempfile.mkdtemp(prefix="exo_gait_bench_rt_"))
@@ -133,11 +134,10 @@ def realtime(runs: int = 10, duration: float = 15.0, condition: str = "healthy",
             recorded = r["recorded"] or {}
             item["lost"] = {t: published[t] - recorded.get(t, 0) for t in published if t in recorded}
         per_run.append(item)
-        device = describe(load_actuator(r["actuator"]))
     rtf = np.array([p["real_time_factor"] or np.nan for p in per_run])
     late = [p["lateness_us"] or {} for p in per_run]
     return {
-        "condition": condition, "policy": policy, "actuator": device if runs else None, "duration_s": duration,
+        "condition": condition, "policy": policy, "actuator": device, "duration_s": duration,
         "runs": runs, "walked": sum(p["walked"] for p in per_run),
         "real_time_factor": {"mean": float(np.nanmean(rtf)), "min": float(np.nanmin(rtf)), "max": float(np.nanmax(rtf))},
         "slip_s": {"mean": float(np.mean([(p["slip"] or {}).get("total_s", 0.0) for p in per_run])),
