@@ -68,6 +68,7 @@ def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
         assert load_eval_curve(Path(r["policy"]).with_name(f"{r['run']}.eval_curve.csv"))["step"][-1] == r["steps"]
         assert r["features"] == "positions" and r["steps"] >= 64
         assert r["reflex"] == "params/reflex/healthy.yaml" and r["physics"] == "hyfydy"  # what it walked (#30)
+        assert r["observation"] == "full"  # what the smoke matrix's policies see (the thesis's)
         for kind in ("pathological", "corrected"):
             assert set(r[kind]) == {"mse", "mae", "dtw", "falls", "mean_walked_time", "mean_fall_time", "effort"}
             assert set(r[kind]["dtw"]) == {"mean", "std"} and r[kind]["mean_walked_time"] <= r["duration"]

@@ -237,14 +237,14 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
 
 # ----------------------------------------------------------------------------- Pareto --
 def _record(algorithm: str, ratio: float, hip_rms: float, hip_dtau: float, falls: int = 0,
-            condition: str = "short_hamstring") -> dict:
+            condition: str = "short_hamstring", observation: str = "device") -> dict:
     """A sweep record of one cell with a pathological DTW of 1 (so the ratio is the corrected DTW),
     both hips alike; the knees carry ten times the torque (the figure reads only the hips)."""
     joint = {"rms_torque_nm": hip_rms, "mean_abs_power_w": 1.0, "mean_abs_dtorque_nm": hip_dtau}
     knee = {k: 10 * v for k, v in joint.items()}
     gait = lambda dtw, f: {"mse": dtw, "mae": dtw, "dtw": {"mean": dtw, "std": 0.0}, "falls": f}  # noqa: E731
     return {"experiment": "single", "algorithm": algorithm, "condition": condition, "seed": 0,
-            "rollouts": 10, "run": f"{algorithm}_short_hamstring_s0",
+            "rollouts": 10, "run": f"{algorithm}_short_hamstring_s0", "observation": observation,
             "pathological": gait(1.0, 10), "corrected": gait(ratio, falls),
             "exo": {"hip_flexion_r": joint, "hip_flexion_l": joint, "knee_angle_r": knee, "knee_angle_l": knee}}
 
@@ -311,6 +311,12 @@ def test_the_pick_is_the_lightest_walking_cell_within_ten_percent_of_the_best_ra
     near = mark_fronts(pareto_points(FAKE + [_record("light", 0.32, 12.0, 0.8), _record("lighter", 0.34, 8.0, 0.5)]))
     assert near[pick(near)]["label"] == "light"  # 0.34 is 13 % above 0.30: out; 0.32 within 10 %, 12 < 20 N·m
     assert pick(mark_fronts(pareto_points([_record("falls", 0.1, 5.0, 0.5, falls=1)]))) is None
+    # a policy that needs states no device measures is drawn (and may be on a front) but never shipped
+    full = mark_fronts(pareto_points(FAKE + [_record("full", 0.29, 6.0, 0.4, observation="full")]))
+    assert [p["label"] for p in full if p["front_all"]] == ["full"] and full[pick(full)]["label"] == "strong"
+    old = dict(_record("old", 0.29, 6.0, 0.4))
+    del old["observation"]  # a record from before records said: its policy saw the full observation
+    assert pareto_points([old])[0]["observation"] == "full" and pick(mark_fronts(pareto_points([old]))) is None
 
 
 def test_exo_gait_report_pareto_writes_the_figure_and_its_points(tmp_path):

@@ -31,6 +31,8 @@ _DEVICE_DOFS = {
                       "knee_angle_l", "ankle_angle_l"],
 }
 KINDS = tuple(_DEVICE_DOFS)
+MEASURABLE = tuple(k for k in KINDS if k != FULL)
+"""The kinds a hip–knee device measures itself: a policy for hardware sees one of these."""
 
 
 def check_kind(kind: str) -> str:

@@ -10,8 +10,10 @@ evaluation): the RMS torque of both hips pooled, √((rms_r² + rms_l²) / 2) N�
 |Δτ| between consecutive control periods, N·m per 10 ms (the mean of the two hips). Both costs and
 the ratio are to be low. A cell on the non-dominated front (`non_dominated`) is one no other cell
 beats on both axes of a panel (lower or equal on both, lower on one); a cell whose corrected gait
-fell in any rollout is drawn but is no candidate. Where the unassisted patient falls, its DTW is
-over the span it walked (as the training's eval/dtw_ratio), which the figure's note says.
+fell in any rollout is drawn but on no front, nor picked. `pick` ships a policy for hardware, so a cell
+whose policy sees states no device measures (observation "full", item 2's comparison cell) is on
+the fronts like any other but never picked. Where the unassisted patient falls, its DTW is over
+the span it walked (as the training's eval/dtw_ratio), which the figure's note says.
 
 Where the records also evaluate the cells on the healthy model (condition "healthy", the wearable
 matrix's second record per cell), the points are the patients' and each carries the healthy model's
@@ -31,6 +33,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from exo_gait.control.observation import FULL, MEASURABLE
 from exo_gait.errors import UserError
 
 HIPS = ("hip_flexion_r", "hip_flexion_l")
@@ -72,7 +75,8 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
     where several), algorithm, condition, seeds, dtw_ratio (mean corrected DTW / mean pathological
     DTW), hip_rms_nm, hip_dtorque_nm (see the module docstring), corrected_falls, pathological_falls,
     rollouts, and healthy_hip_rms_nm and healthy_falls (the cell's healthy-model records; None
-    without). Raises UserError for a record without the exoskeleton's cost (`exo`)."""
+    without), and observation (what the cell's policy sees, control.observation kind; "full" for a
+    record from before records said). Raises UserError for a record without the exoskeleton's cost (`exo`)."""
     for r in records:
         exo = r.get("exo") or {}
         if not all(h in exo for h in HIPS):
@@ -114,6 +118,7 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
             "rollouts": int(sum(int(r.get("rollouts") or 0) for r in rs)),
             "healthy_hip_rms_nm": float(np.mean([_hip_rms(r) for r in on_healthy])) if on_healthy else None,
             "healthy_falls": int(sum(int(r["corrected"].get("falls", 0)) for r in on_healthy)) if on_healthy else None,
+            "observation": rs[0].get("observation", FULL),
         })
     return points
 
@@ -158,11 +163,13 @@ PICK_TOLERANCE = 0.10
 
 
 def pick(points: Sequence[Mapping], tolerance: float = PICK_TOLERANCE) -> int | None:
-    """The index of the cell to ship: of the cells whose corrected gait never fell, those within
+    """The index of the cell to ship: of the cells a device can run (their policy sees a measurable
+    observation, control.observation.MEASURABLE) whose corrected gait never fell, those within
     `tolerance` of the best DTW ratio among them, the one with the least hip RMS torque (then the
     least hip |Δτ|). The correction is the point of the device; among cells that correct as well,
-    the lightest. None when every cell fell."""
-    walking = [i for i, p in enumerate(points) if p["corrected_falls"] == 0 and p["dtw_ratio"] is not None]
+    the lightest. None when no such cell walks."""
+    walking = [i for i, p in enumerate(points) if p["corrected_falls"] == 0 and p["dtw_ratio"] is not None
+               and p["observation"] in MEASURABLE]
     if not walking:
         return None
     best = min(points[i]["dtw_ratio"] for i in walking)

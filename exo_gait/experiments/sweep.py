@@ -168,9 +168,10 @@ def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: d
     from exo_gait.evaluation.evaluate import evaluate
     from exo_gait.learning.policy_file import load_policy_file
 
+    policy = load_policy_file(policy_file)
     records = []
     for condition in (*run.trained_on, *run.zero_shot):
-        result = evaluate(condition, exo_policy=load_policy_file(policy_file).torque,
+        result = evaluate(condition, exo_policy=policy.torque,
                           rollouts=int(evaluation.get("rollouts", 10)), seed=int(evaluation.get("seed", 0)),
                           duration=float(evaluation.get("duration", 10.0)),
                           features=str(evaluation.get("features", "positions")),
@@ -184,6 +185,7 @@ def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: d
             "duration": result["duration"], "run": run.name,
             "policy": shown if shown is not None else shown_path(policy_file),
             "reflex": result["reflex"], "physics": result["physics"],  # what the rollouts walked on
+            "observation": policy.observation,  # what the policy sees (control.observation kind)
         }
         for kind in GAIT_KINDS:
             g = result[kind]
