@@ -413,9 +413,15 @@ def _tiny(bag, **kw) -> TrainConfig:
     return dataclasses.replace(base, **kw)
 
 
+DEVICE_ENV = EnvConfig(conditions=("short_hamstring", "weak_hamstring"), nsim=4, nthread=1, actuator="realistic",
+                       observation="device")
+"""_tiny's env through the realistic drive and sensors, the policy seeing the device's observation."""
+
+
 @pytest.mark.parametrize("variant", [dict(), dict(algo="vail", chunk_k=4), dict(lstm=True),
-                                     dict(ppo=PPOConfig(hidden=(16, 16), epochs=2, minibatches=2, norm_reward=True))],
-                         ids=["gail_gp", "vail_chunk", "lstm", "norm_reward"])
+                                     dict(ppo=PPOConfig(hidden=(16, 16), epochs=2, minibatches=2, norm_reward=True)),
+                                     dict(lstm=True, env=DEVICE_ENV)],
+                         ids=["gail_gp", "vail_chunk", "lstm", "norm_reward", "lstm_device"])
 def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
     cfg = _tiny(expert_bag, **variant)
     straight = train_config(cfg, run_dir=tmp_path / "straight", progress=False)
@@ -546,6 +552,22 @@ def test_expert_from_several_bags_and_from_a_foreign_bag_with_extra_joints(tmp_p
     assert len(trainer.expert_episodes) == 2
     np.testing.assert_allclose(trainer.expert_episodes[1], trainer.expert_episodes[0], atol=1e-12)
     assert trainer.expert_features().shape[0] == 2 * len(trainer.expert_obs)
+
+
+def test_the_lstm_discriminator_sees_the_expert_through_the_policys_sensors(tmp_path, expert_bag):
+    """With an LSTM the discriminator reads the policy's (noisy) observation; the expert's passes
+    through the same sensors, fresh noise at each update, so noise alone cannot tell the two apart.
+    With ideal sensors the expert's features are the same each time."""
+    from exo_gait.learning.train import Trainer
+
+    noisy = Trainer(_tiny(expert_bag, lstm=True, env=DEVICE_ENV), tmp_path / "noisy")
+    clean = Trainer(_tiny(expert_bag, lstm=True, env=dataclasses.replace(DEVICE_ENV, actuator="ideal")),
+                    tmp_path / "clean")
+    clean.agent.load_state_dict(noisy.agent.state_dict())
+    first, again, ideal = noisy.expert_features(), noisy.expert_features(), clean.expert_features()
+    assert first.shape == ideal.shape == (len(noisy.expert_obs), noisy.agent.hidden)
+    assert not torch.equal(first, again) and torch.equal(ideal, clean.expert_features())
+    assert 0 < (first - ideal).abs().mean() < ideal.abs().mean()  # the same gait, with the sensors' noise
 
 
 @pytest.mark.parametrize("fault, message", [

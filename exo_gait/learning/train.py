@@ -43,6 +43,7 @@ import yaml
 
 from exo_gait import resources
 from exo_gait.bags import read_gait_bag
+from exo_gait.control.actuator import observe
 from exo_gait.control.observation import from_full, observation_dim
 from exo_gait.control.reflex_params import load_params, reflex_file_for
 from exo_gait.control.walker import WalkConfig, Walker, walk
@@ -265,6 +266,10 @@ class Trainer:
         # every bag's trajectory (the discriminator's expert samples); the first is the eval reference
         self.expert_episodes = [expert_observations(b, c.env.control_period) for b in expert_bags(c, bags)]
         self.expert_obs = self.expert_episodes[0]
+        # the LSTM's discriminator reads the policy's observation: the expert's through the same sensors
+        # (the device's nominal noise, fresh at each update), else noise alone would tell the two apart
+        noisy = c.lstm and not self.env.env.actuator.noiseless
+        self.expert_sensor_rng = np.random.default_rng([c.seed, 33]) if noisy else None
         all_obs = from_full(np.concatenate(self.expert_episodes), c.env.disc_observation)  # the discriminator's kind
         self.expert_mean = all_obs.mean(axis=0)
         self.expert_std = all_obs.std(axis=0) + 1e-3
@@ -291,7 +296,8 @@ class Trainer:
             return self._disc_features_mlp(from_full(np.concatenate(self.expert_episodes), self.config.env.disc_observation))
         feats = []
         for episode in self.expert_episodes:  # each bag one episode from its start
-            x = self._norm(from_full(episode, self.config.env.observation)).unsqueeze(1)  # (T, 1, D), the policy's kind
+            sensed = observe(self.env.env.actuator, episode, self.expert_sensor_rng)
+            x = self._norm(from_full(sensed, self.config.env.observation)).unsqueeze(1)  # (T, 1, D), the policy's kind
             starts = torch.zeros(x.shape[:2])
             starts[0] = 1.0
             feats.append(self.agent.encode(x, starts, self.agent.initial_state(1)).squeeze(1))
@@ -437,7 +443,7 @@ class Trainer:
             "normalizer": self.normalizer.state_dict(), "return_stats": self.reward_scale.stats.state_dict(),
             "gen": self.gen.get_state(),
             "torch_rng": torch.get_rng_state(), "env_rng": self.env.env.rng.bit_generator.state,
-            "env_streams": self._env_streams(),
+            "env_streams": self._random_streams(),
             "timing": self.timing,
         }, path)
         return path
@@ -466,17 +472,19 @@ class Trainer:
         self.gen.set_state(ck["gen"])
         torch.set_rng_state(ck["torch_rng"])
         self.env.env.rng.bit_generator.state = ck["env_rng"]
-        for name, rng in self._env_streams(generators=True).items():
+        for name, rng in self._random_streams(generators=True).items():
             if name in ck.get("env_streams", {}):
                 rng.bit_generator.state = ck["env_streams"][name]
         self.timing = ck["timing"]
 
-    def _env_streams(self, generators: bool = False) -> dict:
-        """The environment's other random streams (sensor noise, domain randomization) that exist,
-        by name: their states (for the checkpoint), or the generators themselves."""
+    def _random_streams(self, generators: bool = False) -> dict:
+        """The other random streams that exist (the environment's sensor noise and domain
+        randomization, the expert's sensor noise), by name: their states (for the checkpoint, its
+        `env_streams`), or the generators themselves."""
         env = self.env.env
         streams = {"sensor": env.sensor_rng,
-                   "randomize": env.randomization.rng if env.randomization is not None else None}
+                   "randomize": env.randomization.rng if env.randomization is not None else None,
+                   "expert_sensor": self.expert_sensor_rng}
         return {k: (g if generators else g.bit_generator.state) for k, g in streams.items() if g is not None}
 
     def export(self) -> Path:
