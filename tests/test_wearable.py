@@ -205,7 +205,7 @@ def test_the_wearable_config_trains_on_the_smoke_scale_with_randomization_and_bo
 def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_through_the_device():
     """Nine cells of the two penalties on the device observation, each evaluated on the healthy model
     too; the default cell again on the full observation (what losing the states a device does not
-    measure costs) and with the healthy model trained beside the patient."""
+    measure costs) and with the healthy model trained beside the patient, as it is and with an LSTM."""
     from exo_gait.experiments.sweep import load_matrix
 
     m = load_matrix(REPO / "params/experiments/wearable.yaml")
@@ -215,8 +215,9 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
         assert run.seed == 0 and run.steps == 6_000_000 and run.name.endswith("_short_hamstring_s0")
         assert Path(run.config).name == "wearable.yaml" and cfg.env.randomize.enabled
         if run.trained_on == ("short_hamstring", "healthy"):  # the comparison: the healthy model trained beside
-            with_healthy.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
+            with_healthy.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.lstm))
             continue
+        assert not cfg.lstm
         assert run.trained_on == ("short_hamstring",) and run.zero_shot == ("healthy",)
         if cfg.env.observation == "full":
             full.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
@@ -229,7 +230,8 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     wearable = load_config(REPO / "params/train/wearable.yaml")
     assert (wearable.ppo.smooth_coef, wearable.ppo.torque_coef) in cells  # the default is a cell
     assert full == [(wearable.ppo.smooth_coef, wearable.ppo.torque_coef)]  # and once more on the full observation
-    assert with_healthy == full  # and once with the healthy model trained beside the patient
+    # and with the healthy model trained beside the patient, memoryless and recurrent
+    assert with_healthy == [(*full[0], False), (*full[0], True)]
     assert m.evaluation["actuator"] == "realistic"
     for key in ("out_dir", "policies_dir", "park_dir", "results"):
         assert "wearable" in str(getattr(m, key)), key

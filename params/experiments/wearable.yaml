@@ -44,6 +44,10 @@ runs:
   # the healthy model trained beside the patient (every other simulation), the default cell otherwise:
   # a policy that saw a gait needing no help, to learn to stay out of its way (#31: <= 3 N·m RMS there)
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01"]}
+  # the same with a recurrent policy (the thesis's LSTM encoder): a memoryless policy gives a corrected
+  # patient and a healthy wearer in the same state the same torque; over a stride an LSTM can tell
+  # them apart by how the body answers its torque (params/policies/README.md, the wearable policy)
+  - {experiment: single, algorithm: wearable_smooth1_torque0.01_lstm_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "lstm=true"]}
   # item 2's question, what losing the other states costs: the wearable default with the full 18-d
   # observation (pelvis height and velocities included) instead of the device's 10-d, beside its cell
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_full_observation, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "env.observation=full"]}
