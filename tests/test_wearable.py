@@ -313,9 +313,10 @@ def test_the_pick_is_the_lightest_walking_cell_within_ten_percent_of_the_best_ra
     near = mark_fronts(pareto_points(FAKE + [_record("light", 0.32, 12.0, 0.8), _record("lighter", 0.34, 8.0, 0.5)]))
     assert near[pick(near)]["label"] == "light"  # 0.34 is 13 % above 0.30: out; 0.32 within 10 %, 12 < 20 N·m
     assert pick(mark_fronts(pareto_points([_record("falls", 0.1, 5.0, 0.5, falls=1)]))) is None
-    # a policy that needs states no device measures is drawn (and may be on a front) but never shipped
+    # a policy that needs states no device measures is a reference: on no front, never shipped
     full = mark_fronts(pareto_points(FAKE + [_record("full", 0.29, 6.0, 0.4, observation="full")]))
-    assert [p["label"] for p in full if p["front_all"]] == ["full"] and full[pick(full)]["label"] == "strong"
+    assert [p["label"] for p in full if p["front_all"]] == ["strong", "gentle"] and full[pick(full)]["label"] == "strong"
+    assert not any(full[-1]["front"].values())
     old = dict(_record("old", 0.29, 6.0, 0.4))
     del old["observation"]  # a record from before records said: its policy saw the full observation
     assert pareto_points([old])[0]["observation"] == "full" and pick(mark_fronts(pareto_points([old]))) is None

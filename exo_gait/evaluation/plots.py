@@ -325,17 +325,21 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     """Corrected/pathological DTW ratio (y) against each cost (x), one panel per cost: one point per
     cell, labelled; the cells on that panel's non-dominated front (point["front"][cost]) filled and
     joined by a step line, the others hollow, cells whose corrected gait fell drawn as crosses, the
-    picked cell (point["picked"]) starred.
+    picked cell (point["picked"]) starred, cells whose policy sees states no device measures
+    (point["observation"] "full") drawn as blue diamonds, a reference off the fronts.
 
-    points: dicts with "label", "dtw_ratio", "corrected_falls", "front" and each key of `costs`
-    (experiments/pareto.mark_fronts); costs: {key: axis label}. Returns the PNG path."""
+    points: dicts with "label", "dtw_ratio", "corrected_falls", "front", "observation" and each key
+    of `costs` (experiments/pareto.mark_fronts); costs: {key: axis label}. Returns the PNG path."""
+    reference = [p.get("observation") == "full" for p in points]
     fig, axes = plt.subplots(1, len(costs), figsize=(5.2 * len(costs), 4.4), squeeze=False)
     for ax, (key, xlabel) in zip(axes[0], costs.items()):
-        for p in points:
+        for p, full in zip(points, reference):
             if p["dtw_ratio"] is None or p.get(key) is None:
                 continue
             x, y = p[key], p["dtw_ratio"]
-            if p["corrected_falls"]:
+            if full:
+                ax.scatter([x], [y], s=40, marker="D", color="white", edgecolors="tab:blue", zorder=3)
+            elif p["corrected_falls"]:
                 ax.scatter([x], [y], marker="x", color="tab:red", zorder=3)
             elif p["front"][key]:
                 ax.scatter([x], [y], s=44, color="tab:green", edgecolors="black", zorder=4)
@@ -355,9 +359,13 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     ax.scatter([], [], s=44, color="tab:green", edgecolors="black", label="non-dominated")
     ax.scatter([], [], s=36, color="white", edgecolors="tab:gray", label="dominated")
     ax.scatter([], [], marker="x", color="tab:red", label="corrected gait falls")
+    if any(reference):
+        ax.scatter([], [], s=40, marker="D", color="white", edgecolors="tab:blue",
+                   label="full observation (no device measures it)")
     if any(p.get("picked") for p in points):
         ax.scatter([], [], s=120, marker="*", color="gold", edgecolors="black", label="picked (shipped)")
-    ax.legend(fontsize=8, loc="best")
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=len(labels), frameon=False)
     fig.suptitle(title + (f"\n({note})" if note else ""), fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06, 1, 1))  # room below the panels for the legend
     return _save(fig, path)

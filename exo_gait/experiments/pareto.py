@@ -10,9 +10,9 @@ evaluation): the RMS torque of both hips pooled, √((rms_r² + rms_l²) / 2) N�
 |Δτ| between consecutive control periods, N·m per 10 ms (the mean of the two hips). Both costs and
 the ratio are to be low. A cell on the non-dominated front (`non_dominated`) is one no other cell
 beats on both axes of a panel (lower or equal on both, lower on one); a cell whose corrected gait
-fell in any rollout is drawn but on no front, nor picked. `pick` ships a policy for hardware, so a cell
-whose policy sees states no device measures (observation "full", item 2's comparison cell) is on
-the fronts like any other but never picked. Where the unassisted patient falls, its DTW is over
+fell in any rollout is drawn but on no front, nor picked. The fronts and the pick are of policies
+for hardware: a cell whose policy sees states no device measures (observation "full", item 2's
+comparison cell) is drawn as a reference, on no front and never picked. Where the unassisted patient falls, its DTW is over
 the span it walked (as the training's eval/dtw_ratio), which the figure's note says.
 
 Where the records also evaluate the cells on the healthy model (condition "healthy", the wearable
@@ -143,13 +143,14 @@ def non_dominated(costs: np.ndarray, eligible: np.ndarray | None = None) -> np.n
 def mark_fronts(points: list[dict]) -> list[dict]:
     """The points with `front` {cost key (cost_axes): on the ratio-vs-that-cost front} and
     `front_all` (on the front of the ratio and every cost together); a point whose corrected gait
-    fell, or whose cost is missing, is on none of the fronts that cost is part of."""
+    fell, or whose policy sees states no device measures, is on no front, and one whose cost is
+    missing on none of the fronts that cost is part of."""
     def column(key):
         return [np.nan if p.get(key) is None else p[key] for p in points]
 
     costs = cost_axes(points)
     ratio = np.array(column("dtw_ratio"))
-    ok = np.array([p["corrected_falls"] == 0 for p in points])
+    ok = np.array([p["corrected_falls"] == 0 and p["observation"] in MEASURABLE for p in points])
     fronts = {k: non_dominated(np.column_stack([ratio, column(k)]), ok) for k in costs}
     every = non_dominated(np.column_stack([ratio] + [column(k) for k in costs]), ok)
     return [dict(p, front={k: bool(fronts[k][i]) for k in costs}, front_all=bool(every[i]))
@@ -180,13 +181,15 @@ def pick(points: Sequence[Mapping], tolerance: float = PICK_TOLERANCE) -> int | 
 def pareto_table(points: Sequence[Mapping]) -> str:
     """The points (mark_fronts) as a Markdown table, one row per cell in the points' order: corrected
     DTW and its ratio to the unassisted patient's, the corrected rollouts' falls, the hips' costs, the
-    healthy model's hip torque and falls where evaluated, and whether the cell is on the front of all."""
+    healthy model's hip torque and falls where evaluated, and whether the cell is on the front of all
+    (or, for a reference cell, that no device measures what its policy sees)."""
     healthy = any(p.get("healthy_hip_rms_nm") is not None for p in points)
     head = ["cell", "corrected DTW", "corrected / pathological", "falls", "hip RMS (N·m)", "hip \\|Δτ\\| (N·m per 10 ms)"]
     head += ["healthy model: hip RMS (N·m), falls"] if healthy else []
     rows = ["| " + " | ".join(head + ["front of all"]) + " |", "|" + "---|" * (len(head) + 1)]
     for p in points:
         front = ("yes" if p["front_all"] else "") + (", **picked**" if p.get("picked") else "")
+        front = front if p["observation"] in MEASURABLE else "no device measures its observation"
         ratio = "—" if p["dtw_ratio"] is None else f"{p['dtw_ratio']:.2f}"
         cells = [p["label"], f"{p['corrected_dtw']:.3f}", ratio, f"{p['corrected_falls']}/{p['rollouts']}",
                  f"{p['hip_rms_nm']:.1f}", f"{p['hip_dtorque_nm']:.2f}"]
