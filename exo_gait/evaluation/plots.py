@@ -14,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from exo_gait.control.observation import FULL, MEASURABLE  # noqa: E402
 from exo_gait.physics.model import DOF_NAMES  # noqa: E402
 
 # ----------------------------------------------------------------------------------------------
@@ -326,11 +327,12 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     cell, labelled; the cells on that panel's non-dominated front (point["front"][cost]) filled and
     joined by a step line, the others hollow, cells whose corrected gait fell drawn as crosses, the
     picked cell (point["picked"]) starred, cells whose policy sees states no device measures
-    (point["observation"] "full") drawn as blue diamonds, a reference off the fronts.
+    (point["observation"] not in control.observation.MEASURABLE) drawn as blue diamonds, a
+    reference off the fronts.
 
     points: dicts with "label", "dtw_ratio", "corrected_falls", "front", "observation" and each key
     of `costs` (experiments/pareto.mark_fronts); costs: {key: axis label}. Returns the PNG path."""
-    reference = [p.get("observation") == "full" for p in points]
+    reference = [p.get("observation", FULL) not in MEASURABLE for p in points]
     fig, axes = plt.subplots(1, len(costs), figsize=(5.2 * len(costs), 4.4), squeeze=False)
     for ax, (key, xlabel) in zip(axes[0], costs.items()):
         for p, full in zip(points, reference):

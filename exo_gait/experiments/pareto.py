@@ -12,8 +12,9 @@ the ratio are to be low. A cell on the non-dominated front (`non_dominated`) is 
 beats on both axes of a panel (lower or equal on both, lower on one); a cell whose corrected gait
 fell in any rollout is drawn but on no front, nor picked. The fronts and the pick are of policies
 for hardware: a cell whose policy sees states no device measures (observation "full", item 2's
-comparison cell) is drawn as a reference, on no front and never picked. Where the unassisted patient falls, its DTW is over
-the span it walked (as the training's eval/dtw_ratio), which the figure's note says.
+comparison cell) is drawn as a reference, on no front and never picked. Where the unassisted
+patient falls, its DTW is over the span it walked (as the training's eval/dtw_ratio), which the
+figure's note says.
 
 Where the records also evaluate the cells on the healthy model (condition "healthy", the wearable
 matrix's second record per cell), the points are the patients' and each carries the healthy model's
