@@ -304,14 +304,17 @@ def test_the_healthy_models_torque_is_a_third_cost_beside_each_patients_point():
     assert [p["healthy_hip_rms_nm"] for p in pareto_points(records, "healthy")] == [None, None]
 
 
-def test_the_pick_is_the_lightest_walking_cell_within_ten_percent_of_the_best_ratio():
-    from exo_gait.experiments.pareto import mark_fronts, pareto_points, pick
+def test_the_pick_is_the_walking_cell_within_ten_percent_of_the_best_ratio_nearest_the_torque_targets():
+    from exo_gait.experiments.pareto import mark_fronts, pareto_points, pick, torque_cost
 
     points = mark_fronts(pareto_points(FAKE))
     labels = [p["label"] for p in points]
     assert labels[pick(points)] == "strong"  # gentle (0.45) is 50 % worse than strong (0.30); falls fell
     near = mark_fronts(pareto_points(FAKE + [_record("light", 0.32, 12.0, 0.8), _record("lighter", 0.34, 8.0, 0.5)]))
     assert near[pick(near)]["label"] == "light"  # 0.34 is 13 % above 0.30: out; 0.32 within 10 %, 12 < 20 N·m
+    # both targets weigh: less RMS bought with much more change per 10 ms is not nearer them
+    jerky = mark_fronts(pareto_points([_record("smooth", 0.30, 23.6, 1.16), _record("jerky", 0.29, 20.9, 1.74)]))
+    assert [round(torque_cost(p), 2) for p in jerky] == [3.52, 3.83] and jerky[pick(jerky)]["label"] == "smooth"
     assert pick(mark_fronts(pareto_points([_record("falls", 0.1, 5.0, 0.5, falls=1)]))) is None
     # a policy that needs states no device measures is a reference: on no front, never shipped
     full = mark_fronts(pareto_points(FAKE + [_record("full", 0.29, 6.0, 0.4, observation="full")]))

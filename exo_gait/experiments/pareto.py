@@ -162,21 +162,30 @@ DOC_TAG = "wearable-pareto"
 """The docs' section of the table (`exo-gait report --matrix ... --pareto ... --readme README.md`)."""
 PICK_TOLERANCE = 0.10
 """The default's rule (#31): within this fraction of the best walking cell's DTW ratio."""
+TORQUE_TARGETS = {"hip_rms_nm": 10.0, "hip_dtorque_nm": 1.0}
+"""#31's targets of the hips' assistance: RMS torque ≤ 10 N·m, mean |Δτ| ≤ 1 N·m per 10 ms."""
+
+
+def torque_cost(point: Mapping) -> float:
+    """How far a cell's hip assistance is from #31's targets: the sum over TORQUE_TARGETS of
+    cost / target (2: on both targets; the two weigh alike, each in units of its own target)."""
+    return float(sum(point[k] / target for k, target in TORQUE_TARGETS.items()))
 
 
 def pick(points: Sequence[Mapping], tolerance: float = PICK_TOLERANCE) -> int | None:
     """The index of the cell to ship: of the cells a device can run (their policy sees a measurable
     observation, control.observation.MEASURABLE) whose corrected gait never fell, those within
-    `tolerance` of the best DTW ratio among them, the one with the least hip RMS torque (then the
-    least hip |Δτ|). The correction is the point of the device; among cells that correct as well,
-    the lightest. None when no such cell walks."""
+    `tolerance` of the best DTW ratio among them, the one with the least `torque_cost` (hip RMS and
+    hip |Δτ|, each over its target; then the least hip RMS). The correction is the point of the
+    device; among cells that correct as well, the one nearest both torque targets. None when no such
+    cell walks."""
     walking = [i for i, p in enumerate(points) if p["corrected_falls"] == 0 and p["dtw_ratio"] is not None
                and p["observation"] in MEASURABLE]
     if not walking:
         return None
     best = min(points[i]["dtw_ratio"] for i in walking)
     close = [i for i in walking if points[i]["dtw_ratio"] <= (1.0 + tolerance) * best]
-    return min(close, key=lambda i: (points[i]["hip_rms_nm"], points[i]["hip_dtorque_nm"]))
+    return min(close, key=lambda i: (torque_cost(points[i]), points[i]["hip_rms_nm"]))
 
 
 def pareto_table(points: Sequence[Mapping]) -> str:

@@ -1,6 +1,6 @@
-name: wearable_smooth1_torque0.01_short_hamstring_s0
+name: wearable_smooth0_torque0.01_short_hamstring_s0
 seed: 0
-total_steps: 5996544
+total_steps: 6000000
 expert_bag: bags/healthy
 algo: gail
 lstm: false
@@ -59,7 +59,7 @@ ppo:
   minibatches: 4
   value_coef: 0.5
   entropy_coef: 0.0
-  smooth_coef: 1.0
+  smooth_coef: 0.0
   torque_coef: 0.01
   max_grad_norm: 0.5
   norm_adv: true
