@@ -132,8 +132,8 @@ def test_every_wearable_record_is_a_cell_of_its_matrix_through_the_realistic_dev
         assert (tmp_path / WEARABLE_PARETO.name).with_suffix(suffix).read_text() == \
             WEARABLE_PARETO.with_suffix(suffix).read_text(), suffix
     assert WEARABLE_PARETO.stat().st_size > 10_000
-    readme = section((REPO / "README.md").read_text(), pareto.DOC_TAG)  # `--readme README.md`: the same table
-    assert readme == WEARABLE_PARETO.with_suffix(".md").read_text().strip("\n")
+    doc = section((REPO / "docs" / "results.md").read_text(), pareto.DOC_TAG)  # `--readme docs/results.md`: the same table
+    assert doc == WEARABLE_PARETO.with_suffix(".md").read_text().strip("\n")
 
 
 def test_the_shipped_wearable_policy_is_the_cell_its_pareto_picks():

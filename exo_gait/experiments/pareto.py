@@ -23,7 +23,7 @@ on a gait that needs none, with its own panel and part of the front of all costs
 
 `write_pareto(records, path)` draws the figure (exo_gait.evaluation.plots.plot_pareto) and writes
 the points beside it (<path>.json: each cell's figures, whether it is on each front and whether
-`pick` ships it) and their table (<path>.md, which `--readme` puts into README.md).
+`pick` ships it) and their table (<path>.md, which `--readme docs/results.md` puts there).
 """
 from __future__ import annotations
 
@@ -159,7 +159,7 @@ def mark_fronts(points: list[dict]) -> list[dict]:
 
 
 DOC_TAG = "wearable-pareto"
-"""The docs' section of the table (`exo-gait report --matrix ... --pareto ... --readme README.md`)."""
+"""The docs' section of the table (`exo-gait report --matrix ... --pareto ... --readme docs/results.md`)."""
 PICK_TOLERANCE = 0.10
 """The default's rule (#31): within this fraction of the best walking cell's DTW ratio."""
 TORQUE_TARGETS = {"hip_rms_nm": 10.0, "hip_dtorque_nm": 1.0}
