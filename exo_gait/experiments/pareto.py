@@ -141,6 +141,16 @@ def non_dominated(costs: np.ndarray, eligible: np.ndarray | None = None) -> np.n
     return front
 
 
+def runs_on_a_device(point: Mapping) -> bool:
+    """Whether the cell's policy sees only what a device measures (control.observation.MEASURABLE)."""
+    return point["observation"] in MEASURABLE
+
+
+def candidate(point: Mapping) -> bool:
+    """A cell the fronts and the pick consider: its corrected gait never fell and a device runs it."""
+    return point["corrected_falls"] == 0 and runs_on_a_device(point)
+
+
 def mark_fronts(points: list[dict]) -> list[dict]:
     """The points with `front` {cost key (cost_axes): on the ratio-vs-that-cost front} and
     `front_all` (on the front of the ratio and every cost together); a point whose corrected gait
@@ -151,7 +161,7 @@ def mark_fronts(points: list[dict]) -> list[dict]:
 
     costs = cost_axes(points)
     ratio = np.array(column("dtw_ratio"))
-    ok = np.array([p["corrected_falls"] == 0 and p["observation"] in MEASURABLE for p in points])
+    ok = np.array([candidate(p) for p in points])
     fronts = {k: non_dominated(np.column_stack([ratio, column(k)]), ok) for k in costs}
     every = non_dominated(np.column_stack([ratio] + [column(k) for k in costs]), ok)
     return [dict(p, front={k: bool(fronts[k][i]) for k in costs}, front_all=bool(every[i]))
@@ -179,8 +189,7 @@ def pick(points: Sequence[Mapping], tolerance: float = PICK_TOLERANCE) -> int | 
     hip |Δτ|, each over its target; then the least hip RMS). The correction is the point of the
     device; among cells that correct as well, the one nearest both torque targets. None when no such
     cell walks."""
-    walking = [i for i, p in enumerate(points) if p["corrected_falls"] == 0 and p["dtw_ratio"] is not None
-               and p["observation"] in MEASURABLE]
+    walking = [i for i, p in enumerate(points) if candidate(p) and p["dtw_ratio"] is not None]
     if not walking:
         return None
     best = min(points[i]["dtw_ratio"] for i in walking)
@@ -199,7 +208,7 @@ def pareto_table(points: Sequence[Mapping]) -> str:
     rows = ["| " + " | ".join(head + ["front of all"]) + " |", "|" + "---|" * (len(head) + 1)]
     for p in points:
         front = ("yes" if p["front_all"] else "") + (", **picked**" if p.get("picked") else "")
-        front = front if p["observation"] in MEASURABLE else "no device measures its observation"
+        front = front if runs_on_a_device(p) else "no device measures its observation"
         ratio = "—" if p["dtw_ratio"] is None else f"{p['dtw_ratio']:.2f}"
         cells = [p["label"], f"{p['corrected_dtw']:.3f}", ratio, f"{p['corrected_falls']}/{p['rollouts']}",
                  f"{p['hip_rms_nm']:.1f}", f"{p['hip_dtorque_nm']:.2f}"]
