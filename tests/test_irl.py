@@ -470,6 +470,23 @@ def test_a_run_extended_on_resume_is_the_run_trained_that_long_and_other_changes
                      progress=False)
 
 
+def test_a_run_parked_on_another_machine_goes_on_here(tmp_path, expert_bag):
+    """A checkpoint written where the update ran in bfloat16 on one torch thread (a sweep run parked
+    on another CPU) resumes on a machine that computes otherwise, with a warning naming both; what
+    the run learns must still match (test above)."""
+    train_config(_tiny(expert_bag, total_steps=2 * 8 * 4), run_dir=tmp_path / "parked", progress=False)
+    path = tmp_path / "parked" / "checkpoint.pt"
+    ck = torch.load(path, weights_only=False)
+    assert ck["config"]["ppo"]["bf16"] is False and ck["config"]["torch_threads"] == 1
+    ck["config"]["ppo"]["bf16"] = True  # as a CPU with bfloat16 matmuls writes it
+    torch.save(ck, path)
+    here = _tiny(expert_bag, torch_threads=2)
+    with pytest.warns(UserWarning, match=r"ppo\.bf16=True, torch_threads=1; this machine goes on with "
+                                         r"ppo\.bf16=False, torch_threads=2"):
+        resumed = train_config(here, resume=True, run_dir=tmp_path / "parked", progress=False)
+    assert resumed["updates"] == 4
+
+
 def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_path, expert_bag):
     from exo_gait.learning.train import bf16_native, load_config
 

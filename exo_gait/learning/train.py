@@ -458,6 +458,12 @@ class Trainer:
         differ = config_differences(written, dataclasses.asdict(self.config))
         if not self.config.ppo.anneal_lr:
             differ = [k for k in differ if k != "total_steps"]
+        machine = [k for k in differ if k in COMPUTE_KEYS]
+        if machine:
+            warnings.warn(f"{path}: written with {', '.join(f'{k}={_dotted(written, k)}' for k in machine)}; "
+                          f"this machine goes on with {', '.join(f'{k}={_dotted(dataclasses.asdict(self.config), k)}' for k in machine)}",
+                          stacklevel=2)
+            differ = [k for k in differ if k not in COMPUTE_KEYS]
         if differ:
             raise UserError(f"{path}: checkpoint was written with another config ({', '.join(differ)} differ); "
                             "resume with the same YAML and overrides")
@@ -490,6 +496,18 @@ class Trainer:
     def export(self) -> Path:
         return export_policy(self.run_dir / "policy.pt", self.agent, self.normalizer, self.config.chunk_k,
                              self.config.chunk_m, self.config.env.conditions, self.config, OBS_CLIP)
+
+
+COMPUTE_KEYS = frozenset({"ppo.bf16", "torch_threads", "env.nthread"})
+"""Config keys that say how this machine computes, not what the run learns: a checkpoint resumes
+across them (a run parked on a CPU with bfloat16 matmuls goes on in float32 on one without)."""
+
+
+def _dotted(config: dict, key: str):
+    """The value at a dotted key (config_differences's) of a config mapping."""
+    for part in key.split("."):
+        config = config[part]
+    return config
 
 
 def config_differences(a: dict, b: dict, prefix: str = "") -> list[str]:
