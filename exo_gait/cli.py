@@ -385,6 +385,18 @@ def cmd_scone_results(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_impairment_moments(args: argparse.Namespace) -> int:
+    from exo_gait import resources
+    from exo_gait.evaluation import impairment_moments
+    from exo_gait.physics.hyfydy import physics_products
+
+    bag = args.bag or str(Path(physics_products(args.physics).bags) / "healthy")
+    result = _record(args, lambda: impairment_moments.impairment_moments(
+        resources.input_path(bag), args.conditions, args.physics, args.skip, bag), impairment_moments)
+    print(impairment_moments.render_markdown(result))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="exo-gait",
@@ -499,6 +511,16 @@ def build_parser() -> argparse.ArgumentParser:
     record_args(p, "docs/results/scone_results.json")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_scone_results)
+
+    p = sub.add_parser("impairment-moments", help="what each impairment's muscles miss of the healthy joint moments "
+                                                  "along the healthy gait: a reference for the assistance's torque")
+    p.add_argument("--conditions", nargs="+", default=["short_hamstring", "weak_hamstring", "weak_iliopsoas"],
+                   help="patients (default: the training conditions)")
+    p.add_argument("--bag", default=None, help="the healthy gait's bag (default: the physics' bags/healthy)")
+    p.add_argument("--skip", type=float, default=2.0, help="s of the recording left out at its start (default 2)")
+    physics_arg(p)
+    record_args(p, "docs/results/impairment_moments.json", "docs/results.md")
+    p.set_defaults(func=cmd_impairment_moments)
 
     p = sub.add_parser("robustness", help="fall count of a gait over many noise seeds (one batch), and pushes survived; "
                                           "with --policy assisted, with --suite issue #31's table beside the patient alone")
