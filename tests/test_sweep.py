@@ -162,10 +162,12 @@ def test_exo_cost_of_a_known_torque_profile_over_walked_spans():
     both = np.concatenate([square, np.full(50, 4.0)])
     hip = cost["hip_flexion_r"]
     assert hip["rms_torque_nm"] == pytest.approx(np.sqrt(np.mean(both**2)))
+    assert hip["mean_torque_nm"] == pytest.approx(both.mean()) and hip["mean_torque_nm"] < hip["rms_torque_nm"]
     assert hip["mean_abs_power_w"] == pytest.approx((np.abs(square).sum() * 2.0 + 50 * 4.0) / 150)
     # no Δτ across the rollouts' boundary (10 → 4 N·m): 99 steps of the wave, 49 of the constant
     assert hip["mean_abs_dtorque_nm"] == pytest.approx(np.abs(np.diff(square)).sum() / 148)
-    assert cost["knee_angle_l"] == {"rms_torque_nm": 0.0, "mean_abs_power_w": 0.0, "mean_abs_dtorque_nm": 0.0}
+    assert cost["knee_angle_l"] == {"rms_torque_nm": 0.0, "mean_torque_nm": 0.0, "mean_abs_power_w": 0.0,
+                                    "mean_abs_dtorque_nm": 0.0}
     with pytest.raises(ValueError, match="no rollout with exoskeleton torques"):
         exo_cost([dataclasses.replace(gait(square, 0.0), exo_torque=None)])
 

@@ -318,7 +318,8 @@ def compare(gait: Gait, reference: Gait, features: str = "positions") -> dict:
 
 def exo_cost(gaits: list[Gait]) -> dict:
     """What the assistance costs, per exo joint (EXO_JOINTS: hip_r, knee_r, hip_l, knee_l), over the
-    rollouts' walked spans: RMS torque (N·m), mean absolute mechanical power |τ·q̇| (W: each control
+    rollouts' walked spans: RMS torque (N·m), its mean (N·m, signed: the static part of the RMS,
+    in the joint's positive sense), mean absolute mechanical power |τ·q̇| (W: each control
     period's torque times the joint velocity the policy saw at its start) and smoothness, the mean
     |Δτ| between consecutive control periods of one rollout (N·m per 10 ms). A Gait's exo_torque[k]
     is the torque applied over the period that ends at sample k (exo_torque[0] is before any)."""
@@ -329,7 +330,7 @@ def exo_cost(gaits: list[Gait]) -> dict:
     tau = np.concatenate([t for t, _ in spans])
     qd = np.concatenate([v for _, v in spans])
     dtau = np.concatenate([np.abs(np.diff(t, axis=0)) for t, _ in spans])
-    return {joint: {"rms_torque_nm": float(np.sqrt(np.mean(tau[:, j] ** 2))),
+    return {joint: {"rms_torque_nm": float(np.sqrt(np.mean(tau[:, j] ** 2))), "mean_torque_nm": float(np.mean(tau[:, j])),
                     "mean_abs_power_w": float(np.mean(np.abs(tau[:, j] * qd[:, j]))),
                     "mean_abs_dtorque_nm": float(np.mean(dtau[:, j])) if len(dtau) else 0.0}
             for j, joint in enumerate(EXO_JOINTS)}
