@@ -41,10 +41,10 @@ runs:
   - {experiment: single, algorithm: wearable_smooth4_torque0, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.0"]}
   - {experiment: single, algorithm: wearable_smooth4_torque0.01, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.01"]}
   - {experiment: single, algorithm: wearable_smooth4_torque0.1, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=4.0", "ppo.torque_coef=0.1"]}
-  # the grid's cell nearest both torque targets, trained twice as long: at 6e6 steps its training eval was
-  # still falling (ratio 0.45 -> 0.15 over the last 3e6 steps), so its 6e6 point says where the run was
-  # stopped more than what the penalties cost
-  - {experiment: single, algorithm: wearable_smooth1_torque0.1_12M, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 12000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.1"]}
+  # the grid's walking cell nearest both torque targets, trained on to 10e6 steps (what one sitting holds
+  # beside the grid): at 6e6 its training eval was still falling (ratio 0.45 -> 0.15 over the last 3e6
+  # steps), so its 6e6 point may say more about where the run stopped than about what the penalties cost
+  - {experiment: single, algorithm: wearable_smooth1_torque0.1_10M, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 10000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.1"]}
   # the healthy model trained beside the patient (every other simulation), the default cell otherwise:
   # a policy that saw a gait needing no help, to learn to stay out of its way (#31: <= 3 N·m RMS there)
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01"]}
