@@ -6,7 +6,7 @@ The healthy gait's recorded states and muscle excitations (its bag) are replayed
 of muscles: the healthy H0914 ones and the patient's (impairments.impaired_params). The MTU
 lengths and velocities and the moment arms come from MuJoCo's kinematics at each recorded state;
 the fibres and activations are integrated as the simulator does (muscles.Muscles, the physics'
-muscle and activation laws, 0.25 ms sub-steps), so the same excitation gives each set its own
+muscle and activation laws and its fibre step), so the same excitation gives each set its own
 force. The difference of the two sets' joint moments at the exoskeleton's joints,
 
     Δτ_j(t) = Σ_m r_mj(q(t))·(F_m^patient(t) − F_m^healthy(t))·(−1)     N·m
@@ -35,10 +35,8 @@ from exo_gait.errors import UserError
 from exo_gait.physics.hyfydy import PhysicsConfig
 from exo_gait.physics.impairments import impaired_params
 from exo_gait.physics.model import DOF_NAMES, EXO_JOINTS, MUSCLE_NAMES, ModelInfo, load_model
-from exo_gait.physics.muscles import MIN_ACTIVATION, MuscleParams, Muscles, muscle_law
+from exo_gait.physics.muscles import MIN_ACTIVATION, MuscleParams, Muscles
 
-SUBSTEP_S = 0.00025
-"""The fibre integration's sub-step (s): the simulator's (4 per 1 ms step)."""
 HIPS = ("hip_flexion_r", "hip_flexion_l")
 
 
@@ -85,9 +83,8 @@ def muscle_moments(kin: Kinematics, params: MuscleParams, physics: PhysicsConfig
     """(T, nsim, 4) N·m: the joint moments of muscles `params` (nsim sets) driven along `kin` by its
     excitations, the fibres starting at static equilibrium with the first excitation."""
     period = float(kin.t[1] - kin.t[0])
-    law = muscle_law(physics.activation, physics.muscle, physics.m2012.xi, physics.m2012.v_max,
-                     physics.m2012.use_pennation_during_equilibration)
-    muscles = Muscles(params, dt=period, nsub=max(1, round(period / SUBSTEP_S)), law=law)
+    substep = physics.dt / physics.muscle_substeps  # the simulator's fibre step
+    muscles = Muscles(params, dt=period, nsub=max(1, round(period / substep)), law=physics.muscle_law())
     nsim = params.nsim
     rows = lambda x: np.ascontiguousarray(np.broadcast_to(x, (nsim, x.shape[-1])))  # noqa: E731
     muscles.equilibrate(rows(kin.length[0]), activation=rows(kin.excitation[0]))

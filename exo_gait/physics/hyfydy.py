@@ -27,7 +27,7 @@ from exo_gait.physics.activation import ActivationParams
 from exo_gait.physics.contact import ContactParams
 from exo_gait.physics.joint_limits import JOINT_LIMIT_LAWS
 from exo_gait.physics.model.hfd import as_dict, parse_hfd
-from exo_gait.physics.muscles import MUSCLE_MODELS
+from exo_gait.physics.muscles import MUSCLE_MODELS, muscle_law
 
 
 @dataclass(frozen=True)
@@ -70,6 +70,11 @@ class PhysicsConfig:
             raise ValueError(f"physics needs dt > 0 s and muscle_substeps >= 1, got {self.dt}, {self.muscle_substeps}")
         if self.control_step < 0:
             raise ValueError(f"control_step must be >= 0 s, got {self.control_step}")
+
+    def muscle_law(self):
+        """Its muscle and activation laws as muscles.Muscles takes them (a muscles.muscle_law vector)."""
+        return muscle_law(self.activation, self.muscle, self.m2012.xi, self.m2012.v_max,
+                          self.m2012.use_pennation_during_equilibration)
 
     @staticmethod
     def mujoco() -> "PhysicsConfig":

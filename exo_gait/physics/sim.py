@@ -40,7 +40,7 @@ from exo_gait.physics.model import (
     ModelInfo,
     load_model,
 )
-from exo_gait.physics.muscles import MIN_ACTIVATION, MuscleParams, Muscles, muscle_law, muscle_row
+from exo_gait.physics.muscles import MIN_ACTIVATION, MuscleParams, Muscles, muscle_row
 
 MAX_QVEL = 1e3  # rad/s or m/s: beyond this a simulation counts as diverged
 NDOF = len(DOF_NAMES)
@@ -182,9 +182,7 @@ class BatchSim:
         params = muscle_params if muscle_params is not None else MuscleParams.h0914(nsim)
         if params.nsim != nsim:
             raise ValueError(f"muscle_params hold {params.nsim} simulations, expected nsim = {nsim}")
-        law = muscle_law(physics.activation, physics.muscle, physics.m2012.xi, physics.m2012.v_max,
-                         physics.m2012.use_pennation_during_equilibration)
-        self.muscles = Muscles(params, dt=config.dt, nsub=config.muscle_substeps, law=law)
+        self.muscles = Muscles(params, dt=config.dt, nsub=config.muscle_substeps, law=physics.muscle_law())
         self.batch = mujoco.batch.Batch(self.model, self.nsim, nthread=config.nthread, persistent=config.persistent)
         # bind every field read later, now (a field bound after a call reads zeros until the next)
         b = self.batch
