@@ -322,7 +322,7 @@ def plot_gait_tradeoff(sets: Sequence[tuple[str, float, float, int, int]], path:
 
 
 def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str | Path, title: str = "",
-                note: str = "") -> Path:
+                note: str = "", targets: Mapping[str, float] | None = None) -> Path:
     """Corrected/pathological DTW ratio (y) against each cost (x), one panel per cost: one point per
     cell, labelled; the cells on that panel's non-dominated front (point["front"][cost]) filled and
     joined by a step line, the others hollow, cells whose corrected gait fell drawn as crosses, the
@@ -331,7 +331,9 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     reference off the fronts.
 
     points: dicts with "label", "dtw_ratio", "corrected_falls", "front", "observation" and each key
-    of `costs` (experiments/pareto.mark_fronts); costs: {key: axis label}. Returns the PNG path."""
+    of `costs` (experiments/pareto.mark_fronts); costs: {key: axis label}; targets: {cost key: the
+    most that cost may be}, drawn as a dashed line with the side that meets it shaded. Returns the
+    PNG path."""
     reference = [p.get("observation", FULL) not in MEASURABLE for p in points]
     fig, axes = plt.subplots(1, len(costs), figsize=(5.2 * len(costs), 4.4), squeeze=False)
     for ax, (key, xlabel) in zip(axes[0], costs.items()):
@@ -354,6 +356,10 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
         if len(front) > 1:
             xs, ys = zip(*front)
             ax.step(xs, ys, where="post", color="tab:green", lw=1.2, zorder=2)
+        if targets and key in targets:
+            ax.axvline(targets[key], color="tab:purple", ls="--", lw=1.0, zorder=1)
+            ax.axvspan(ax.get_xlim()[0] if ax.get_xlim()[0] < targets[key] else targets[key] - 1e-9, targets[key],
+                       color="tab:purple", alpha=0.06, zorder=0)
         ax.set_xlabel(xlabel)
         ax.set_ylabel("corrected / pathological DTW")
         ax.grid(alpha=0.3)
@@ -364,6 +370,8 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     if any(reference):
         ax.scatter([], [], s=40, marker="D", color="white", edgecolors="tab:blue",
                    label="full observation (no device measures it)")
+    if targets and set(targets) & set(costs):
+        ax.plot([], [], color="tab:purple", ls="--", lw=1.0, label="#31's target (shaded: met)")
     if any(p.get("picked") for p in points):
         ax.scatter([], [], s=120, marker="*", color="gold", edgecolors="black", label="picked (shipped)")
     handles, labels = ax.get_legend_handles_labels()

@@ -176,6 +176,10 @@ TORQUE_TARGETS = {"hip_rms_nm": 10.0, "hip_dtorque_nm": 1.0}
 """#31's targets of the hips' assistance: RMS torque ≤ 10 N·m, mean |Δτ| ≤ 1 N·m per 10 ms."""
 
 
+HEALTHY_TARGET = {"healthy_hip_rms_nm": 3.0}
+"""#31's target on the healthy model: ≤ 3 N·m RMS at the hips, out of the way of a gait needing none."""
+
+
 def torque_cost(point: Mapping) -> float:
     """How far a cell's hip assistance is from #31's targets: the sum over TORQUE_TARGETS of
     cost / target (2: on both targets; the two weigh alike, each in units of its own target)."""
@@ -232,7 +236,8 @@ def write_pareto(records: Sequence[Mapping], path: str | Path, condition: str | 
     path = Path(path)
     note = ("the unassisted patient falls: its DTW is over the span it walked"
             if any(p["pathological_falls"] for p in points) else "")
-    plot_pareto(points, cost_axes(points), path, title=title or "Correction against the assistance it costs", note=note)
+    plot_pareto(points, cost_axes(points), path, title=title or "Correction against the assistance it costs", note=note,
+                targets=TORQUE_TARGETS | HEALTHY_TARGET)
     path.with_suffix(".json").write_text(json.dumps(points, indent=2) + "\n", encoding="utf-8")
     path.with_suffix(".md").write_text(pareto_table(points), encoding="utf-8")
     return path
