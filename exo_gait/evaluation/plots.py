@@ -321,6 +321,22 @@ def plot_gait_tradeoff(sets: Sequence[tuple[str, float, float, int, int]], path:
     return _save(fig, path)
 
 
+def _annotate_apart(ax, placed: Sequence[tuple[float, float, str]], fontsize: int = 7) -> None:
+    """Label each (x, y, text) point above its right, or below it where that would overlap a label
+    already placed (in display space: within a line's height and its text's width)."""
+    ax.figure.canvas.draw()  # the axes' final limits, so display positions hold
+    line = fontsize * 1.6 * ax.figure.dpi / 72.0
+    taken: list[tuple[float, float, float]] = []  # label box corner (px) and width
+    for x, y, text in sorted(placed, key=lambda p: -p[1]):
+        px, py = ax.transData.transform((x, y))
+        width = 0.6 * fontsize * len(text) * ax.figure.dpi / 72.0
+        clash = lambda lx, ly: any(abs(ly - ty) < line and lx < tx + tw and tx < lx + width  # noqa: E731
+                                   for tx, ty, tw in taken)
+        dy = 4 if not clash(px, py + 4) else -12
+        taken.append((px, py + dy, width))
+        ax.annotate(text, (x, y), xytext=(4, dy), textcoords="offset points", fontsize=fontsize)
+
+
 def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str | Path, title: str = "",
                 note: str = "", targets: Mapping[str, float] | None = None) -> Path:
     """Corrected/pathological DTW ratio (y) against each cost (x), one panel per cost: one point per
@@ -337,6 +353,7 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     reference = [p.get("observation", FULL) not in MEASURABLE for p in points]
     fig, axes = plt.subplots(1, len(costs), figsize=(5.2 * len(costs), 4.4), squeeze=False)
     for ax, (key, xlabel) in zip(axes[0], costs.items()):
+        placed: list[tuple[float, float, str]] = []
         for p, full in zip(points, reference):
             if p["dtw_ratio"] is None or p.get(key) is None:
                 continue
@@ -351,7 +368,7 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
                 ax.scatter([x], [y], s=36, color="white", edgecolors="tab:gray", zorder=3)
             if p.get("picked"):
                 ax.scatter([x], [y], s=180, marker="*", color="gold", edgecolors="black", zorder=5)
-            ax.annotate(p["label"], (x, y), xytext=(4, 4), textcoords="offset points", fontsize=7)
+            placed.append((x, y, p["label"]))
         front = sorted((p[key], p["dtw_ratio"]) for p in points if p["front"][key])
         if len(front) > 1:
             xs, ys = zip(*front)
@@ -363,6 +380,7 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
         ax.set_xlabel(xlabel)
         ax.set_ylabel("corrected / pathological DTW")
         ax.grid(alpha=0.3)
+        _annotate_apart(ax, placed)
     ax = axes[0][0]
     ax.scatter([], [], s=44, color="tab:green", edgecolors="black", label="non-dominated")
     ax.scatter([], [], s=36, color="white", edgecolors="tab:gray", label="dominated")
