@@ -97,9 +97,10 @@ def muscle_moments(kin: Kinematics, params: MuscleParams, physics: PhysicsConfig
 def impairment_moments(bag: str | Path, conditions: Sequence[str], physics: PhysicsConfig | str | None = None,
                        skip_s: float = 2.0, bag_name: str | None = None) -> dict:
     """Per condition, what its muscles miss of the healthy ones' moments along the healthy gait of
-    `bag` (module docstring): {"bag" (`bag_name`, default the path), "physics", "skip_s", "conditions": {condition: {joint:
-    {"mean_nm", "rms_nm"}, "hip_rms_nm": the hips pooled}}}. Positive: the exoskeleton adds it in
-    the joint's positive sense (flexion at the hip, MuJoCo's knee_angle sense at the knee)."""
+    `bag` (module docstring): {"bag" (`bag_name`, default the path), "physics", "skip_s",
+    "conditions": {condition: {joint: {"mean_nm", "rms_nm"}, "hip_rms_nm": the hips pooled}}}.
+    Positive: the exoskeleton adds it in the joint's positive sense (flexion at the hip; extension
+    at the knee, whose knee_angle is negative in flexion)."""
     physics = PhysicsConfig.named(physics)
     kin = replay_kinematics(bag)
     if kin.t[-1] - kin.t[0] <= skip_s:

@@ -375,8 +375,7 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
             ax.step(xs, ys, where="post", color="tab:green", lw=1.2, zorder=2)
         if targets and key in targets:
             ax.axvline(targets[key], color="tab:purple", ls="--", lw=1.0, zorder=1)
-            ax.axvspan(ax.get_xlim()[0] if ax.get_xlim()[0] < targets[key] else targets[key] - 1e-9, targets[key],
-                       color="tab:purple", alpha=0.06, zorder=0)
+            ax.axvspan(min(ax.get_xlim()[0], targets[key]), targets[key], color="tab:purple", alpha=0.06, zorder=0)
         ax.set_xlabel(xlabel)
         ax.set_ylabel("corrected / pathological DTW")
         ax.grid(alpha=0.3)
