@@ -470,6 +470,16 @@ def test_a_run_extended_on_resume_is_the_run_trained_that_long_and_other_changes
                      progress=False)
 
 
+def test_the_healthy_model_trained_beside_a_patient_has_no_dtw_ratio(tmp_path, expert_bag):
+    """Unassisted, the healthy model walks the expert's own gait (pathological DTW 0): its
+    corrected/pathological ratio would be a number over zero (1e11 in the with_healthy cells' logs)
+    and swamp the mean. eval/dtw_ratio is the patient's alone."""
+    cfg = _tiny(expert_bag, env=EnvConfig(conditions=("short_hamstring", "healthy"), nsim=4, nthread=1))
+    last = train_config(cfg, run_dir=tmp_path / "run", progress=False)["last"]
+    assert "eval/dtw_ratio/healthy" not in last and last["eval/dtw_positions/healthy"] >= 0
+    assert last["eval/dtw_ratio"] == last["eval/dtw_ratio/short_hamstring"] and 0 < last["eval/dtw_ratio"] < 10
+
+
 def test_a_run_parked_on_another_machine_goes_on_here(tmp_path, expert_bag):
     """A checkpoint written where the update ran in bfloat16 on one torch thread (a sweep run parked
     on another CPU) resumes on a machine that computes otherwise, with a warning naming both; what

@@ -61,6 +61,12 @@ from exo_gait.physics.sim import SimConfig, observation
 OBS_CLIP = 10.0
 POSITION_FEATURES = slice(0, 9)  # the thesis's features: the 9 DoF positions (pelvis_tx zeroed) of the observation
 THESIS_RATIO = 0.173 / 0.530  # corrected / pathological DTW of the thesis's GAIL+GP on short hamstring (Table 5.2)
+NO_RATIO_BELOW = 1e-9
+"""A pathological DTW at or below this is the expert's own gait (the healthy model trained beside a
+patient): its corrected/pathological ratio would be the corrected DTW over zero, so it has none."""
+COMPUTE_KEYS = frozenset({"ppo.bf16", "torch_threads", "env.nthread"})
+"""Config keys that say how this machine computes, not what the run learns: a checkpoint resumes
+across them (a run parked on a CPU with bfloat16 matmuls goes on in float32 on one without)."""
 
 
 @dataclass(frozen=True)
@@ -415,7 +421,8 @@ class Trainer:
         """DTW of one deterministic rollout per condition against the expert: on the 18-d
         observation (eval/dtw) and on the thesis's positions (eval/dtw_positions), with the
         corrected/pathological ratio of the latter (eval/dtw_ratio; the pathological walk is the
-        same rollout without the exoskeleton)."""
+        same rollout without the exoskeleton), over the conditions whose unassisted walk is not the
+        expert's own gait (NO_RATIO_BELOW; NaN when none is)."""
         t0 = time.perf_counter()
         positions = POSITION_FEATURES
         if self.pathological_dtw is None:
@@ -426,10 +433,12 @@ class Trainer:
         for i, (cond, obs) in enumerate(zip(self.eval_conditions, self._eval_walk(runner.torque))):
             out[f"eval/dtw/{cond}"] = self._dtw(obs)
             out[f"eval/dtw_positions/{cond}"] = self._dtw(obs, positions)
-            out[f"eval/dtw_ratio/{cond}"] = out[f"eval/dtw_positions/{cond}"] / max(self.pathological_dtw[i], 1e-12)
+            if self.pathological_dtw[i] > NO_RATIO_BELOW:  # the healthy model walks the expert's gait: no ratio
+                out[f"eval/dtw_ratio/{cond}"] = out[f"eval/dtw_positions/{cond}"] / self.pathological_dtw[i]
             out[f"eval/walk_seconds/{cond}"] = (len(obs) - 1) * self.config.env.control_period
         for key in ("dtw", "dtw_positions", "dtw_ratio", "walk_seconds"):
-            out[f"eval/{key}"] = float(np.mean([out[f"eval/{key}/{x}"] for x in self.eval_conditions]))
+            values = [out[k] for k in (f"eval/{key}/{x}" for x in self.eval_conditions) if k in out]
+            out[f"eval/{key}"] = float(np.mean(values)) if values else float("nan")
         self.timing["eval"] += time.perf_counter() - t0
         return out
 
@@ -496,11 +505,6 @@ class Trainer:
     def export(self) -> Path:
         return export_policy(self.run_dir / "policy.pt", self.agent, self.normalizer, self.config.chunk_k,
                              self.config.chunk_m, self.config.env.conditions, self.config, OBS_CLIP)
-
-
-COMPUTE_KEYS = frozenset({"ppo.bf16", "torch_threads", "env.nthread"})
-"""Config keys that say how this machine computes, not what the run learns: a checkpoint resumes
-across them (a run parked on a CPU with bfloat16 matmuls goes on in float32 on one without)."""
 
 
 def _dotted(config: dict, key: str):
