@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import os
 import sys
 from pathlib import Path
 
@@ -702,6 +703,9 @@ def main(argv: list[str] | None = None) -> int:
         message = " ".join(str(exc).split()) or type(exc).__name__
         print(f"exo-gait {args.command}: error: {message}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # whatever read our output went away (`exo-gait ... | head`): no error of ours
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # the exit's flush writes nowhere
+        return 141  # as a tool that SIGPIPE ended
 
 
 if __name__ == "__main__":

@@ -159,3 +159,14 @@ def test_user_errors_are_value_errors_and_file_errors_where_they_name_a_path():
     assert issubclass(MissingInput, FileNotFoundError) and issubclass(AlreadyExists, FileExistsError)
     with pytest.raises(UserError, match="foo"):
         parse_condition("foo")
+
+
+def test_a_reader_that_goes_away_ends_the_command_quietly(tmp_path):
+    """`exo-gait ... | head`: the pipe closed before the output is written ends the command as
+    SIGPIPE ends a Unix tool (141), without a traceback."""
+    proc = subprocess.Popen([str(BIN / "exo-gait"), "impairment-moments", "--from-json",
+                             "docs/results/impairment_moments.json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=REPO)
+    proc.stdout.close()  # before the interpreter has even imported the package
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) == 141 and "Traceback" not in err and "BrokenPipe" not in err, err
