@@ -39,7 +39,9 @@ def test_every_shipped_policy_is_stripped_and_acts_as_its_complete_file_did():
         assert {"normalizer", "chunk_k", "chunk_m", "arch"} <= set(payload)
         policy = load_policy(str(path))  # what the assist_policy node loads
         torques = np.stack([policy(obs) for obs in recorded["observations"]])
-        assert np.array_equal(torques, recorded[path.stem]), path  # bit for bit, chunking and LSTM memory included
+        # as recorded, chunking and LSTM memory included, to the last bits that another CPU's SIMD
+        # kernels round otherwise (AVX2 against AVX-512: ≤ 1.5e-14 N·m)
+        np.testing.assert_allclose(torques, recorded[path.stem], rtol=0, atol=1e-9, err_msg=str(path))
 
 
 @pytest.mark.parametrize("arch", ["mlp", "lstm"])

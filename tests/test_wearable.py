@@ -203,17 +203,21 @@ def test_the_wearable_config_trains_on_the_smoke_scale_with_randomization_and_bo
 
 # ----------------------------------------------------------------------------- matrix --
 def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_through_the_device():
-    """Nine cells of the two penalties on the device observation, each evaluated on the healthy model
-    too; the default cell again on the full observation (what losing the states a device does not
-    measure costs) and with the healthy model trained beside the patient, as it is and with an LSTM."""
+    """Nine cells of the two penalties on the device observation, 6e6 steps each, each evaluated on
+    the healthy model too; the default cell again on the full observation (what losing the states a
+    device does not measure costs) and with the healthy model trained beside the patient, as it is
+    and with an LSTM; and cells of the grid trained longer."""
     from exo_gait.experiments.sweep import load_matrix
 
     m = load_matrix(REPO / "params/experiments/wearable.yaml")
-    cells, full, with_healthy = {}, [], []
+    cells, full, with_healthy, longer = {}, [], [], []
     for run in m.runs:
         cfg = load_config(run.config, list(run.set))
-        assert run.seed == 0 and run.steps == 6_000_000 and run.name.endswith("_short_hamstring_s0")
+        assert run.seed == 0 and run.name.endswith("_short_hamstring_s0")
         assert Path(run.config).name == "wearable.yaml" and cfg.env.randomize.enabled
+        if run.steps != 6_000_000:
+            longer.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.env.observation, run.steps))
+            continue
         if run.trained_on == ("short_hamstring", "healthy"):  # the comparison: the healthy model trained beside
             with_healthy.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.lstm))
             continue
@@ -232,6 +236,7 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     assert full == [(wearable.ppo.smooth_coef, wearable.ppo.torque_coef)]  # and once more on the full observation
     # and with the healthy model trained beside the patient, memoryless and recurrent
     assert with_healthy == [(*full[0], False), (*full[0], True)]
+    assert all((s, t) in cells and obs == "device" and steps > 6_000_000 for s, t, obs, steps in longer)
     assert m.evaluation["actuator"] == "realistic"
     for key in ("out_dir", "policies_dir", "park_dir", "results"):
         assert "wearable" in str(getattr(m, key)), key
