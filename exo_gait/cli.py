@@ -389,9 +389,9 @@ def cmd_scone_results(args: argparse.Namespace) -> int:
 def cmd_impairment_moments(args: argparse.Namespace) -> int:
     from exo_gait import resources
     from exo_gait.evaluation import impairment_moments
-    from exo_gait.physics.hyfydy import physics_products
+    from exo_gait.evaluation.evaluate import default_reference
 
-    bag = args.bag or str(Path(physics_products(args.physics).bags) / "healthy")
+    bag = args.bag or str(default_reference(args.physics))
     result = _record(args, lambda: impairment_moments.impairment_moments(
         resources.input_path(bag), args.conditions, args.physics, args.skip, bag), impairment_moments)
     print(impairment_moments.render_markdown(result))

@@ -200,16 +200,24 @@ class Kinematics:
 
     def mtu_velocity(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """MTU lengthening speeds (T, 14) m/s in MUSCLE_NAMES order for states q, qd (T, 9)."""
+        return self.mtu_kinematics(q, qd)[1]
+
+    def mtu_kinematics(self, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For states q, qd (T, 9): the MTU lengths (T, 14) m, lengthening speeds (T, 14) m/s and
+        moment arms (T, 14, 9) m/rad (d l_mtu / d q of each DOF_NAMES DoF), MUSCLE_NAMES order."""
         mj, m, d = self._mj, self.model, self.data
-        out = np.empty((q.shape[0], len(self.info.muscle_tendons)))
+        tendons, dofs = self.info.muscle_tendons, self.info.dof_qvel
+        length, velocity = np.empty((q.shape[0], len(tendons))), np.empty((q.shape[0], len(tendons)))
+        arm = np.empty((q.shape[0], len(tendons), len(dofs)))
         qvel = np.zeros(m.nv)
         for k in range(q.shape[0]):
             self._pose(q[k])
             mj.mj_tendon(m, d)
             mj.mju_sparse2dense(self._J, d.ten_J, m.ten_J_rownnz, m.ten_J_rowadr, m.ten_J_colind)
-            qvel[self.info.dof_qvel] = qd[k]
-            out[k] = self._J[self.info.muscle_tendons] @ qvel
-        return out
+            qvel[dofs] = qd[k]
+            length[k], velocity[k] = d.ten_length[tendons], self._J[tendons] @ qvel
+            arm[k] = self._J[np.ix_(tendons, dofs)]
+        return length, velocity, arm
 
 
 def _body_weight(trace_mass: float | None) -> float:

@@ -4,7 +4,8 @@
 
 The healthy gait's recorded states and muscle excitations (its bag) are replayed through two sets
 of muscles: the healthy H0914 ones and the patient's (impairments.impaired_params). The MTU
-lengths and velocities and the moment arms come from MuJoCo's kinematics at each recorded state;
+lengths and velocities and the moment arms come from MuJoCo's kinematics at each recorded state
+(effort.Kinematics);
 the fibres and activations are integrated as the simulator does (muscles.Muscles, the physics'
 muscle and activation laws and its fibre step), so the same excitation gives each set its own
 force. The difference of the two sets' joint moments at the exoskeleton's joints,
@@ -27,21 +28,20 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
-import mujoco
 import numpy as np
 
 from exo_gait.bags import read_gait_bag
 from exo_gait.errors import UserError
+from exo_gait.evaluation import effort
+from exo_gait.evaluation.effort import EXO_DOFS
 from exo_gait.physics.hyfydy import PhysicsConfig
 from exo_gait.physics.impairments import impaired_params
-from exo_gait.physics.model import DOF_NAMES, EXO_JOINTS, MUSCLE_NAMES, ModelInfo, load_model
+from exo_gait.physics.model import EXO_HIPS, EXO_JOINTS, MUSCLE_NAMES
 from exo_gait.physics.muscles import MIN_ACTIVATION, MuscleParams, Muscles
-
-HIPS = ("hip_flexion_r", "hip_flexion_l")
 
 
 @dataclass(frozen=True)
-class Kinematics:
+class Replay:
     """The recording's MTU lengths (T, 14) m, velocities (T, 14) m/s and moment arms (T, 14, 4)
     m/rad (d l_mtu / d q at the EXO_JOINTS), with its stamps t (T,) s and excitations (T, 14)."""
 
@@ -52,34 +52,20 @@ class Kinematics:
     excitation: np.ndarray
 
 
-def replay_kinematics(bag: str | Path) -> Kinematics:
-    """The MTU kinematics of a gait bag's states, through the packaged H0914 model. Raises UserError
-    for a bag without muscle excitations or with uneven stamps."""
+def replay_kinematics(bag: str | Path) -> Replay:
+    """The MTU kinematics of a gait bag's states, through the packaged H0914 model
+    (effort.Kinematics). Raises UserError for a bag without muscle excitations or with uneven stamps."""
     rec = read_gait_bag(bag)
     if rec.excitation is None:
         raise UserError(f"{bag}: no muscle excitations recorded; record the healthy gait with them (exo-gait walk --bag)")
     dt = np.diff(rec.t)
     if len(dt) == 0 or not np.allclose(dt, dt[0], rtol=1e-6, atol=1e-9):
         raise UserError(f"{bag}: the joint states are not evenly stamped (steps {dt.min():.4g}–{dt.max():.4g} s)")
-    model = load_model()
-    data = mujoco.MjData(model)
-    info = ModelInfo(model)
-    tendons, joints = info.muscle_tendons, info.dof_qvel[[DOF_NAMES.index(j) for j in EXO_JOINTS]]
-    n = len(rec.t)
-    length, velocity = np.zeros((n, len(MUSCLE_NAMES))), np.zeros((n, len(MUSCLE_NAMES)))
-    arm = np.zeros((n, len(MUSCLE_NAMES), len(EXO_JOINTS)))
-    jacobian = np.zeros((model.ntendon, model.nv))
-    for k in range(n):
-        data.qpos[info.dof_qpos], data.qvel[info.dof_qvel] = rec.q[k], rec.qd[k]
-        mujoco.mj_fwdPosition(model, data)
-        mujoco.mj_fwdVelocity(model, data)
-        length[k], velocity[k] = data.ten_length[tendons], data.ten_velocity[tendons]
-        mujoco.mju_sparse2dense(jacobian, data.ten_J, model.ten_J_rownnz, model.ten_J_rowadr, model.ten_J_colind)
-        arm[k] = jacobian[np.ix_(tendons, joints)]
-    return Kinematics(rec.t, length, velocity, arm, np.clip(rec.excitation, MIN_ACTIVATION, 1.0))
+    length, velocity, arm = effort.Kinematics().mtu_kinematics(rec.q, rec.qd)
+    return Replay(rec.t, length, velocity, arm[:, :, EXO_DOFS], np.clip(rec.excitation, MIN_ACTIVATION, 1.0))
 
 
-def muscle_moments(kin: Kinematics, params: MuscleParams, physics: PhysicsConfig) -> np.ndarray:
+def muscle_moments(kin: Replay, params: MuscleParams, physics: PhysicsConfig) -> np.ndarray:
     """(T, nsim, 4) N·m: the joint moments of muscles `params` (nsim sets) driven along `kin` by its
     excitations, the fibres starting at static equilibrium with the first excitation."""
     period = float(kin.t[1] - kin.t[0])
@@ -108,7 +94,7 @@ def impairment_moments(bag: str | Path, conditions: Sequence[str], physics: Phys
     params = MuscleParams.stack([MuscleParams.h0914(1), impaired_params(list(conditions))])
     tau = muscle_moments(kin, params, physics)[kin.t - kin.t[0] >= skip_s]
     missing = tau[:, :1] - tau[:, 1:]  # (T, ncond, 4): the healthy moments the patient's muscles lack
-    hips = [EXO_JOINTS.index(h) for h in HIPS]
+    hips = [EXO_JOINTS.index(h) for h in EXO_HIPS]
     out = {}
     for c, cond in enumerate(conditions):
         x = missing[:, c]

@@ -36,8 +36,9 @@ import numpy as np
 
 from exo_gait.control.observation import FULL, MEASURABLE
 from exo_gait.errors import UserError
+from exo_gait.physics.model import EXO_HIPS
 
-HIPS = ("hip_flexion_r", "hip_flexion_l")
+HIPS = EXO_HIPS
 COSTS = {"hip_rms_nm": "hip RMS torque (N·m)", "hip_dtorque_nm": "hip mean |Δτ| (N·m per 10 ms)"}
 """The two cost axes: each point's key and its axis label."""
 HEALTHY = "healthy"

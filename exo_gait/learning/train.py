@@ -464,14 +464,14 @@ class Trainer:
         ck = torch.load(path, weights_only=False)
         # through the dataclass: a key added since the checkpoint was written counts at its default
         written = dataclasses.asdict(config_from_dict(ck["config"], str(path)))
-        differ = config_differences(written, dataclasses.asdict(self.config))
+        here = dataclasses.asdict(self.config)
+        differ = config_differences(written, here)
         if not self.config.ppo.anneal_lr:
             differ = [k for k in differ if k != "total_steps"]
         machine = [k for k in differ if k in COMPUTE_KEYS]
         if machine:
-            warnings.warn(f"{path}: written with {', '.join(f'{k}={_dotted(written, k)}' for k in machine)}; "
-                          f"this machine goes on with {', '.join(f'{k}={_dotted(dataclasses.asdict(self.config), k)}' for k in machine)}",
-                          stacklevel=2)
+            values = lambda config: ", ".join(f"{k}={_dotted(config, k)}" for k in machine)  # noqa: E731
+            warnings.warn(f"{path}: written with {values(written)}; this machine goes on with {values(here)}", stacklevel=2)
             differ = [k for k in differ if k not in COMPUTE_KEYS]
         if differ:
             raise UserError(f"{path}: checkpoint was written with another config ({', '.join(differ)} differ); "

@@ -31,6 +31,7 @@ MUSCLE_GROUPS = ("hamstrings", "glut_max", "iliopsoas", "vasti", "gastroc", "sol
 SIDES = ("r", "l")
 MUSCLE_NAMES = tuple(f"{m}_{s}" for s in SIDES for m in MUSCLE_GROUPS)
 EXO_JOINTS = ("hip_flexion_r", "knee_angle_r", "hip_flexion_l", "knee_angle_l")
+EXO_HIPS = ("hip_flexion_r", "hip_flexion_l")  # the exoskeleton's two hip joints, of EXO_JOINTS
 FOOT_BODIES = ("calcn_r", "calcn_l")
 CONTACT_SENSORS = (("r_heel", "r_toe"), ("l_heel", "l_toe"))
 LIMITED_JOINTS = DOF_NAMES[3:]
