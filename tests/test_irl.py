@@ -8,9 +8,10 @@ import pytest
 import torch
 
 from exo_gait.learning.gail import Discriminator, DiscriminatorConfig, gradient_penalty, update_discriminator
+from exo_gait.learning.history import HistoryActorCritic
 from exo_gait.learning.lstm import LSTMActorCritic
 from exo_gait.learning.normalization import RunningMeanStd
-from exo_gait.learning.policy_file import export_policy, load_policy_file
+from exo_gait.learning.policy_file import ARCHS, build_agent, export_policy, load_policy_file
 from exo_gait.learning.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update, smoothness, torque_magnitude
 from exo_gait.learning.train import TrainConfig, train_config
 from exo_gait.learning.vail import VAILConfig, VAILDiscriminator, dual_ascent
@@ -108,16 +109,15 @@ def _applied_change(agent, ro: Rollout) -> float:
     return float(smoothness(mean[:-1], mean[1:], 1.0 - ro.dones[:-1]))
 
 
-def _regularized_update(recurrent: bool, coef_name: str, coef: float, lr: float, measure):
+def _regularized_update(arch: str, coef_name: str, coef: float, lr: float, measure):
     """One PPO update of zero advantages with the regularizer `coef_name` (a PPOConfig field) at
-    `coef`: (measure before, measure after, the update's stats), from the same seeded agent whose
-    head gives larger initial actions than the 0.01-std head."""
+    `coef`: (measure before, measure after, the update's stats), from the same seeded agent of
+    architecture `arch` (policy_file.ARCHS) whose head gives larger initial actions than the 0.01-std head."""
     ro = _smooth_rollout()
-    if recurrent:
-        ro.state0 = (torch.zeros(6, 128), torch.zeros(6, 128))
     torch.manual_seed(0)
     cfg = PPOConfig(hidden=(32, 32), learning_rate=lr, epochs=20, minibatches=1, **{coef_name: coef})
-    agent = LSTMActorCritic(3, 4, cfg) if recurrent else ActorCritic(3, 4, cfg)
+    agent = build_agent(arch, 3, 4, cfg.hidden, 128, history=1)
+    ro.state0 = agent.initial_state(6)
     for p in agent.actor[-1].parameters():
         torch.nn.init.normal_(p, std=1.0)
     before = measure(agent, ro)
@@ -133,10 +133,10 @@ def test_smoothness_counts_only_pairs_within_an_episode():
     assert float(smoothness(mean[:-1], mean[1:], torch.zeros(2, 1))) == 0.0
 
 
-@pytest.mark.parametrize("recurrent", [False, True], ids=["mlp", "lstm"])
-def test_the_smoothness_penalty_makes_consecutive_torques_closer_and_logs_what_it_measures(recurrent):
+@pytest.mark.parametrize("arch", ARCHS)
+def test_the_smoothness_penalty_makes_consecutive_torques_closer_and_logs_what_it_measures(arch):
     def update(coef: float, lr: float):
-        return _regularized_update(recurrent, "smooth_coef", coef, lr, _applied_change)
+        return _regularized_update(arch, "smooth_coef", coef, lr, _applied_change)
 
     # with a zero learning rate the logged penalty is the penalty over the whole rollout (the
     # flat minibatch finds each step's successor in its simulation, skipping the episode end)
@@ -160,14 +160,14 @@ def test_torque_magnitude_is_the_squared_torque_in_units_of_the_limit():
     assert float(torque_magnitude(mean)) == pytest.approx(1.0 + 0.25)
 
 
-@pytest.mark.parametrize("recurrent", [False, True], ids=["mlp", "lstm"])
-def test_the_torque_penalty_lowers_the_applied_torque_and_logs_what_it_measures(recurrent):
+@pytest.mark.parametrize("arch", ARCHS)
+def test_the_torque_penalty_lowers_the_applied_torque_and_logs_what_it_measures(arch):
     """With zero advantages only the regularizers move the actor: torque_coef > 0 shrinks the mean
     torque, and its logged value is the penalty over the rollout; torque_coef 0 leaves the actor
     where it was and logs none (the thesis's loss)."""
 
     def update(coef: float, lr: float):
-        return _regularized_update(recurrent, "torque_coef", coef, lr, _applied_torque)
+        return _regularized_update(arch, "torque_coef", coef, lr, _applied_torque)
 
     before, after, stats = update(1.0, 0.0)
     assert stats["loss/torque"] == pytest.approx(before, rel=1e-5) and after == before
@@ -204,6 +204,67 @@ def test_lstm_encode_of_a_rollout_is_the_cell_stepped_with_its_restarts_values_a
         torch.testing.assert_close(g, w, rtol=1e-4, atol=1e-5)
     # the restart matters: without zeroing at t = 4, sequence 0 would differ from there on
     assert not torch.allclose(got[4:, 0], agent.encode(obs, torch.zeros(T, B), state0)[4:, 0], atol=1e-3)
+
+
+def test_history_inputs_of_a_rollout_are_the_steps_with_their_restarts_values_and_gradients():
+    """`evaluate` builds a whole rollout's inputs at once; they must be what stepping gives, the
+    past emptied where an episode starts (a restart at t = 0 too) and kept across the rollout's
+    start from state0 (partly empty: an episode younger than H steps)."""
+    torch.manual_seed(0)
+    H, D, T, B = 3, 5, 12, 4
+    agent = HistoryActorCritic(D, 2, PPOConfig(hidden=(8,)), history=H)
+    obs = torch.randn(T, B, D)
+    state0 = torch.randn(B, H, D)
+    state0[2, 1:] = float("nan")  # simulation 2 began one step before the rollout
+    starts = torch.zeros(T, B)
+    starts[0, 1] = starts[4, 0] = starts[5, 0] = starts[4, 2] = starts[11, 3] = 1.0
+    state, want = state0, []
+    for t in range(T):
+        want.append(agent.step(obs[t], state, starts[t])[0])
+        x, state = agent._advance(obs[t], state, starts[t])
+        if t == 6:  # two steps after simulation 0's restart at 5: x_6 − x_5, x_6 − x_6 (before it), x_6 − x_6
+            torch.testing.assert_close(x[0], torch.cat([obs[6, 0], obs[6, 0] - obs[5, 0], torch.zeros(2 * D)]))
+        if t == 0:  # a continuing episode sees its past; a restarted one no motion
+            torch.testing.assert_close(x[0, D:2 * D], obs[0, 0] - state0[0, 0])
+            torch.testing.assert_close(x[1, D:], torch.zeros(H * D))
+    want = torch.stack(want)
+    got = agent.evaluate(obs, starts, state0)[0]
+    torch.testing.assert_close(got, want)
+    loss = lambda m: (m * torch.tensor([1.0, -2.0])).sum()  # noqa: E731
+    g_want = torch.autograd.grad(loss(torch.stack([agent.step(obs[t], s, starts[t])[0] for t, s in
+                                                   _history_states(agent, obs, starts, state0)])),
+                                 list(agent.actor.parameters()))
+    g_got = torch.autograd.grad(loss(agent.evaluate(obs, starts, state0)[0]), list(agent.actor.parameters()))
+    for g, w in zip(g_got, g_want):
+        torch.testing.assert_close(g, w)
+    # the past matters: the same observation with another past acts otherwise
+    assert not torch.allclose(got[8, 1], agent.step(obs[8, 1:2], agent.initial_state(1))[0][0], atol=1e-4)
+
+
+def _history_states(agent, obs, starts, state0):
+    """(t, state before step t) along a rollout."""
+    state = state0
+    for t in range(obs.shape[0]):
+        yield t, state
+        state = agent._advance(obs[t], state, starts[t])[1]
+
+
+def test_a_history_policy_file_remembers_per_simulation_and_forgets_on_reset(tmp_path):
+    torch.manual_seed(0)
+    agent = HistoryActorCritic(18, 4, PPOConfig(hidden=(16,)), history=2)
+    runner = load_policy_file(export_policy(tmp_path / "h.pt", agent, RunningMeanStd.zeros(18), chunk_k=1, chunk_m=0.0))
+    assert runner.payload["arch"] == "history" and runner.payload["history"] == 2
+    rng = np.random.default_rng(0)
+    a, b = rng.normal(size=(2, 18)), rng.normal(size=(2, 18))
+    first, second = runner.act(a), runner.act(b)
+    runner.reset(ids=[1])  # simulation 1 starts a new episode, simulation 0 goes on
+    third = runner.act(b)
+    alone = load_policy_file(tmp_path / "h.pt")  # simulation 0 by itself: a, b, b
+    np.testing.assert_allclose([alone.act(x[:1])[0] for x in (a, b, b)], [first[0], second[0], third[0]], rtol=0, atol=1e-6)
+    fresh = load_policy_file(tmp_path / "h.pt")  # simulation 1 after its reset: b with no past
+    np.testing.assert_allclose(fresh.act(b[1:])[0], third[1], rtol=0, atol=1e-6)
+    assert not np.allclose(second[1], third[1])  # b after a is not b with no past
+    assert not np.allclose(second[0], third[0])  # b after a, b is not b after a
 
 
 # ----------------------------------------------------------------------- discriminators --
@@ -420,8 +481,8 @@ DEVICE_ENV = EnvConfig(conditions=("short_hamstring", "weak_hamstring"), nsim=4,
 
 @pytest.mark.parametrize("variant", [dict(), dict(algo="vail", chunk_k=4), dict(lstm=True),
                                      dict(ppo=PPOConfig(hidden=(16, 16), epochs=2, minibatches=2, norm_reward=True)),
-                                     dict(lstm=True, env=DEVICE_ENV)],
-                         ids=["gail_gp", "vail_chunk", "lstm", "norm_reward", "lstm_device"])
+                                     dict(lstm=True, env=DEVICE_ENV), dict(history=2, env=DEVICE_ENV)],
+                         ids=["gail_gp", "vail_chunk", "lstm", "norm_reward", "lstm_device", "history_device"])
 def test_resume_continues_the_same_run(tmp_path, expert_bag, variant):
     cfg = _tiny(expert_bag, **variant)
     straight = train_config(cfg, run_dir=tmp_path / "straight", progress=False)

@@ -11,9 +11,8 @@ import pytest
 import torch
 
 from exo_gait.control.exo_policies import load_policy
-from exo_gait.learning.lstm import LSTMActorCritic
 from exo_gait.learning.normalization import RunningMeanStd
-from exo_gait.learning.policy_file import export_policy, load_policy_file, strip_policy_file
+from exo_gait.learning.policy_file import ARCHS, build_agent, export_policy, load_policy_file, strip_policy_file
 from exo_gait.learning.ppo import ActorCritic, PPOConfig
 
 REPO = Path(__file__).resolve().parents[1]
@@ -44,11 +43,10 @@ def test_every_shipped_policy_is_stripped_and_acts_as_its_complete_file_did():
         np.testing.assert_allclose(torques, recorded[path.stem], rtol=0, atol=1e-9, err_msg=str(path))
 
 
-@pytest.mark.parametrize("arch", ["mlp", "lstm"])
+@pytest.mark.parametrize("arch", ARCHS)
 def test_stripping_keeps_the_actions_and_drops_the_critic_of_a_training_export(tmp_path, arch):
     torch.manual_seed(0)
-    cfg = PPOConfig(hidden=(64, 64))
-    agent = ActorCritic(18, 16, cfg) if arch == "mlp" else LSTMActorCritic(18, 16, cfg, 32)
+    agent = build_agent(arch, 18, 16, (64, 64), 32, history=2)
     rms = RunningMeanStd.zeros(18)
     rms.update(np.random.default_rng(0).normal(size=(100, 18)))
     complete = export_policy(tmp_path / "policy.pt", agent, rms, chunk_k=4, chunk_m=0.05)  # as training writes

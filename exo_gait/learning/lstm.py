@@ -8,6 +8,7 @@ zeroing the state where an episode starts (truncated backpropagation through the
 """
 from __future__ import annotations
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -33,6 +34,15 @@ class LSTMActorCritic(nn.Module):
     @staticmethod
     def select_state(state, idx):
         return state[0][idx], state[1][idx]
+
+    @staticmethod
+    def restart_state(state, ids=None):
+        """`state` with the simulations `ids` (all when None) zeroed, as at an episode start."""
+        h, c = state[0].clone(), state[1].clone()
+        sl = slice(None) if ids is None else torch.as_tensor(np.atleast_1d(ids))
+        h[sl] = 0.0
+        c[sl] = 0.0
+        return h, c
 
     def encode_step(self, obs: torch.Tensor, state, starts: torch.Tensor | None = None):
         """One LSTM step: obs (n, D), state (h, c) each (n, 128), starts (n,) 0/1 → z (n, 128), state."""

@@ -4,7 +4,7 @@ Format: one `torch.save` file (default name `policy.pt`) holding a plain dict, l
 `torch.load(path, weights_only=True)`:
 
     format        "exo_gait.policy"     version  1
-    arch          "mlp" | "lstm"        obs_dim  18          action_dim  4 (per control step)
+    arch          "mlp" | "lstm" | "history"   obs_dim  18   action_dim  4 (per control step)
     observation   what the policy sees (exo_gait.control.observation): "full" (18), "device" (10),
                   "device_ankles" (14); a file without it is "full"
     actuator      the drive and sensors it was trained with (ActuatorConfig fields; absent: ideal)
@@ -12,12 +12,14 @@ Format: one `torch.save` file (default name `policy.pt`) holding a plain dict, l
                   `trained_physics` from its config (a file from before #29 has no env.physics:
                   "mujoco", the only physics then)
     hidden        [512, 512]            lstm_hidden 128 (lstm only)
+    history       H past observations the policy also sees (history only; learning/history.py)
     chunk_k       k future actions per call (network output k·4); 1 = no chunking
     chunk_m       temporal-ensembling decay m (weights exp(−m·i), i = 0 eldest)
     torque_limit  50.0 N·m (torque = torque_limit·tanh(action))
     normalizer    {"mean": [18], "var": [18], "count": n, "clip": 10.0} (Welford statistics)
     conditions    training conditions;  config  the training config as a dict
-    state_dict    the actor-critic's tensors (ppo.ActorCritic or lstm.LSTMActorCritic); in a shipped
+    state_dict    the actor-critic's tensors (ppo.ActorCritic, lstm.LSTMActorCritic or
+                  history.HistoryActorCritic); in a shipped
                   file (`strip_policy_file`, inference_only True) only what inference runs: the
                   actor (and the LSTM cell), not the critic or the exploration log_std
 
@@ -26,11 +28,12 @@ policies shipped in params/policies/ are stripped (`exo-gait strip-policy`, and 
 copies a run's policy there), and act identically.
 
 `load_policy_file(path)` returns a `PolicyRunner`: `act(obs (n, obs_dim)) -> (n, 4)` deterministic mean
-action after normalization, chunk ensembling and (LSTM) memory; `torque(obs)` the same in N·m. Both
+action after normalization, chunk ensembling and memory (LSTM, history); `torque(obs)` the same in N·m. Both
 also take the 18-d full observation and reduce it to the file's `observation` first
 (exo_gait.control.observation.from_full), so every caller that walks with `walk(exo_policy=...)`
 runs a device policy unchanged.
-A runner is stateful (ensemble and LSTM memory per simulation): call `reset()` at episode starts.
+A runner is stateful (ensemble and memory per simulation): call `reset()` at episode starts, and
+`act` once per control period (a history policy's past observations are the calls before).
 """
 from __future__ import annotations
 
@@ -43,6 +46,7 @@ import torch
 from exo_gait.control.observation import FULL, check_kind, from_full, observation_dim
 from exo_gait.errors import MissingInput, UserError
 from exo_gait.learning.chunking import TemporalEnsemble
+from exo_gait.learning.history import HistoryActorCritic
 from exo_gait.learning.lstm import LSTMActorCritic
 from exo_gait.learning.normalization import RunningMeanStd
 from exo_gait.learning.ppo import ActorCritic, PPOConfig
@@ -66,13 +70,26 @@ def as_plain(x):
     return x
 
 
-def build_agent(arch: str, obs_dim: int, net_action_dim: int, hidden, lstm_hidden: int = 128):
+ARCHS = ("mlp", "lstm", "history")
+
+
+def build_agent(arch: str, obs_dim: int, net_action_dim: int, hidden, lstm_hidden: int = 128, history: int = 0):
+    """The actor-critic of architecture `arch` (ARCHS); `history`: past observations (history only)."""
     cfg = PPOConfig(hidden=tuple(hidden))
     if arch == "mlp":
         return ActorCritic(obs_dim, net_action_dim, cfg)
     if arch == "lstm":
         return LSTMActorCritic(obs_dim, net_action_dim, cfg, lstm_hidden)
-    raise ValueError(f"policy arch {arch!r} unknown; expected 'mlp' or 'lstm'")
+    if arch == "history":
+        return HistoryActorCritic(obs_dim, net_action_dim, cfg, history)
+    raise ValueError(f"policy arch {arch!r} unknown; expected one of {list(ARCHS)}")
+
+
+def agent_arch(agent) -> str:
+    """The policy file's `arch` of an actor-critic."""
+    if isinstance(agent, HistoryActorCritic):
+        return "history"
+    return "lstm" if agent.recurrent else "mlp"
 
 
 INFERENCE_PREFIXES = ("actor.", "cell.")
@@ -111,8 +128,8 @@ def strip_policy_file(path: str | Path, out: str | Path | None = None) -> dict:
     stripped = strip_policy(payload)
     obs = np.random.default_rng(0).normal(size=(8, int(payload["obs_dim"]))) * 2.0
     full, lean = PolicyRunner(payload), PolicyRunner(stripped)
-    for _ in range(3):  # a few steps: chunk ensembling and LSTM memory too
-        a, b = full.act(obs), lean.act(obs)
+    for i in range(3):  # a few steps: chunk ensembling and memory too
+        a, b = full.act(obs * (1.0 + 0.1 * i)), lean.act(obs * (1.0 + 0.1 * i))
         if not np.array_equal(a, b):
             raise RuntimeError(f"{path}: the stripped policy acts differently (max |Δ| {np.abs(a - b).max():.3g}); "
                                "nothing was written")
@@ -132,10 +149,11 @@ def export_policy(path: str | Path, agent, normalizer: RunningMeanStd, chunk_k: 
                          f"{observation_dim(kind)}")
     payload = {
         "format": FORMAT, "version": VERSION,
-        "arch": "lstm" if agent.recurrent else "mlp",
+        "arch": agent_arch(agent),
         "obs_dim": int(agent.obs_dim), "action_dim": int(agent.action_dim // chunk_k),
         "hidden": [int(m.out_features) for m in agent.actor if isinstance(m, torch.nn.Linear)][:-1],
         "lstm_hidden": int(getattr(agent, "hidden", 0)),
+        "history": int(getattr(agent, "history", 0)),
         "chunk_k": int(chunk_k), "chunk_m": float(chunk_m), "torque_limit": float(EXO_TORQUE_LIMIT),
         "normalizer": {**normalizer.state_dict(), "clip": float(clip)},
         "conditions": list(conditions), "config": as_plain(config) if config is not None else {},
@@ -165,7 +183,7 @@ class PolicyRunner:
         self.action_dim = int(payload["action_dim"])
         self.torque_limit = float(payload["torque_limit"])
         self.agent = build_agent(payload["arch"], payload["obs_dim"], self.action_dim * self.k,
-                                 payload["hidden"], payload.get("lstm_hidden", 128) or 128)
+                                 payload["hidden"], payload.get("lstm_hidden", 128) or 128, payload.get("history", 0))
         if payload.get("inference_only"):  # shipped: the critic and log_std were stripped
             missing, unexpected = self.agent.load_state_dict(payload["state_dict"], strict=False)
             lacking = [k for k in missing if k.startswith(INFERENCE_PREFIXES)]
@@ -193,10 +211,7 @@ class PolicyRunner:
             self.state = self.agent.initial_state(self.n)
             return
         self.ensemble.reset(ids)
-        if self.state is not None:
-            sl = slice(None) if ids is None else torch.as_tensor(np.atleast_1d(ids))
-            self.state[0][sl] = 0.0
-            self.state[1][sl] = 0.0
+        self.state = self.agent.restart_state(self.state, ids)
 
     @torch.no_grad()
     def act(self, obs: np.ndarray) -> np.ndarray:

@@ -8,8 +8,8 @@ Two optional regularizers of the policy's mean action join the loss (not the rew
 (ppo.smooth_coef, the torque's change per control period) and `torque_magnitude` (ppo.torque_coef,
 the torque itself), both in units of the torque limit.
 
-Network interface shared with lstm.LSTMActorCritic, so `ppo_update` trains both:
-`initial_state(n)`, `step(obs, state, starts) -> (mean, value, state)` for acting and
+Network interface shared with lstm.LSTMActorCritic and history.HistoryActorCritic, so `ppo_update`
+trains all three: `initial_state(n)`, `restart_state(state, ids)` (episode starts of simulations ids), `step(obs, state, starts) -> (mean, value, state)` for acting and
 `evaluate(obs (T, B, D), starts (T, B), state0) -> (mean (T, B, A), value (T, B))` for training.
 `starts[t]` marks the first observation of an episode (recurrent state is zeroed there).
 """
@@ -77,6 +77,10 @@ class ActorCritic(nn.Module):
         self.log_std = nn.Parameter(torch.full((action_dim,), float(config.init_log_std)))
 
     def initial_state(self, n: int):
+        return None
+
+    @staticmethod
+    def restart_state(state=None, ids=None):
         return None
 
     def step(self, obs: torch.Tensor, state=None, starts=None):

@@ -50,6 +50,7 @@ from exo_gait.control.walker import WalkConfig, Walker, walk
 from exo_gait.errors import AlreadyExists, MissingInput, UserError
 from exo_gait.evaluation.metrics import dtw
 from exo_gait.learning.gail import REWARD_FORMS, Discriminator, DiscriminatorConfig, update_discriminator
+from exo_gait.learning.history import HistoryActorCritic
 from exo_gait.learning.lstm import LSTMActorCritic
 from exo_gait.learning.normalization import ReturnNormalizer, RunningMeanStd
 from exo_gait.learning.policy_file import PolicyRunner, as_plain, export_policy
@@ -79,6 +80,7 @@ class TrainConfig:
     expert_bag: str | tuple[str, ...] = "bags/healthy"  # expert gait bag(s): resources.input_path (working directory, else the package's data); the first is the eval reference
     algo: str = "gail"  # "gail" or "vail"
     lstm: bool = False  # LSTM encoder in front of actor, critic and discriminator
+    history: int = 0  # past observations (10 ms apart) actor and critic also see, as changes (learning/history.py); 0: none
     rollout_steps: int = 64  # control steps per simulation per update
     chunk_k: int = 1  # actions per policy output (thesis: 4 for the unified policy); 1 = no chunking
     chunk_m: float = 0.01  # temporal-ensembling decay m, weights exp(−m·i)
@@ -137,6 +139,9 @@ def config_from_dict(data: dict, where: str = "config") -> TrainConfig:
                         "−log(1 − D), ours; thesis: log D, the thesis's eqs. 3.30, 4.11, 4.15)")
     if cfg.algo == "vail" and cfg.lstm:
         raise UserError(f"{where}: VAIL with an LSTM is not a thesis variant; choose algo gail with lstm, or vail")
+    if cfg.history < 0 or cfg.history and cfg.lstm:
+        raise UserError(f"{where}: history {cfg.history}: a count of past observations >= 0, for an MLP "
+                        "policy (an LSTM has its own memory)")
     return cfg
 
 
@@ -259,7 +264,12 @@ class Trainer:
         self.gen = torch.Generator().manual_seed(c.seed)
         self.env = ChunkedEnv(ExoEnv(c.env, seed=c.seed), c.chunk_k, c.chunk_m)
         n, obs_dim, act_dim = self.env.nsim, self.env.obs_dim, self.env.action_dim
-        self.agent = (LSTMActorCritic if c.lstm else ActorCritic)(obs_dim, act_dim, c.ppo)
+        if c.lstm:
+            self.agent = LSTMActorCritic(obs_dim, act_dim, c.ppo)
+        elif c.history:
+            self.agent = HistoryActorCritic(obs_dim, act_dim, c.ppo, c.history)
+        else:
+            self.agent = ActorCritic(obs_dim, act_dim, c.ppo)
         self.opt = torch.optim.Adam(self.agent.parameters(), lr=c.ppo.learning_rate, eps=1e-5)
         feat_dim = self.agent.hidden if c.lstm else observation_dim(c.env.disc_observation)  # "full": obs_dim
         if c.algo == "vail":
@@ -346,7 +356,7 @@ class Trainer:
                 v_final = agent.value_of_features(z) if out.truncated.any() else None
             else:
                 feat_b.append(self._disc_features_mlp(out.disc_obs))
-                v_final = agent.value(self._norm(out.final_obs)) if out.truncated.any() else None
+                v_final = agent.value(self._norm(out.final_obs), self.state) if out.truncated.any() else None
             if out.truncated.any():
                 boot_b[t] = torch.from_numpy(out.truncated.astype(np.float32)) * v_final
             done_b[t] = torch.from_numpy(out.done.astype(np.float32))
