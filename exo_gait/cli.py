@@ -398,6 +398,17 @@ def cmd_impairment_moments(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_wearer_probe(args: argparse.Namespace) -> int:
+    from exo_gait import resources
+    from exo_gait.experiments import wearer_probe
+
+    result = _record(args, lambda: wearer_probe.wearer_probe(
+        resources.input_path(args.policy), args.condition, args.rollouts, args.duration, tuple(args.history)),
+        wearer_probe)
+    print(wearer_probe.render_markdown(result))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="exo-gait",
@@ -522,6 +533,17 @@ def build_parser() -> argparse.ArgumentParser:
     physics_arg(p)
     record_args(p, "docs/results/impairment_moments.json", "docs/results.md")
     p.set_defaults(func=cmd_impairment_moments)
+
+    p = sub.add_parser("wearer-probe", help="can the policy's observation tell the assisted patient from a healthy "
+                                            "wearer? held-out accuracy of a classifier, with and without history")
+    p.add_argument("--policy", required=True, help="policy file: its observation, device and physics are probed")
+    p.add_argument("--condition", default="short_hamstring", help="the patient (default short_hamstring)")
+    p.add_argument("--rollouts", type=int, default=8, help="rollouts per gait (default 8; the last quarter is held out)")
+    p.add_argument("--duration", type=float, default=8.0, help="s per rollout (default 8)")
+    p.add_argument("--history", type=int, nargs="+", default=[0, 1, 3],
+                   help="past control periods the classifier also sees (default 0 1 3)")
+    record_args(p, "docs/results/wearer_probe.json", "params/policies/README.md")
+    p.set_defaults(func=cmd_wearer_probe)
 
     p = sub.add_parser("robustness", help="fall count of a gait over many noise seeds (one batch), and pushes survived; "
                                           "with --policy assisted, with --suite issue #31's table beside the patient alone")
