@@ -53,9 +53,10 @@ runs:
   # them apart by how the body answers its torque (params/policies/README.md, the wearable policy)
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_lstm_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "lstm=true"]}
   # the same with a memory a device can afford (learning/history.py): the MLP also sees how its observation
-  # changed over the last 3 control periods (30 ms, the command latency's span): the joints' accelerations,
-  # which tell the patient's muscles from the healthy ones where the two wearers share a state. Cheaper to
-  # learn than the LSTM, which in 6e6 steps held neither wearer
+  # changed over the last 3 control periods (30 ms, the command latency's span), the joints' accelerations.
+  # `exo-gait wearer-probe` finds the device observation tells the two wearers apart from one sample
+  # (0.986 held out), with those changes 0.999: the cell asks whether the sharper cue helps learning.
+  # Cheaper to learn than the LSTM, which in 6e6 steps held neither wearer
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_history_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "history=3"]}
   # item 2's question, what losing the other states costs: the wearable default with the full 18-d
   # observation (pelvis height and velocities included) instead of the device's 10-d, beside its cell
