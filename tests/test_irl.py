@@ -206,6 +206,40 @@ def test_lstm_encode_of_a_rollout_is_the_cell_stepped_with_its_restarts_values_a
     assert not torch.allclose(got[4:, 0], agent.encode(obs, torch.zeros(T, B), state0)[4:, 0], atol=1e-3)
 
 
+@pytest.mark.parametrize("arch", ARCHS)
+def test_the_healthy_torque_penalty_quiets_the_healthy_simulations_and_logs_what_it_measures(arch):
+    """ppo.healthy_torque_coef weighs the torque penalty on the healthy model's simulations only
+    (Rollout.healthy): with zero advantages it shrinks their torque, and shrinks it more than that
+    of the patients' simulations, which share the network; its log is their penalty."""
+    def healthy_torque(agent, ro):
+        per_step = (torch.tanh(_mean_actions(agent, ro)) ** 2).sum(-1)  # (T, n)
+        return float(per_step[:, :3].mean()), float(per_step[:, 3:].mean())
+
+    def update(lr: float, healthy=torch.tensor([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])):
+        ro = _smooth_rollout()
+        ro.healthy = healthy
+        torch.manual_seed(0)
+        # value_coef 0: the LSTM's critic shares its encoder, and would move the actor otherwise
+        cfg = PPOConfig(hidden=(32, 32), learning_rate=lr, epochs=20, minibatches=1, healthy_torque_coef=1.0,
+                        value_coef=0.0)
+        agent = build_agent(arch, 3, 4, cfg.hidden, 128, history=1)
+        ro.state0 = agent.initial_state(6)
+        for p in agent.actor[-1].parameters():
+            torch.nn.init.normal_(p, std=1.0)
+        before = healthy_torque(agent, ro)
+        stats = ppo_update(agent, torch.optim.Adam(agent.parameters(), lr=lr), ro, cfg, torch.Generator().manual_seed(0))
+        return before, healthy_torque(agent, ro), stats
+
+    before, after, stats = update(0.0)
+    assert stats["loss/torque_healthy"] == pytest.approx(before[0], rel=1e-5) and after == before
+    assert "loss/torque" not in stats  # torque_coef 0: no penalty on the patients
+    before, after, stats = update(3e-3)
+    assert after[0] < 0.5 * before[0], f"healthy {before[0]:.3f} → {after[0]:.3f}"
+    assert after[0] / before[0] < after[1] / before[1], (before, after)
+    _, plain, stats = update(3e-3, healthy=None)  # no healthy simulation: no gradient on the actor
+    assert "loss/torque_healthy" not in stats and plain[0] == pytest.approx(before[0], rel=1e-6)
+
+
 def test_history_inputs_of_a_rollout_are_the_steps_with_their_restarts_values_and_gradients():
     """`evaluate` builds a whole rollout's inputs at once; they must be what stepping gives, the
     past emptied where an episode starts (a restart at t = 0 too) and kept across the rollout's
@@ -656,6 +690,19 @@ def test_the_lstm_discriminator_sees_the_expert_through_the_policys_sensors(tmp_
     assert first.shape == ideal.shape == (len(noisy.expert_obs), noisy.agent.hidden)
     assert not torch.equal(first, again) and torch.equal(ideal, clean.expert_features())
     assert 0 < (first - ideal).abs().mean() < ideal.abs().mean()  # the same gait, with the sensors' noise
+
+
+def test_a_run_with_the_healthy_model_beside_a_patient_penalizes_its_torque_there(tmp_path, expert_bag):
+    """The trainer marks the healthy model's simulations (Rollout.healthy), and an update with
+    ppo.healthy_torque_coef logs their torque penalty."""
+    from exo_gait.learning.train import Trainer
+
+    env = EnvConfig(conditions=("short_hamstring", "healthy"), nsim=4, nthread=1)
+    ppo = PPOConfig(hidden=(16, 16), epochs=1, minibatches=2, healthy_torque_coef=1.0)
+    trainer = Trainer(_tiny(expert_bag, env=env, ppo=ppo), tmp_path / "run")
+    assert trainer.healthy.tolist() == [0.0, 1.0, 0.0, 1.0]
+    stats = trainer.train_update()
+    assert stats["loss/torque_healthy"] > 0 and "loss/torque" not in stats
 
 
 @pytest.mark.parametrize("fault, message", [

@@ -206,7 +206,8 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     """Nine cells of the two penalties on the device observation, 6e6 steps each, each evaluated on
     the healthy model too; the default cell again on the full observation (what losing the states a
     device does not measure costs) and with the healthy model trained beside the patient, as it is,
-    with an LSTM and with a short observation history; and cells of the grid trained longer."""
+    with an LSTM, with a short observation history and with its torque penalised more on the healthy
+    model; and cells of the grid trained longer."""
     from exo_gait.experiments.sweep import load_matrix
 
     m = load_matrix(REPO / "params/experiments/wearable.yaml")
@@ -219,9 +220,9 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
             longer.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.env.observation, run.steps))
             continue
         if run.trained_on == ("short_hamstring", "healthy"):  # the comparison: the healthy model trained beside
-            with_healthy.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.lstm, cfg.history))
+            with_healthy.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.lstm, cfg.history, cfg.ppo.healthy_torque_coef))
             continue
-        assert not cfg.lstm and not cfg.history
+        assert not cfg.lstm and not cfg.history and not cfg.ppo.healthy_torque_coef
         assert run.trained_on == ("short_hamstring",) and run.zero_shot == ("healthy",)
         if cfg.env.observation == "full":
             full.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef))
@@ -234,8 +235,10 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     wearable = load_config(REPO / "params/train/wearable.yaml")
     assert (wearable.ppo.smooth_coef, wearable.ppo.torque_coef) in cells  # the default is a cell
     assert full == [(wearable.ppo.smooth_coef, wearable.ppo.torque_coef)]  # and once more on the full observation
-    # and with the healthy model trained beside the patient: memoryless, recurrent, with a short history
-    assert with_healthy == [(*full[0], False, 0), (*full[0], True, 0), (*full[0], False, 3)]
+    # and with the healthy model trained beside the patient: memoryless, recurrent, with a short history,
+    # and with more torque penalty on the healthy model
+    assert with_healthy == [(*full[0], False, 0, 0.0), (*full[0], True, 0, 0.0), (*full[0], False, 3, 0.0),
+                            (*full[0], False, 0, 1.0)]
     assert all((s, t) in cells and obs == "device" and steps > 6_000_000 for s, t, obs, steps in longer)
     assert m.evaluation["actuator"] == "realistic"
     for key in ("out_dir", "policies_dir", "park_dir", "results"):

@@ -6,7 +6,8 @@ state-independent log-std); `Rollout` (what the rollout loop stores, (T, nsim, .
 normalization, gradient clipping). The reward comes from a discriminator (gail.py, vail.py).
 Two optional regularizers of the policy's mean action join the loss (not the reward): `smoothness`
 (ppo.smooth_coef, the torque's change per control period) and `torque_magnitude` (ppo.torque_coef,
-the torque itself), both in units of the torque limit.
+the torque itself; ppo.healthy_torque_coef more of it on the healthy model's simulations, where a
+gait needs no help), both in units of the torque limit.
 
 Network interface shared with lstm.LSTMActorCritic and history.HistoryActorCritic, so `ppo_update`
 trains all three: `initial_state(n)`, `restart_state(state, ids)` (episode starts of simulations ids), `step(obs, state, starts) -> (mean, value, state)` for acting and
@@ -37,6 +38,7 @@ class PPOConfig:
     entropy_coef: float = 0.0  # weight of the entropy bonus
     smooth_coef: float = 0.0  # weight of the temporal smoothness penalty (CAPS's λ_T, Mysore et al. 2021), see `smoothness`
     torque_coef: float = 0.0  # weight of the torque-magnitude penalty, see `torque_magnitude`
+    healthy_torque_coef: float = 0.0  # added to torque_coef on the simulations of a gait that needs no help (Rollout.healthy)
     max_grad_norm: float = 0.5  # global gradient-norm clip
     norm_adv: bool = True  # normalize advantages per minibatch (Algorithm 1 returns normalized GAE)
     clip_value: bool = False  # clip the value update like the policy
@@ -112,7 +114,8 @@ class Rollout:
 
     obs (T, n, D) float32, actions (T, n, A), logprob (T, n), values (T, n), rewards (T, n),
     dones (T, n) (episode ended after step t), starts (T, n) (obs t begins an episode),
-    state0: recurrent state before step 0 (None for MLPs), next_value (n,) V(obs after step T−1).
+    state0: recurrent state before step 0 (None for MLPs), next_value (n,) V(obs after step T−1),
+    healthy (n,) 1.0 where the simulation is the healthy model (trained beside a patient), else 0.
     """
 
     obs: torch.Tensor
@@ -124,6 +127,7 @@ class Rollout:
     starts: torch.Tensor
     state0: object
     next_value: torch.Tensor
+    healthy: torch.Tensor | None = None
 
 
 def gae(rewards, values, dones, next_value, gamma: float, lam: float):
@@ -150,11 +154,30 @@ def smoothness(mean: torch.Tensor, mean_next: torch.Tensor, keep: torch.Tensor) 
     return (sq * keep).sum() / keep.sum().clamp(min=1.0)
 
 
+def torque_per_step(mean: torch.Tensor) -> torch.Tensor:
+    """Σ_j tanh(μ_j)² (...) of mean actions (..., A): the squared applied torque in units of the limit."""
+    return (torch.tanh(mean) ** 2).sum(-1)
+
+
 def torque_magnitude(mean: torch.Tensor) -> torch.Tensor:
     """Torque-magnitude penalty: the mean over steps of Σ_j tanh(μ_j(s))², the squared applied
     torque of the mean action in units of the torque limit (torque = limit·tanh(action); 1 per joint
     at ±50 N·m). mean (..., A)."""
-    return (torch.tanh(mean) ** 2).sum(-1).mean()
+    return torque_per_step(mean).mean()
+
+
+def torque_weights(config: PPOConfig, ro: Rollout) -> torch.Tensor:
+    """(n,) weight of each simulation's torque penalty: torque_coef, plus healthy_torque_coef on the
+    healthy model's simulations (a gait that needs no help: there the device should get out of the way)."""
+    n = ro.rewards.shape[1]
+    w = torch.full((n,), float(config.torque_coef))
+    if config.healthy_torque_coef and ro.healthy is not None:
+        w = w + config.healthy_torque_coef * ro.healthy
+    return w
+
+
+def _healthy(ro: Rollout, n: int) -> torch.Tensor:
+    return ro.healthy if ro.healthy is not None else torch.zeros(n)
 
 
 def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, config: PPOConfig,
@@ -162,6 +185,8 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
     """Clipped PPO update over a rollout; returns the logged scalars (means over minibatches)."""
     adv, returns = gae(ro.rewards, ro.values, ro.dones, ro.next_value, config.gamma, config.gae_lambda)
     T, n = ro.rewards.shape
+    weights = torque_weights(config, ro)
+    penalize_torque = bool(weights.any())
     stats = {"loss/policy": [], "loss/value": [], "loss/entropy": [], "ppo/approx_kl": [], "ppo/clip_fraction": []}
     for _ in range(config.epochs):
         if agent.recurrent:  # minibatches of whole sequences (simulations)
@@ -177,12 +202,14 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
                     mean, value = agent.evaluate(ro.obs[:, idx], ro.starts[:, idx], state0)
                     sl = (slice(None), idx)
                     b_act, b_lp, b_adv, b_ret, b_val = (x[sl] for x in (ro.actions, ro.logprob, adv, returns, ro.values))
+                    b_w, b_healthy = weights[idx].expand(T, -1), _healthy(ro, n)[idx].expand(T, -1)
                     if config.smooth_coef:  # pairs (t, t+1) along each sequence
                         smooth = smoothness(mean[:-1].float(), mean[1:].float(), 1.0 - ro.dones[:-1, idx])
                 else:
                     flat = lambda x: x.reshape(T * n, *x.shape[2:])[idx]  # noqa: E731
                     mean, value = agent.evaluate(flat(ro.obs))
                     b_act, b_lp, b_adv, b_ret, b_val = (flat(x) for x in (ro.actions, ro.logprob, adv, returns, ro.values))
+                    b_w, b_healthy = weights[idx % n], _healthy(ro, n)[idx % n]  # step idx = t·n + j
                     if config.smooth_coef:  # step idx = t·n + j is followed in its simulation by idx + n
                         has_next = idx < (T - 1) * n
                         keep = has_next.float() * (1.0 - ro.dones.reshape(-1)[idx])
@@ -205,9 +232,13 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
             loss = pg_loss + config.value_coef * v_loss - config.entropy_coef * ent
             if config.smooth_coef:
                 loss = loss + config.smooth_coef * smooth
-            if config.torque_coef:
-                torque = torque_magnitude(mean)
-                loss = loss + config.torque_coef * torque
+            if penalize_torque:
+                per_step = torque_per_step(mean)
+                torque = per_step.mean()  # torque_magnitude(mean)
+                if config.healthy_torque_coef:
+                    loss = loss + (b_w * per_step).mean()
+                else:  # one weight: the expression of the runs before healthy_torque_coef, bit for bit
+                    loss = loss + config.torque_coef * torque
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             nn.utils.clip_grad_norm_(agent.parameters(), config.max_grad_norm)
@@ -220,6 +251,9 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
                     stats.setdefault("loss/smooth", []).append(float(smooth))
                 if config.torque_coef:
                     stats.setdefault("loss/torque", []).append(float(torque))
+                if config.healthy_torque_coef and b_healthy.any():
+                    stats.setdefault("loss/torque_healthy", []).append(
+                        float((per_step * b_healthy).sum() / b_healthy.sum()))
                 stats["ppo/approx_kl"].append(((ratio - 1) - log_ratio).mean().item())
                 stats["ppo/clip_fraction"].append(((ratio - 1).abs() > config.clip).float().mean().item())
     out = {k: float(np.mean(v)) for k, v in stats.items()}

@@ -57,6 +57,7 @@ from exo_gait.learning.policy_file import PolicyRunner, as_plain, export_policy
 from exo_gait.learning.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
 from exo_gait.learning.vail import VAILConfig, VAILDiscriminator
 from exo_gait.learning.vec_env import ChunkedEnv, EnvConfig, ExoEnv
+from exo_gait.physics.impairments import HEALTHY
 from exo_gait.physics.sim import SimConfig, observation
 
 OBS_CLIP = 10.0
@@ -263,6 +264,8 @@ class Trainer:
         torch.manual_seed(c.seed)
         self.gen = torch.Generator().manual_seed(c.seed)
         self.env = ChunkedEnv(ExoEnv(c.env, seed=c.seed), c.chunk_k, c.chunk_m)
+        # the simulations of the healthy model (a gait that needs no help): ppo.healthy_torque_coef's
+        self.healthy = torch.tensor([cond == HEALTHY for cond in self.env.env.conditions], dtype=torch.float32)
         n, obs_dim, act_dim = self.env.nsim, self.env.obs_dim, self.env.action_dim
         if c.lstm:
             self.agent = LSTMActorCritic(obs_dim, act_dim, c.ppo)
@@ -368,7 +371,7 @@ class Trainer:
         _, next_value, _ = agent.step(self._norm(self.obs), self.state, torch.from_numpy(self.starts))
         self.timing["rollout_env"] += t_env
         self.timing["rollout_policy"] += t_pol
-        ro = Rollout(obs_b, act_b, lp_b, val_b, torch.zeros(T, n), done_b, start_b, state0, next_value)
+        ro = Rollout(obs_b, act_b, lp_b, val_b, torch.zeros(T, n), done_b, start_b, state0, next_value, self.healthy)
         info = {"episode/length_s": float(np.mean(lengths)) * c.env.control_period if lengths else float("nan"),
                 "episode/count": float(len(lengths))}
         return ro, torch.stack(feat_b), boot_b, info

@@ -58,6 +58,13 @@ runs:
   # (0.986 held out), with those changes 0.999: the cell asks whether the sharper cue helps learning.
   # Cheaper to learn than the LSTM, which in 6e6 steps held neither wearer
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_history_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "history=3"]}
+  # the with_healthy cell with the torque penalty raised on the healthy model's simulations only
+  # (ppo.healthy_torque_coef 1, added to torque_coef 0.01 there): the wearer probe finds the device
+  # observation tells the two wearers apart, so what the with_healthy cell lacked is a reason to give the
+  # healthy one nothing (it gave 17.6 N·m RMS at the hips). At those torques Σ_j (τ_j/50)² ≈ 0.3, so weight 1
+  # puts ~0.3 in the loss there, the order of the clipped surrogate of normalized advantages, against
+  # ~0.007 from torque_coef 0.01 on the patient
+  - {experiment: single, algorithm: wearable_smooth1_torque0.01_healthy1_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "ppo.healthy_torque_coef=1.0"]}
   # item 2's question, what losing the other states costs: the wearable default with the full 18-d
   # observation (pelvis height and velocities included) instead of the device's 10-d, beside its cell
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_full_observation, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "env.observation=full"]}
