@@ -1,8 +1,8 @@
 """Short observation history in front of actor and critic: a memory a device can afford.
 
-A memoryless policy gives a corrected patient and a healthy wearer the same torque wherever their
-states agree, though their muscles differ. What tells them apart is how the state changes under
-those muscles: the joints' accelerations. `HistoryActorCritic` shows the actor and critic the
+A memoryless policy's torque is a function of the state it sees now. How that state changes says
+more: in the same state, other muscles (a patient's, a healthy wearer's) accelerate the joints
+otherwise. `HistoryActorCritic` shows the actor and critic the
 normalized observation x_t and its changes over the last H control periods,
 [x_t, x_t − x_{t−1}, ..., x_t − x_{t−H}] ((H + 1)·D inputs; at 10 ms, a velocity's change over one
 period is its acceleration·10 ms). Unlike the LSTM (lstm.py) it has no learned memory: its state

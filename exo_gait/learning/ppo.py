@@ -10,7 +10,8 @@ the torque itself; ppo.healthy_torque_coef more of it on the healthy model's sim
 gait needs no help), both in units of the torque limit.
 
 Network interface shared with lstm.LSTMActorCritic and history.HistoryActorCritic, so `ppo_update`
-trains all three: `initial_state(n)`, `restart_state(state, ids)` (episode starts of simulations ids), `step(obs, state, starts) -> (mean, value, state)` for acting and
+trains all three: `initial_state(n)`, `restart_state(state, ids)` (the episodes of simulations ids
+begin), `step(obs, state, starts) -> (mean, value, state)` for acting and
 `evaluate(obs (T, B, D), starts (T, B), state0) -> (mean (T, B, A), value (T, B))` for training.
 `starts[t]` marks the first observation of an episode (recurrent state is zeroed there).
 """
