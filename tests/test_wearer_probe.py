@@ -16,11 +16,12 @@ REPO = Path(__file__).resolve().parents[1]
 COMMITTED = REPO / "docs" / "results" / "wearer_probe.json"
 
 
-def test_history_features_are_the_observation_and_its_changes_over_the_last_periods():
+def test_history_features_are_what_a_history_policy_sees_along_an_episode():
     obs = np.arange(12.0).reshape(6, 2) ** 2  # (T, D)
     f = wp.history_features(obs, 2)
-    assert f.shape == (4, 6)
-    np.testing.assert_array_equal(f[0], np.concatenate([obs[2], obs[2] - obs[1], obs[2] - obs[0]]))
+    assert f.shape == (6, 6)
+    np.testing.assert_array_equal(f[0], np.concatenate([obs[0], np.zeros(4)]))  # no change before the start
+    np.testing.assert_array_equal(f[1], np.concatenate([obs[1], obs[1] - obs[0], np.zeros(2)]))
     np.testing.assert_array_equal(f[-1], np.concatenate([obs[5], obs[5] - obs[4], obs[5] - obs[3]]))
     np.testing.assert_array_equal(wp.history_features(obs, 0), obs)
 

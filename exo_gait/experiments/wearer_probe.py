@@ -27,6 +27,7 @@ import torch
 from exo_gait.control.actuator import load_actuator, observe
 from exo_gait.control.observation import from_full
 from exo_gait.evaluation.evaluate import one_torch_thread
+from exo_gait.learning.history import episode_inputs
 from exo_gait.physics.sim import observation
 
 DOC_TAG = "wearer-probe"
@@ -34,9 +35,10 @@ REFLEX = "params/reflex/healthy.yaml"
 
 
 def history_features(obs: np.ndarray, history: int) -> np.ndarray:
-    """[x_t, x_t − x_{t−1}, ..., x_t − x_{t−H}] (T − H, (H + 1)·D) of one episode's observations (T, D)."""
-    x = obs[history:]
-    return np.concatenate([x] + [x - obs[history - i: len(obs) - i] for i in range(1, history + 1)], axis=1)
+    """What `history: H` shows a policy at each step of one episode's observations (T, D), from its
+    start: [x_t, x_t − x_{t−1}, ..., x_t − x_{t−H}] (T, (H + 1)·D), no change before the first
+    (learning/history.py's `episode_inputs`)."""
+    return episode_inputs(torch.from_numpy(np.asarray(obs, dtype=np.float64)), history).numpy()
 
 
 def classify(first: list[np.ndarray], second: list[np.ndarray], history: int, train_fraction: float = 0.75,
