@@ -109,13 +109,15 @@ def _applied_change(agent, ro: Rollout) -> float:
     return float(smoothness(mean[:-1], mean[1:], 1.0 - ro.dones[:-1]))
 
 
-def _regularized_update(arch: str, coef_name: str, coef: float, lr: float, measure):
-    """One PPO update of zero advantages with the regularizer `coef_name` (a PPOConfig field) at
-    `coef`: (measure before, measure after, the update's stats), from the same seeded agent of
-    architecture `arch` (policy_file.ARCHS) whose head gives larger initial actions than the 0.01-std head."""
+def _regularized_update(arch: str, coefs: dict, lr: float, measure, healthy: torch.Tensor | None = None):
+    """One PPO update of zero advantages with the regularizers `coefs` (PPOConfig fields): (measure
+    before, measure after, the update's stats), from the same seeded agent of architecture `arch`
+    (policy_file.ARCHS) whose head gives larger initial actions than the 0.01-std head; `healthy`
+    the rollout's healthy simulations (Rollout.healthy)."""
     ro = _smooth_rollout()
+    ro.healthy = healthy
     torch.manual_seed(0)
-    cfg = PPOConfig(hidden=(32, 32), learning_rate=lr, epochs=20, minibatches=1, **{coef_name: coef})
+    cfg = PPOConfig(hidden=(32, 32), learning_rate=lr, epochs=20, minibatches=1, **coefs)
     agent = build_agent(arch, 3, 4, cfg.hidden, 128, history=1)
     ro.state0 = agent.initial_state(6)
     for p in agent.actor[-1].parameters():
@@ -136,7 +138,7 @@ def test_smoothness_counts_only_pairs_within_an_episode():
 @pytest.mark.parametrize("arch", ARCHS)
 def test_the_smoothness_penalty_makes_consecutive_torques_closer_and_logs_what_it_measures(arch):
     def update(coef: float, lr: float):
-        return _regularized_update(arch, "smooth_coef", coef, lr, _applied_change)
+        return _regularized_update(arch, {"smooth_coef": coef}, lr, _applied_change)
 
     # with a zero learning rate the logged penalty is the penalty over the whole rollout (the
     # flat minibatch finds each step's successor in its simulation, skipping the episode end)
@@ -167,7 +169,7 @@ def test_the_torque_penalty_lowers_the_applied_torque_and_logs_what_it_measures(
     where it was and logs none (the thesis's loss)."""
 
     def update(coef: float, lr: float):
-        return _regularized_update(arch, "torque_coef", coef, lr, _applied_torque)
+        return _regularized_update(arch, {"torque_coef": coef}, lr, _applied_torque)
 
     before, after, stats = update(1.0, 0.0)
     assert stats["loss/torque"] == pytest.approx(before, rel=1e-5) and after == before
@@ -216,19 +218,8 @@ def test_the_healthy_torque_penalty_quiets_the_healthy_simulations_and_logs_what
         return float(per_step[:, :3].mean()), float(per_step[:, 3:].mean())
 
     def update(lr: float, healthy=torch.tensor([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])):
-        ro = _smooth_rollout()
-        ro.healthy = healthy
-        torch.manual_seed(0)
         # value_coef 0: the LSTM's critic shares its encoder, and would move the actor otherwise
-        cfg = PPOConfig(hidden=(32, 32), learning_rate=lr, epochs=20, minibatches=1, healthy_torque_coef=1.0,
-                        value_coef=0.0)
-        agent = build_agent(arch, 3, 4, cfg.hidden, 128, history=1)
-        ro.state0 = agent.initial_state(6)
-        for p in agent.actor[-1].parameters():
-            torch.nn.init.normal_(p, std=1.0)
-        before = healthy_torque(agent, ro)
-        stats = ppo_update(agent, torch.optim.Adam(agent.parameters(), lr=lr), ro, cfg, torch.Generator().manual_seed(0))
-        return before, healthy_torque(agent, ro), stats
+        return _regularized_update(arch, {"healthy_torque_coef": 1.0, "value_coef": 0.0}, lr, healthy_torque, healthy)
 
     before, after, stats = update(0.0)
     assert stats["loss/torque_healthy"] == pytest.approx(before[0], rel=1e-5) and after == before
