@@ -38,7 +38,6 @@ from exo_gait.control.observation import FULL, MEASURABLE
 from exo_gait.errors import UserError
 from exo_gait.physics.model import EXO_HIPS
 
-HIPS = EXO_HIPS
 COSTS = {"hip_rms_nm": "hip RMS torque (N·m)", "hip_dtorque_nm": "hip mean |Δτ| (N·m per 10 ms)"}
 """The two cost axes: each point's key and its axis label."""
 HEALTHY = "healthy"
@@ -53,7 +52,7 @@ def cost_axes(points: Sequence[Mapping]) -> dict[str, str]:
 
 def _hip_rms(record: Mapping) -> float:
     """The RMS torque of both hips pooled, √((rms_r² + rms_l²) / 2) N·m, of a record's `exo`."""
-    return math.sqrt(np.mean([record["exo"][h]["rms_torque_nm"] ** 2 for h in HIPS]))
+    return math.sqrt(np.mean([record["exo"][h]["rms_torque_nm"] ** 2 for h in EXO_HIPS]))
 
 
 def _mean(x) -> float:
@@ -81,7 +80,7 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
     record from before records said). Raises UserError for a record without the exoskeleton's cost (`exo`)."""
     for r in records:
         exo = r.get("exo") or {}
-        if not all(h in exo for h in HIPS):
+        if not all(h in exo for h in EXO_HIPS):
             raise UserError(f"record {r.get('run', r.get('algorithm'))} ({r.get('condition')}): no exoskeleton "
                             f"cost of both hips (`exo` has {sorted(exo)}); records made by `exo-gait sweep` carry it")
     conditions = {r["condition"] for r in records}
@@ -106,7 +105,7 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
         corrected = np.mean([_mean(r["corrected"]["dtw"]) for r in rs])
         pathological = np.mean([_mean(r["pathological"]["dtw"]) for r in rs])
         rms = np.mean([_hip_rms(r) for r in rs])
-        dtau = np.mean([np.mean([r["exo"][h]["mean_abs_dtorque_nm"] for h in HIPS]) for r in rs])
+        dtau = np.mean([np.mean([r["exo"][h]["mean_abs_dtorque_nm"] for h in EXO_HIPS]) for r in rs])
         on_healthy = healthy.get(algorithm)
         points.append({
             "label": f"{short[algorithm]} ({cond})" if several else short[algorithm], "algorithm": algorithm,

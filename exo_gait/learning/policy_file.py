@@ -73,16 +73,22 @@ def as_plain(x):
 ARCHS = ("mlp", "lstm", "history")
 
 
-def build_agent(arch: str, obs_dim: int, net_action_dim: int, hidden, lstm_hidden: int = 128, history: int = 0):
-    """The actor-critic of architecture `arch` (ARCHS); `history`: past observations (history only)."""
-    cfg = PPOConfig(hidden=tuple(hidden))
+def make_agent(arch: str, obs_dim: int, net_action_dim: int, config: PPOConfig, lstm_hidden: int = 128,
+               history: int = 0):
+    """The actor-critic of architecture `arch` (ARCHS) with PPO config `config` (layers, initial
+    log-std); `history`: past observations (history only)."""
     if arch == "mlp":
-        return ActorCritic(obs_dim, net_action_dim, cfg)
+        return ActorCritic(obs_dim, net_action_dim, config)
     if arch == "lstm":
-        return LSTMActorCritic(obs_dim, net_action_dim, cfg, lstm_hidden)
+        return LSTMActorCritic(obs_dim, net_action_dim, config, lstm_hidden)
     if arch == "history":
-        return HistoryActorCritic(obs_dim, net_action_dim, cfg, history)
+        return HistoryActorCritic(obs_dim, net_action_dim, config, history)
     raise ValueError(f"policy arch {arch!r} unknown; expected one of {list(ARCHS)}")
+
+
+def build_agent(arch: str, obs_dim: int, net_action_dim: int, hidden, lstm_hidden: int = 128, history: int = 0):
+    """The actor-critic of a policy file: `make_agent` with hidden layers `hidden`."""
+    return make_agent(arch, obs_dim, net_action_dim, PPOConfig(hidden=tuple(hidden)), lstm_hidden, history)
 
 
 def agent_arch(agent) -> str:

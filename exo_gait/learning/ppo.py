@@ -167,27 +167,14 @@ def torque_magnitude(mean: torch.Tensor) -> torch.Tensor:
     return torque_per_step(mean).mean()
 
 
-def torque_weights(config: PPOConfig, ro: Rollout) -> torch.Tensor:
-    """(n,) weight of each simulation's torque penalty: torque_coef, plus healthy_torque_coef on the
-    healthy model's simulations (a gait that needs no help: there the device should get out of the way)."""
-    n = ro.rewards.shape[1]
-    w = torch.full((n,), float(config.torque_coef))
-    if config.healthy_torque_coef and ro.healthy is not None:
-        w = w + config.healthy_torque_coef * ro.healthy
-    return w
-
-
-def _healthy(ro: Rollout, n: int) -> torch.Tensor:
-    return ro.healthy if ro.healthy is not None else torch.zeros(n)
-
-
 def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, config: PPOConfig,
                generator: torch.Generator) -> dict[str, float]:
     """Clipped PPO update over a rollout; returns the logged scalars (means over minibatches)."""
     adv, returns = gae(ro.rewards, ro.values, ro.dones, ro.next_value, config.gamma, config.gae_lambda)
     T, n = ro.rewards.shape
-    weights = torque_weights(config, ro)
-    penalize_torque = bool(weights.any())
+    # the healthy model's simulations (1.0), where healthy_torque_coef adds to torque_coef
+    healthy = ro.healthy if ro.healthy is not None else torch.zeros(n)
+    penalize_torque = bool(config.torque_coef or (config.healthy_torque_coef and healthy.any()))
     stats = {"loss/policy": [], "loss/value": [], "loss/entropy": [], "ppo/approx_kl": [], "ppo/clip_fraction": []}
     for _ in range(config.epochs):
         if agent.recurrent:  # minibatches of whole sequences (simulations)
@@ -203,14 +190,14 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
                     mean, value = agent.evaluate(ro.obs[:, idx], ro.starts[:, idx], state0)
                     sl = (slice(None), idx)
                     b_act, b_lp, b_adv, b_ret, b_val = (x[sl] for x in (ro.actions, ro.logprob, adv, returns, ro.values))
-                    b_w, b_healthy = weights[idx].expand(T, -1), _healthy(ro, n)[idx].expand(T, -1)
+                    b_healthy = healthy[idx].expand(T, -1)
                     if config.smooth_coef:  # pairs (t, t+1) along each sequence
                         smooth = smoothness(mean[:-1].float(), mean[1:].float(), 1.0 - ro.dones[:-1, idx])
                 else:
                     flat = lambda x: x.reshape(T * n, *x.shape[2:])[idx]  # noqa: E731
                     mean, value = agent.evaluate(flat(ro.obs))
                     b_act, b_lp, b_adv, b_ret, b_val = (flat(x) for x in (ro.actions, ro.logprob, adv, returns, ro.values))
-                    b_w, b_healthy = weights[idx % n], _healthy(ro, n)[idx % n]  # step idx = t·n + j
+                    b_healthy = healthy[idx % n]  # step idx = t·n + j
                     if config.smooth_coef:  # step idx = t·n + j is followed in its simulation by idx + n
                         has_next = idx < (T - 1) * n
                         keep = has_next.float() * (1.0 - ro.dones.reshape(-1)[idx])
@@ -236,8 +223,8 @@ def ppo_update(agent: nn.Module, optimizer: torch.optim.Optimizer, ro: Rollout, 
             if penalize_torque:
                 per_step = torque_per_step(mean)
                 torque = per_step.mean()  # torque_magnitude(mean)
-                if config.healthy_torque_coef:
-                    loss = loss + (b_w * per_step).mean()
+                if config.healthy_torque_coef:  # each step's weight: torque_coef, more on the healthy model
+                    loss = loss + ((config.torque_coef + config.healthy_torque_coef * b_healthy) * per_step).mean()
                 else:  # one weight: the expression of the runs before healthy_torque_coef, bit for bit
                     loss = loss + config.torque_coef * torque
             optimizer.zero_grad(set_to_none=True)

@@ -50,11 +50,9 @@ from exo_gait.control.walker import WalkConfig, Walker, walk
 from exo_gait.errors import AlreadyExists, MissingInput, UserError
 from exo_gait.evaluation.metrics import dtw
 from exo_gait.learning.gail import REWARD_FORMS, Discriminator, DiscriminatorConfig, update_discriminator
-from exo_gait.learning.history import HistoryActorCritic
-from exo_gait.learning.lstm import LSTMActorCritic
 from exo_gait.learning.normalization import ReturnNormalizer, RunningMeanStd
-from exo_gait.learning.policy_file import PolicyRunner, as_plain, export_policy
-from exo_gait.learning.ppo import ActorCritic, PPOConfig, Rollout, log_prob, ppo_update
+from exo_gait.learning.policy_file import PolicyRunner, as_plain, export_policy, make_agent
+from exo_gait.learning.ppo import PPOConfig, Rollout, log_prob, ppo_update
 from exo_gait.learning.vail import VAILConfig, VAILDiscriminator
 from exo_gait.learning.vec_env import ChunkedEnv, EnvConfig, ExoEnv
 from exo_gait.physics.impairments import HEALTHY
@@ -267,12 +265,8 @@ class Trainer:
         # the simulations of the healthy model (a gait that needs no help): ppo.healthy_torque_coef's
         self.healthy = torch.tensor([cond == HEALTHY for cond in self.env.env.conditions], dtype=torch.float32)
         n, obs_dim, act_dim = self.env.nsim, self.env.obs_dim, self.env.action_dim
-        if c.lstm:
-            self.agent = LSTMActorCritic(obs_dim, act_dim, c.ppo)
-        elif c.history:
-            self.agent = HistoryActorCritic(obs_dim, act_dim, c.ppo, c.history)
-        else:
-            self.agent = ActorCritic(obs_dim, act_dim, c.ppo)
+        arch = "lstm" if c.lstm else "history" if c.history else "mlp"
+        self.agent = make_agent(arch, obs_dim, act_dim, c.ppo, history=c.history)
         self.opt = torch.optim.Adam(self.agent.parameters(), lr=c.ppo.learning_rate, eps=1e-5)
         feat_dim = self.agent.hidden if c.lstm else observation_dim(c.env.disc_observation)  # "full": obs_dim
         if c.algo == "vail":
