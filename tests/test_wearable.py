@@ -238,7 +238,7 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     # and with the healthy model trained beside the patient: memoryless, recurrent, with a short history,
     # and with more torque penalty on the healthy model
     assert with_healthy == [(*full[0], False, 0, 0.0), (*full[0], True, 0, 0.0), (*full[0], False, 3, 0.0),
-                            (*full[0], False, 0, 1.0)]
+                            (*full[0], False, 0, 1.0), (*full[0], False, 0, 0.3)]
     assert all((s, t) in cells and obs == "device" and steps > 6_000_000 for s, t, obs, steps in longer)
     assert m.evaluation["actuator"] == "realistic"
     for key in ("out_dir", "policies_dir", "park_dir", "results"):

@@ -65,6 +65,9 @@ runs:
   # puts ~0.3 in the loss there, the order of the clipped surrogate of normalized advantages, against
   # ~0.007 from torque_coef 0.01 on the patient
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_healthy1_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "ppo.healthy_torque_coef=1.0"]}
+  # weight 1 met the healthy target (2.3 N·m) but gave the patient little too (6.6 N·m, ratio 0.48, one fall
+  # in 10); between it and none (17.6 N·m on the healthy model, the patient falling 10 of 10) a weight may hold both
+  - {experiment: single, algorithm: wearable_smooth1_torque0.01_healthy0.3_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "ppo.healthy_torque_coef=0.3"]}
   # item 2's question, what losing the other states costs: the wearable default with the full 18-d
   # observation (pelvis height and velocities included) instead of the device's 10-d, beside its cell
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_full_observation, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "env.observation=full"]}
