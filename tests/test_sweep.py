@@ -475,3 +475,49 @@ def test_a_sweep_on_a_cluster_started_elsewhere_lands_its_products_in_the_driver
         assert r["policy"] == f"runs/sweep/smoke/policies/{r['run']}.pt"  # the driver's, relative to its cwd
         assert FIELDS <= set(r) and r["steps"] >= 64
     assert list(head_cwd.iterdir()) == []  # nothing in the head's working directory
+
+
+def test_a_run_that_continues_another_trains_on_from_its_checkpoint_to_the_run_trained_straight(smoke, tmp_path):
+    """`continues: <algorithm>`: a longer sibling of a run starts from that run's checkpoint and
+    TensorBoard log (its status counts them) and ends with the weights of the run trained straight to
+    its steps; the shorter run keeps its own. A sibling with another config, or no more steps, is refused."""
+    import torch
+
+    from exo_gait.errors import UserError
+    from exo_gait.experiments.sweep import load_matrix, matrix_status, read_checkpoint, run_one
+
+    tmp, path, _, _ = smoke
+    matrix = yaml.safe_load(path.read_text())
+    short = matrix["runs"][0]  # trained by the smoke sweep to 64 steps
+    longer = dict(short, algorithm="gail_gp_longer", steps=128, continues="gail_gp")
+    straight = dict(short, algorithm="gail_gp_straight", steps=128)
+    here = dict(matrix, out_dir=str(tmp_path / "runs"), policies_dir=str(tmp_path / "policies"),
+                runs=[short, longer, straight])
+    here_path = tmp_path / "here.yaml"
+    here_path.write_text(yaml.safe_dump(here))
+    shutil.copytree(tmp / "runs" / "gail_gp_short_hamstring_s0", tmp_path / "runs" / "gail_gp_short_hamstring_s0")
+    status = {row["run"]: row for row in matrix_status(here_path)}
+    assert (status["gail_gp_longer_short_hamstring_s0"]["state"], status["gail_gp_longer_short_hamstring_s0"]["steps"]) \
+        == ("resumes", 64)
+    assert status["gail_gp_straight_short_hamstring_s0"]["state"] == "not started"
+
+    m = load_matrix(here_path)
+    assert m.runs[1].continues == "gail_gp_short_hamstring_s0"
+    [record] = run_one(m.runs[1], m)
+    run_one(m.runs[2], m)
+    assert record["steps"] == 128
+    a, b = (read_checkpoint(tmp_path / "runs" / f"gail_gp_{kind}_short_hamstring_s0") for kind in ("longer", "straight"))
+    assert a["config"]["name"] == "gail_gp_longer_short_hamstring_s0" and a["global_step"] == b["global_step"] == 128
+    for k in b["agent"]:
+        assert torch.equal(a["agent"][k], b["agent"][k]), k
+    assert read_checkpoint(tmp_path / "runs" / "gail_gp_short_hamstring_s0")["global_step"] == 64
+    from exo_gait.evaluation.condition_report import read_scalars
+
+    steps = read_scalars(tmp_path / "runs" / "gail_gp_longer_short_hamstring_s0" / "tb", "eval/dtw_ratio")[0]
+    assert 64 in steps.tolist() and steps[-1] == 128  # the short run's log, then its own
+
+    for bad, why in ((dict(longer, set=[*short["set"], "ppo.smooth_coef=1.0"]), "needs its config"),
+                     (dict(longer, steps=64), "more steps"), (dict(longer, continues="vail_gp"), "no run of the matrix")):
+        here_path.write_text(yaml.safe_dump(dict(here, runs=[short, bad])))
+        with pytest.raises(UserError, match=why):
+            load_matrix(here_path)

@@ -207,7 +207,7 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     the healthy model too; the default cell again on the full observation (what losing the states a
     device does not measure costs) and with the healthy model trained beside the patient, as it is,
     with an LSTM, with a short observation history and with its torque penalised more on the healthy
-    model; and cells of the grid trained longer."""
+    model; and cells trained longer."""
     from exo_gait.experiments.sweep import load_matrix
 
     m = load_matrix(REPO / "params/experiments/wearable.yaml")
@@ -217,7 +217,8 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
         assert run.seed == 0 and run.name.endswith("_short_hamstring_s0")
         assert Path(run.config).name == "wearable.yaml" and cfg.env.randomize.enabled
         if run.steps != 6_000_000:
-            longer.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.env.observation, run.steps))
+            longer.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.env.observation, run.steps,
+                           run.trained_on, cfg.ppo.healthy_torque_coef, run.continues))
             continue
         if run.trained_on == ("short_hamstring", "healthy"):  # the comparison: the healthy model trained beside
             with_healthy.append((cfg.ppo.smooth_coef, cfg.ppo.torque_coef, cfg.lstm, cfg.history, cfg.ppo.healthy_torque_coef))
@@ -239,7 +240,10 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     # and with more torque penalty on the healthy model
     assert with_healthy == [(*full[0], False, 0, 0.0), (*full[0], True, 0, 0.0), (*full[0], False, 3, 0.0),
                             (*full[0], False, 0, 1.0), (*full[0], False, 0, 0.3)]
-    assert all((s, t) in cells and obs == "device" and steps > 6_000_000 for s, t, obs, steps in longer)
+    # and cells trained longer: of the grid, and the healthy-penalty cell on from its own checkpoint
+    assert all((s, t) in cells and obs == "device" and steps > 6_000_000 for s, t, obs, steps, *_ in longer)
+    assert [cell[4:] for cell in longer if cell[4] != ("short_hamstring",)] == [
+        (("short_hamstring", "healthy"), 1.0, "wearable_smooth1_torque0.01_healthy1_with_healthy_short_hamstring_s0")]
     assert m.evaluation["actuator"] == "realistic"
     for key in ("out_dir", "policies_dir", "park_dir", "results"):
         assert "wearable" in str(getattr(m, key)), key

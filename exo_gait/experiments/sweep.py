@@ -85,6 +85,7 @@ class Run:
     max_steps: int = 0  # until the eval curve plateaus, at most this many (0: exactly `steps`)
     set: tuple[str, ...] = ()  # extra `--set` overrides of the config
     zero_shot: tuple[str, ...] = ()
+    continues: str = ""  # the name of the matrix's run whose training this one carries on (continue_run)
 
     @property
     def name(self) -> str:
@@ -127,7 +128,7 @@ def load_matrix(path: str | Path) -> Matrix:
     runs = []
     common_set = tuple(data.get("set") or ())  # config overrides of every run (e.g. its physics)
     known = {"experiment", "algorithm", "config", "trained_on", "steps", "max_steps", "seeds", "seed", "set",
-             "zero_shot"}
+             "zero_shot", "continues"}
     for k, item in enumerate(data.get("runs") or []):
         unknown = set(item) - known
         missing = {"experiment", "algorithm", "config", "trained_on", "steps"} - set(item)
@@ -139,12 +140,13 @@ def load_matrix(path: str | Path) -> Matrix:
                             tuple(item["trained_on"]),
                             int(item["steps"]), int(seed), int(item.get("max_steps", 0)),
                             common_set + tuple(item.get("set", ())),
-                            tuple(item.get("zero_shot", ()))))
+                            tuple(item.get("zero_shot", ())), str(item.get("continues", ""))))
     if not runs:
         raise UserError(f"{path}: no runs; list them under `runs:`")
     names = [r.name for r in runs]
     if len(set(names)) != len(names):
         raise UserError(f"{path}: runs repeat {sorted({n for n in names if names.count(n) > 1})}")
+    runs = [continuing(run, runs, path) if run.continues else run for run in runs]
     unknown = set(data) - {"runs", "evaluation", "out_dir", "policies_dir", "park_dir", "results", "set"}
     if unknown:
         raise UserError(f"{path}: unknown keys {sorted(unknown)}; expected runs, evaluation, out_dir, policies_dir, "
@@ -159,6 +161,27 @@ def load_matrix(path: str | Path) -> Matrix:
     return Matrix(tuple(runs), dict(data.get("evaluation") or {}), out(data.get("out_dir", "runs/sweep")),
                   out(data.get("policies_dir", "params/policies")), out(park_dir) if park_dir else None,
                   out(results) if results else None)
+
+
+def continuing(run: Run, runs: list[Run], path: Path) -> Run:
+    """`run` with `continues` (the algorithm of another run of the matrix, as written) made that
+    run's name: the run of the same patients and seed, with the same config and overrides and fewer
+    steps, so that training on from its checkpoint is training this run straight (continue_run). Its
+    checkpoint is a head start only; without it the run trains from scratch to the same weights."""
+    from exo_gait.learning.train import load_config
+
+    source = [r for r in runs if (r.algorithm, r.trained_on, r.seed) == (run.continues, run.trained_on, run.seed)]
+    if not source:
+        raise UserError(f"{path}: {run.name} continues {run.continues!r}, which is no run of the matrix with its "
+                        f"patients {list(run.trained_on)} and seed {run.seed}")
+    [source] = source
+    if (source.config, source.set) != (run.config, run.set) or max(source.steps, source.max_steps) >= run.steps:
+        raise UserError(f"{path}: {run.name} continues {source.name}, so it needs its config and set, and more steps "
+                        f"than its {max(source.steps, source.max_steps)} at most")
+    if load_config(run.config, list(run.set)).ppo.anneal_lr:
+        raise UserError(f"{path}: {run.name} continues {source.name}, but its learning rate anneals over total_steps, "
+                        "so no shorter run is a part of it")
+    return dataclasses.replace(run, continues=source.name)
 
 
 def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: dict,
@@ -275,6 +298,15 @@ def trained_so_far(run_dir: Path, ck: dict | None = None) -> tuple[int, int, np.
     return int(ck["global_step"]), max(1, int(ck["global_step"]) // max(1, int(ck["update"]))), steps, ratio
 
 
+def starts_from(run: Run, matrix: Matrix) -> Path:
+    """The train_dir whose checkpoint a run goes on from: its own, else, where it continues another run
+    and has none yet, that run's (continue_run copies it when the run starts)."""
+    own = train_dir(run, matrix)
+    if run.continues and not (own / "checkpoint.pt").exists():
+        return (matrix.storage or matrix.out_dir) / run.continues  # train_dir of the run it continues
+    return own
+
+
 def run_status(run: Run, matrix: Matrix, results: str | Path | None = None) -> dict:
     """Where one run stands, read from its run directory without training anything: `state` (not
     started; resumes: trained part-way, or on past `steps` while its eval curve has not plateaued;
@@ -287,8 +319,9 @@ def run_status(run: Run, matrix: Matrix, results: str | Path | None = None) -> d
     if committed:
         state, trained, target, wall = "done", committed[0]["steps"], None, committed[0]["wall_s"] or 0.0
     else:
-        ck = read_checkpoint(train_dir(run, matrix))
-        progress = trained_so_far(train_dir(run, matrix), ck)
+        where = starts_from(run, matrix)
+        ck = read_checkpoint(where)
+        progress = trained_so_far(where, ck)
         trained, target = progress[0], more_steps(run, *progress)
         wall = float(sum(ck["timing"].values())) if ck else 0.0
         if trained == 0:
@@ -388,6 +421,7 @@ class Task:
     bags: dict  # the config's expert_bag names -> keys of the shipped bags
     reference: str  # key of the shipped healthy reference bag of the evaluation
     evaluation: dict  # the matrix's evaluation settings
+    continues_dir: str = ""  # starts_from(run, matrix) of a run that continues another (Run.continues)
 
 
 def bag_files(path: Path) -> dict[str, bytes]:
@@ -451,7 +485,8 @@ def make_task(run: Run, matrix: Matrix, shipped: dict) -> Task:
     for key in (*bags.values(), reference):
         if key not in shipped:
             shipped[key] = bag_files(Path(key))
-    return Task(run, data, str(train_dir(run, matrix)), bags, reference, dict(matrix.evaluation))
+    continues = str(starts_from(run, matrix)) if run.continues else ""  # its own train_dir once started
+    return Task(run, data, str(train_dir(run, matrix)), bags, reference, dict(matrix.evaluation), continues)
 
 
 def run_task(task: Task, shipped: dict) -> dict:
@@ -463,9 +498,11 @@ def run_task(task: Task, shipped: dict) -> dict:
     import socket
     import tempfile
 
-    from exo_gait.learning.train import apply_overrides, config_from_dict, train_config
+    from exo_gait.learning.train import apply_overrides, config_from_dict, continue_run, train_config
 
     run, run_dir = task.run, Path(task.train_dir)
+    if task.continues_dir and task.continues_dir != task.train_dir:
+        continue_run(task.continues_dir, run_dir, run.name)
     with tempfile.TemporaryDirectory(prefix=f"exo_gait_{run.name}_") as tmp:
         tmp = Path(tmp)
         local = {key: write_bag(tmp / "bags" / str(i), shipped[key])

@@ -31,6 +31,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import shutil
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -531,6 +532,25 @@ def config_differences(a: dict, b: dict, prefix: str = "") -> list[str]:
         elif x != y:
             out.append(f"{prefix}{key}")
     return out
+
+
+def continue_run(source_dir: str | Path, run_dir: str | Path, name: str) -> bool:
+    """Start run `name` in `run_dir` where the run of `source_dir` stands: its checkpoint, renamed, and
+    its TensorBoard log, so that resuming it (same config but for `name` and total_steps) trains the
+    source run on. With the learning rate not annealed that is the run trained straight to the new
+    total_steps (Trainer.restore). Does nothing, returning False, when `run_dir` has a checkpoint
+    already or `source_dir` has none; the source is left as it was."""
+    source, run_dir = Path(source_dir) / "checkpoint.pt", Path(run_dir)
+    if (run_dir / "checkpoint.pt").exists() or not source.exists():
+        return False
+    ck = torch.load(source, map_location="cpu", weights_only=False)
+    ck["config"] = dict(ck["config"], name=name)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    if (Path(source_dir) / "tb").is_dir():
+        shutil.rmtree(run_dir / "tb", ignore_errors=True)  # a log of no checkpoint (a sitting killed early)
+        shutil.copytree(Path(source_dir) / "tb", run_dir / "tb")
+    _atomic_save(ck, run_dir / "checkpoint.pt")  # last: a copy killed half-way leaves no checkpoint
+    return True
 
 
 def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path | None = None,

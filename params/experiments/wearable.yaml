@@ -65,6 +65,9 @@ runs:
   # puts ~0.3 in the loss there, the order of the clipped surrogate of normalized advantages, against
   # ~0.007 from torque_coef 0.01 on the patient
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_healthy1_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "ppo.healthy_torque_coef=1.0"]}
+  # and trained on to 12e6 steps, from its 6e6 checkpoint where there is one (`continues`): half of its
+  # simulations walk the healthy model, so at 6e6 the patient had had half the steps of the patient-only cells
+  - {experiment: single, algorithm: wearable_smooth1_torque0.01_healthy1_with_healthy_12M, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 12000000, seed: 0, continues: wearable_smooth1_torque0.01_healthy1_with_healthy, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "ppo.healthy_torque_coef=1.0"]}
   # weight 1 met the healthy target (2.3 N·m) but gave the patient little too (6.6 N·m, ratio 0.48, one fall
   # in 10); between it and none (17.6 N·m on the healthy model, the patient falling 10 of 10) a weight may hold both
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_healthy0.3_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "ppo.healthy_torque_coef=0.3"]}
