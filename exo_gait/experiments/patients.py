@@ -19,7 +19,7 @@ import numpy as np
 
 from exo_gait.control.reflex_params import load_params, reflex_file_for
 from exo_gait.control.walker import WalkConfig, Walker, walk
-from exo_gait.experiments.walks import physics_label, resolve_physics, shown_path
+from exo_gait.experiments.walks import physics_label, repo_relative, resolve_physics
 from exo_gait.physics.impairments import CONDITIONS, impaired_params
 from exo_gait.physics.muscles import MuscleParams
 from exo_gait.physics.sim import SimConfig
@@ -90,7 +90,7 @@ def patients_on_healthy_set(physics: str | None = None, reflex: str | None = Non
     falls = lambda w, i: round(float(w.fall_time[i]), 3) if w.fallen[i] else None  # noqa: E731
     thesis = thesis_pathological_dtw()
     return {
-        "physics": physics_label(physics_config), "reflex": shown_path(reflex_file_for("healthy", reflex, physics_config)),
+        "physics": physics_label(physics_config), "reflex": repo_relative(reflex_file_for("healthy", reflex, physics_config)),
         "duration": duration, "ramp_start": ramp_start, "ramp": ramp,
         "patients": {p: {"from_scone_start": falls(start, i), "impairment_ramped_in": falls(ramped, i),
                          "evaluate": pathological_baseline(p, physics_config, reflex), "thesis_dtw": thesis.get(p)}

@@ -33,7 +33,7 @@ from exo_gait.control.reflex_params import reflex_file_for
 from exo_gait.control.walker import PUSH_DURATION
 from exo_gait.errors import UserError
 from exo_gait.experiments import walks
-from exo_gait.experiments.walks import Push, Walked, parse_seeds, physics_label, resolve_physics, shown_path
+from exo_gait.experiments.walks import Push, Walked, parse_seeds, physics_label, repo_relative, resolve_physics
 from exo_gait.physics.hyfydy import PhysicsConfig
 
 PHASES = 10  # pushes per direction, at push_time + PHASE_STEP·i s: 10 phases of a ~1.1 s stride
@@ -140,7 +140,7 @@ def load_assist(policy, actuator=None, latency: float | None = None, sensor_nois
         runner = getattr(loaded, "runner", None)  # a policy file's PolicyRunner: batched already
         torque = runner.torque if runner is not None else _RowByRow(loaded).torque
         payload = runner.payload if runner is not None else {}
-        label = shown_path(resources.input_path(str(policy))) if runner is not None else loaded.name
+        label = repo_relative(resources.input_path(str(policy))) if runner is not None else loaded.name
     base = load_actuator(actuator if actuator is not None else payload.get("actuator"))
     return Assist(torque, device_with(base, latency, sensor_noise), label, tuple(payload.get("conditions") or ()))
 
@@ -200,7 +200,7 @@ def robustness_command(
                               delay_jitter=delay_jitter, jitter_seed=seed_list[0], physics=physics_config)
     fell = walked.trace.fell
     result = {
-        "condition": condition, "reflex": shown_path(walked.reflex_file), "physics": physics_label(physics_config),
+        "condition": condition, "reflex": repo_relative(walked.reflex_file), "physics": physics_label(physics_config),
         "duration": duration, "noise": noise,
         "delay_jitter_s": delay_jitter, "seeds": seeds, "walks": len(seed_list), "falls": int(fell.sum()),
         "fall_times": {str(s): round(float(t), 3) for s, t, f in zip(seed_list, walked.trace.fall_time, fell) if f},
@@ -306,7 +306,7 @@ def robustness_suite(
         rows.append(row)
     return {
         "condition": condition, "policy": assist.label, "actuator": describe(assist.device),
-        "reflex": shown_path(reflex_file_for(condition, reflex, physics_config)),
+        "reflex": repo_relative(reflex_file_for(condition, reflex, physics_config)),
         "physics": physics_label(physics_config), "duration": duration, "seeds": seeds, "noise": noise,
         "delay_jitter_s": delay_jitter, "push_ns": push, "push_time": push_time, "latencies_s": list(latencies),
         "sensor_noise_scale": sensor_noise,

@@ -187,7 +187,7 @@ def continuing(run: Run, runs: list[Run], path: Path) -> Run:
 def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: dict,
                  shown: str | None = None) -> list[dict]:
     """One record per evaluated condition (trained_on, then zero_shot); `shown`: the record's
-    `policy` (default: shown_path(policy_file)), where the driver puts the policy a task evaluated."""
+    `policy` (default: cwd_relative(policy_file)), where the driver puts the policy a task evaluated."""
     from exo_gait.evaluation.evaluate import evaluate
     from exo_gait.learning.policy_file import load_policy_file
 
@@ -206,7 +206,7 @@ def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: d
             "seed": run.seed, "steps": train_summary.get("steps"), "wall_s": train_summary.get("wall_s"),
             "features": result["features"], "rollouts": result["rollouts"], "eval_seed": result["seeds"][0],
             "duration": result["duration"], "run": run.name,
-            "policy": shown if shown is not None else shown_path(policy_file),
+            "policy": shown if shown is not None else cwd_relative(policy_file),
             "reflex": result["reflex"], "physics": result["physics"],  # what the rollouts walked on
             "observation": policy.observation,  # what the policy sees (control.observation kind)
         }
@@ -223,7 +223,7 @@ def evaluate_run(run: Run, policy_file: Path, evaluation: dict, train_summary: d
     return records
 
 
-def shown_path(path: str | Path) -> str:
+def cwd_relative(path: str | Path) -> str:
     """`path` as a record keeps it: relative to the working directory when under it (a checkout's
     records say params/policies/<name>.pt), else absolute."""
     path = resources.output_path(path)
@@ -554,7 +554,7 @@ def land(run: Run, matrix: Matrix, products: dict) -> list[dict]:
     for dest in (eval_curve_path(policy), run_dir / "eval_curve.csv"):
         _write(dest, products["eval_curve"])
     _write(run_dir / "task.json", json.dumps(products["ran"], indent=2) + "\n")
-    records = [dict(r, policy=shown_path(policy)) for r in products["records"]]
+    records = [dict(r, policy=cwd_relative(policy)) for r in products["records"]]
     _write(run_dir / "evaluation.json", json.dumps(records, indent=2) + "\n")
     if parked := parked_path(run, matrix):
         parked.unlink()  # landed: its products are the policy and the records now

@@ -109,7 +109,7 @@ def physics_label(physics: PhysicsConfig) -> str:
     """How records name a physics: its params/physics.yaml name, else its source file."""
     if physics.name:
         return physics.name
-    return shown_path(Path(physics.source)) if physics.source else "unnamed"
+    return repo_relative(Path(physics.source)) if physics.source else "unnamed"
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -133,7 +133,7 @@ def robustness_command(*args, **kwargs) -> dict:
     return robustness_command(*args, **kwargs)
 
 
-def shown_path(path: Path) -> str:
+def repo_relative(path: Path) -> str:
     """A path as shown to people: relative to the repository when inside it."""
     try:
         return str(Path(path).resolve().relative_to(PARAMS_DIR.parents[1]))
@@ -160,7 +160,7 @@ def walk_command(
     s = walked.stats[0]
     result = {
         "condition": condition,
-        "reflex": shown_path(walked.reflex_file),
+        "reflex": repo_relative(walked.reflex_file),
         "physics": physics_label(physics_config),
         "duration": duration,
         "fell": s.fell,

@@ -96,7 +96,7 @@ def wearer_probe(policy: str | Path, patient: str = "short_hamstring", rollouts:
     """Walk the patient assisted, the healthy model unassisted and assisted (`rollouts` each,
     initial-state noise seeds 1..rollouts, `duration` s, through the policy's device) and classify
     each pair at each history (`classify`). Returns the record (see module docstring)."""
-    from exo_gait.experiments.walks import shown_path, walk_conditions
+    from exo_gait.experiments.walks import repo_relative, walk_conditions
     from exo_gait.learning.policy_file import load_policy_file, trained_actuator, trained_physics
 
     runner = load_policy_file(policy)
@@ -118,7 +118,7 @@ def wearer_probe(policy: str | Path, patient: str = "short_hamstring", rollouts:
         rows = [classify(gaits["patient assisted"][1], gaits[other][1], h, seed=seed) for h in histories]
         pairs.append({"first": "patient assisted", "second": other, "rows": rows})
     return {
-        "policy": shown_path(Path(policy)), "observation": runner.observation, "patient": patient,
+        "policy": repo_relative(Path(policy)), "observation": runner.observation, "patient": patient,
         "physics": physics, "reflex": reflex, "rollouts": rollouts, "duration_s": duration, "seed": seed,
         "falls": {name: int(w.trace.fell.sum()) for name, (w, _) in gaits.items()},
         "pairs": pairs,
