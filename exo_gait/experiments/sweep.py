@@ -167,7 +167,8 @@ def continuing(run: Run, runs: list[Run], path: Path) -> Run:
     """`run` with `continues` (the algorithm of another run of the matrix, as written) made that
     run's name: the run of the same patients and seed, with the same config and overrides and fewer
     steps, so that training on from its checkpoint is training this run straight (continue_run). Its
-    checkpoint is a head start only; without it the run trains from scratch to the same weights."""
+    checkpoint is a head start only; without it the run trains from scratch to the same weights
+    on the same kind of CPU (another one's last bits differ, and training amplifies them)."""
     from exo_gait.learning.train import load_config
 
     source = [r for r in runs if (r.algorithm, r.trained_on, r.seed) == (run.continues, run.trained_on, run.seed)]
