@@ -304,7 +304,8 @@ def starts_from(run: Run, matrix: Matrix) -> Path:
     and has none yet, that run's (continue_run copies it when the run starts)."""
     own = train_dir(run, matrix)
     if run.continues and not (own / "checkpoint.pt").exists():
-        return (matrix.storage or matrix.out_dir) / run.continues  # train_dir of the run it continues
+        [source] = (r for r in matrix.runs if r.name == run.continues)  # load_matrix made sure it is one
+        return train_dir(source, matrix)
     return own
 
 
@@ -502,7 +503,7 @@ def run_task(task: Task, shipped: dict) -> dict:
     from exo_gait.learning.train import apply_overrides, config_from_dict, continue_run, train_config
 
     run, run_dir = task.run, Path(task.train_dir)
-    if task.continues_dir and task.continues_dir != task.train_dir:
+    if task.continues_dir:  # a no-op once the run has a checkpoint of its own
         continue_run(task.continues_dir, run_dir, run.name)
     with tempfile.TemporaryDirectory(prefix=f"exo_gait_{run.name}_") as tmp:
         tmp = Path(tmp)
