@@ -3,8 +3,9 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+TEST_STAMP := $(VENV)/.test-installed
 
-.PHONY: venv demo test lint bench bench-tests colcon bags clean
+.PHONY: venv test-venv demo test lint bench bench-tests colcon bags clean
 
 CONDITIONS := healthy short_hamstring weak_hamstring weak_iliopsoas short_hamstring_0.9 \
 	weak_hamstring_0.4 weak_hamstring_0.8+short_hamstring_0.9 short_iliopsoas_0.7
@@ -18,23 +19,32 @@ $(STAMP): requirements.txt setup.py
 	$(BIN)/pip install -q --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
+# what the tests, lint and the sweep add: requirements-test.txt (and -cluster.txt), over the runtime
+test-venv: $(TEST_STAMP)
+
+$(TEST_STAMP): $(STAMP) requirements-test.txt requirements-cluster.txt
+	$(BIN)/pip install -q -r requirements-test.txt
+	touch $(TEST_STAMP)
+
 demo: venv
 	$(BIN)/exo-gait demo
 
-test: venv
-	$(BIN)/python -m pytest -q -n 2 -m "not benchmark" tests
+# Both cores in parallel, then the `serial` tests (a CPU hog on both cores) alone, beside no other test.
+test: test-venv
+	$(BIN)/python -m pytest -q -n 2 -m "not benchmark and not serial" tests
+	$(BIN)/python -m pytest -q -m "serial and not benchmark" tests
 
 # Lint only (ruff.toml: pycodestyle errors/warnings, pyflakes, import order); never reformats.
-lint: venv
+lint: test-venv
 	$(BIN)/ruff check .
 
-bench-tests: venv
+bench-tests: test-venv
 	$(BIN)/python -m pytest -q -m benchmark tests
 
 bench: venv
 	$(BIN)/exo-gait bench sim
 
-colcon: venv
+colcon: test-venv
 	rm -rf /tmp/exo_gait_ws && mkdir -p /tmp/exo_gait_ws/src && ln -s $(CURDIR) /tmp/exo_gait_ws/src/exo_gait
 	cd /tmp/exo_gait_ws && $(CURDIR)/$(BIN)/colcon build --symlink-install
 

@@ -7,6 +7,7 @@ scripts in a virtual environment, reading the data from the checkout.
 Runtime dependencies are pinned in requirements.txt (torch must be the 2.13.0 CPU wheel, so it is
 not listed here where a resolver could pull another build).
 """
+import importlib.util
 import os
 from glob import glob
 
@@ -26,13 +27,22 @@ NODES = [
 DATA_TREES = ("params", "bags", "third_party/scone-h0914")  # exo_gait.resources.DATA
 
 
+def installed(path: str) -> bool:
+    """exo_gait.resources.installed, read from its source (setup.py runs before the package imports)."""
+    spec = importlib.util.spec_from_file_location("_exo_gait_resources", os.path.join(PACKAGE, "resources.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.installed(path)
+
+
 def data_tree(top: str) -> list[tuple[str, list[str]]]:
-    """data_files entries installing the tree `top` under share/exo_gait/, directory by directory
-    (documentation, *.md, stays in the repository)."""
+    """data_files entries installing the tree `top` under share/exo_gait/, directory by directory:
+    the files exo_gait.resources.installed names (documentation and the lab's policy checkpoints
+    stay in the repository)."""
     entries = []
     for folder, dirs, files in sorted(os.walk(top)):
         dirs.sort()
-        keep = sorted(os.path.join(folder, f) for f in files if not f.endswith(".md"))
+        keep = sorted(p for p in (os.path.join(folder, f) for f in files) if installed(p.replace(os.sep, "/")))
         if keep:
             entries.append((f"share/{PACKAGE}/{folder}", keep))
     return entries

@@ -7,12 +7,19 @@ calls one in another module (sim.prepare_row -> muscles.muscle_row -> m2012.subs
 callee after that module changes, silently. Unless NUMBA_CACHE_DIR is set, the cache here lives in a
 folder named after a hash of every compiled module's source (_numba_cache_dir): any change to one
 of them compiles afresh.
+
+Unless OMP_WAIT_POLICY or GOMP_SPINCOUNT is set, importing exo_gait before torch sets
+GOMP_SPINCOUNT (OPENMP_SPIN): torch's OpenMP threads (libgomp) then sleep after a short spin
+instead of spinning ~300,000 times at each barrier and after each parallel region. Beside another
+process on the same cores (a CMA-ES run, a second training run) the default spin costs the
+2-thread update several times its time, the spinning thread holding the core the other thread
+waits for (docs/notebook/training_speed.md); alone it is the same. It changes no number.
 """
 import hashlib
 import os
 from pathlib import Path
 
-_COMPILED = ("physics", "control", "evaluation/metrics.py")  # every module with numba kernels
+_COMPILED = ("physics", "control", "rollout", "evaluation/metrics.py")  # every module with numba kernels
 
 
 def _numba_cache_dir() -> Path:
@@ -45,6 +52,16 @@ def _key_numba_cache() -> None:
         config.CACHE_DIR = str(folder)
 
 
+OPENMP_SPIN = "1000"
+"""GOMP_SPINCOUNT set on import when neither it nor OMP_WAIT_POLICY is (libgomp reads it when torch
+loads it: an import of torch before exo_gait's keeps libgomp's default)."""
+
+
+def _short_openmp_spin() -> None:
+    if "OMP_WAIT_POLICY" not in os.environ and "GOMP_SPINCOUNT" not in os.environ:
+        os.environ["GOMP_SPINCOUNT"] = OPENMP_SPIN
+
+
 def _register_gymnasium() -> None:
     try:
         import gymnasium
@@ -56,4 +73,5 @@ def _register_gymnasium() -> None:
 
 
 _key_numba_cache()
+_short_openmp_spin()
 _register_gymnasium()

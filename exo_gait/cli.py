@@ -56,18 +56,18 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
         result = run()
     elif args.what == "graph" and args.mode == "realtime":
-        from exo_gait.experiments.bench.graph import realtime
+        from exo_gait.ros.bench_graph import realtime
 
         result = realtime(args.runs, args.duration, args.condition, None if args.policy == "none" else args.policy,
                           args.record)
     elif args.what == "graph":
-        from exo_gait.experiments.bench.graph import run
+        from exo_gait.ros.bench_graph import run
 
         result = run()
     elif args.what == "train":
         from exo_gait.experiments.bench.train import run, summary
 
-        result = run(args.config, args.updates, tuple(args.set))
+        result = run(args.config, args.updates, tuple(args.set), as_run=args.as_run)
         if not args.json:
             print(summary(result))
             return 0
@@ -81,7 +81,13 @@ def cmd_train(args: argparse.Namespace) -> int:
     from exo_gait.learning.train import train
 
     result = train(args.config, resume=args.resume, overrides=args.set)
-    _print(result, args.json)
+    if args.json:
+        _print(result, True)
+        return 0
+    from exo_gait.learning.timing import format_report
+
+    _print({k: v for k, v in result.items() if k not in ("timing", "timing_s")}, False)
+    print(format_report(result["timing"], title="time budget (every sitting; timing.json in the run directory):"))
     return 0
 
 
@@ -93,6 +99,14 @@ def _exo_policy(spec: str | None):
     from exo_gait.learning.policy_file import load_policy_file
 
     return load_policy_file(resources.input_path(spec)).torque  # the working directory's, else the package's
+
+
+def _policy_path(spec: str | None) -> str | None:
+    """A --policy as a path (the working directory's file, else the package's), where it names a
+    policy file; "zero", "pd" and None as they are."""
+    from exo_gait import resources
+
+    return resources.policy_input_path(spec)  # the graph's resolution (ros.graph.resolve_graph_paths) too
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -107,10 +121,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.condition is None:
         raise UserError("--condition is missing: name the condition to walk (e.g. --condition short_hamstring), "
                         "or give --recording BAG to evaluate a recorded run")
+    from exo_gait.learning.policy_file import policy_settings
+
+    settings = policy_settings(_policy_path(args.policy), args.physics, args.reflex, args.actuator)
     result = evaluate(
         args.condition, exo_policy=_exo_policy(args.policy), rollouts=args.rollouts, seed=args.seed,
-        duration=args.duration, reference=Path(args.reference) if args.reference else None, noise=args.noise, reflex=args.reflex,
-        features=args.features, physics=args.physics, actuator=args.actuator,
+        duration=args.duration, reference=Path(args.reference) if args.reference else None, noise=args.noise,
+        reflex=settings.reflex, features=args.features, physics=settings.physics, actuator=settings.actuator,
     )
     if args.out:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
@@ -136,7 +153,7 @@ def cmd_report(args: argparse.Namespace) -> int:
         if not args.matrix:
             raise UserError("--pareto needs --matrix FILE (e.g. docs/results/wearable.json)")
         from exo_gait.experiments.doc_tables import write_section
-        from exo_gait.experiments.matrix_report import load_matrix_records
+        from exo_gait.experiments.matrix_tables import load_matrix_records
         from exo_gait.experiments.pareto import DOC_TAG, write_pareto
 
         figure = write_pareto(load_matrix_records(args.matrix), args.pareto)
@@ -146,7 +163,7 @@ def cmd_report(args: argparse.Namespace) -> int:
             print(f"wrote {DOC_TAG} in {doc}")
         return 0
     if args.matrix and args.docs:  # only the tagged tables of README.md / docs/results.md
-        from exo_gait.experiments.matrix_report import write_doc_tables
+        from exo_gait.experiments.matrix_tables import write_doc_tables
 
         for doc in args.docs:
             print(f"wrote {', '.join(write_doc_tables(doc, args.matrix))} in {doc}")
@@ -178,7 +195,8 @@ def cmd_up(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from exo_gait.experiments.sweep import matrix_status, park, status_table, sweep, table
+    from exo_gait.experiments.sweep.orchestration import park, sweep
+    from exo_gait.experiments.sweep.status import matrix_status, status_table, table
 
     if args.park:
         rows = park(args.matrix, tuple(args.runs), args.storage)
@@ -223,9 +241,9 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 
 def cmd_animate(args: argparse.Namespace) -> int:
-    from exo_gait.evaluation.animate import animate
+    from exo_gait.experiments.animate import animate
 
-    result = animate(args.condition, args.out, args.policy, args.duration, args.fps, args.renderer,
+    result = animate(args.condition, args.out, _policy_path(args.policy), args.duration, args.fps, args.renderer,
                      layout=args.layout)
     _print(result, args.json)
     return 0
@@ -260,7 +278,7 @@ def _weights(preset: str, overrides: list[str]):
 
 
 def cmd_optimize_reflex(args: argparse.Namespace) -> int:
-    from exo_gait.control.optimize import OptimizeConfig, command_line, run_optimization
+    from exo_gait.experiments.optimize import OptimizeConfig, command_line, run_optimization
 
     cfg = OptimizeConfig(
         weights=_weights(args.objective, args.weight),
@@ -271,6 +289,9 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         judge=args.judge,
         resample=args.resample, proximity=args.proximity, proximity_to=args.proximity_to,
         optimize_also=tuple(args.optimize_also), physics=args.physics,
+        models=tuple(args.model), model_objective=args.model_objective, model_weight=args.model_weight,
+        perturb_walks=args.perturb_walks, perturb_fmax=args.perturb_fmax, perturb_lopt=args.perturb_lopt,
+        perturb_draw=args.perturb_draw,
     )
     result = run_optimization(cfg, command=command_line())
     _print(result, args.json)
@@ -278,7 +299,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
 
 
 def cmd_walk(args: argparse.Namespace) -> int:
-    from exo_gait.experiments.walks import walk_command
+    from exo_gait.evaluation.walks import walk_command
 
     result = walk_command(
         condition=args.condition, reflex=args.reflex, duration=args.duration, seed=args.seed,
@@ -291,8 +312,12 @@ def cmd_walk(args: argparse.Namespace) -> int:
 
 def cmd_robustness(args: argparse.Namespace) -> int:
     from exo_gait.experiments import robustness
+    from exo_gait.learning.policy_file import policy_settings
 
-    if args.suite:  # issue #31 item 5: every perturbation, unassisted | assisted
+    settings = policy_settings(_policy_path(args.policy), args.physics, args.reflex, args.actuator)
+    args.physics, args.reflex, args.actuator = settings.physics, settings.reflex, settings.actuator
+
+    if args.suite:  # every perturbation of the suite, unassisted | assisted
         if args.push or args.delay_jitter or args.latency is not None:
             raise UserError("--suite walks its own pushes, delay jitter and latencies (--suite-push, --suite-jitter, "
                             "--suite-latency); drop --push, --delay-jitter and --latency")
@@ -436,6 +461,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--record", action="store_true", help="graph --mode realtime: record every run and count losses")
     p.add_argument("--config", default="params/train/gail_gp.yaml", help="train: training config (default gail_gp)")
     p.add_argument("--updates", type=int, default=20, help="train: timed updates after one warm-up (default 20)")
+    p.add_argument("--as-run", action="store_true",
+                   help="train: time a real run's loop (evaluation, checkpoint, logging at the config's cadence; "
+                        "--updates 50 is the shipped config's cadence exactly)")
     p.add_argument("--physics", default=None, metavar="NAME|FILE", help="sim: the physics (default: params/physics.yaml's)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="train: config override as for `exo-gait train`, e.g. ppo.bf16=true; repeatable")
@@ -445,6 +473,22 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("optimize-reflex", help="CMA-ES optimization of the reflex gains for one condition")
     p.add_argument("--condition", default="healthy", help="named condition or spec string (default: healthy)")
     p.add_argument("--init", default="params/reflex/gh2010_scone_hyfydy.yaml", help="start parameters (.yaml or .par)")
+    p.add_argument("--model", action="append", default=[], metavar="CONDITION",
+                   help="a further body every candidate walks, scored by --model-objective and added to the score "
+                        "(e.g. --model short_hamstring --model weak_hamstring); repeatable")
+    p.add_argument("--model-objective", choices=["healthy", "patient"], default="patient",
+                   help="objective of the --model walks (default patient: walk at all)")
+    p.add_argument("--model-weight", type=float, default=1.0, metavar="W",
+                   help="weight of each --model's score (default 1)")
+    p.add_argument("--perturb-walks", type=int, default=0, metavar="K",
+                   help="K further walks of --condition with random muscles, drawn anew each generation and scored "
+                        "like a --model: a generic robustness term (default 0)")
+    p.add_argument("--perturb-fmax", type=float, default=0.0, metavar="W",
+                   help="their F_max x U(1 - W, 1 + W) per muscle group (default 0)")
+    p.add_argument("--perturb-lopt", type=float, default=0.0, metavar="W",
+                   help="their l_opt x U(1 - W, 1 + W) per muscle group (default 0)")
+    p.add_argument("--perturb-draw", choices=["group", "muscle"], default="group",
+                   help="one factor per muscle group, both sides alike (default), or per muscle")
     p.add_argument("--generations", type=int, default=100, help="CMA-ES generations (default 100)")
     p.add_argument("--popsize", type=int, default=32, help="population size (default 32)")
     p.add_argument("--seed", type=int, default=1, help="CMA-ES seed")
@@ -542,11 +586,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=8.0, help="s per rollout (default 8)")
     p.add_argument("--history", type=int, nargs="+", default=[0, 1, 3],
                    help="past control periods the classifier also sees (default 0 1 3)")
-    record_args(p, "docs/results/wearer_probe.json", "params/policies/README.md")
+    record_args(p, "docs/results/wearer_probe.json", "docs/notebook/policies.md")
     p.set_defaults(func=cmd_wearer_probe)
 
     p = sub.add_parser("robustness", help="fall count of a gait over many noise seeds (one batch), and pushes survived; "
-                                          "with --policy assisted, with --suite issue #31's table beside the patient alone")
+                                          "with --policy assisted, with --suite the wearable suite's table beside the patient alone")
     p.add_argument("--condition", default=None,
                    help="named condition or spec string (default: the policy file's patient, else healthy)")
     p.add_argument("--reflex", default=None, help="reflex parameter file (default: the set committed for the condition)")
@@ -571,7 +615,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "(R=1: 1 mrad, 0.02 rad/s on the joints, 0.017 rad, 0.02 rad/s on the pelvis IMU; 0: none; "
                         "--suite's sensor row, default 1)")
     p.add_argument("--suite", action="store_true",
-                   help="with --policy: issue #31's perturbations (noise 0.02 rad x 20 seeds, ±2 ms jitter, ±10 N·s "
+                   help="with --policy: the wearable suite's perturbations (noise 0.02 rad x 20 seeds, ±2 ms jitter, ±10 N·s "
                         "pushes at 10 phases, latency 10/20/30 ms, sensor noise), falls unassisted | assisted, one "
                         "batch each; a Markdown table (--json: JSON)")
     p.add_argument("--suite-jitter", type=float, default=0.002, metavar="S", help="--suite's delay jitter, s (default 0.002)")

@@ -21,7 +21,7 @@ from exo_gait import resources
 from exo_gait.evaluation.features import DTW_SETTINGS, select_features
 from exo_gait.evaluation.metrics import dtw
 from exo_gait.evaluation.plots import plot_dof_trajectories
-from exo_gait.experiments.walks import walk_conditions
+from exo_gait.evaluation.walks import walk_conditions
 from exo_gait.physics.sim import observation
 
 DEMO_CONDITIONS = ("healthy", "short_hamstring")

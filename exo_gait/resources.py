@@ -29,6 +29,27 @@ PACKAGE = "exo_gait"
 DATA = ("params", "bags", "third_party/scone-h0914")
 """The data trees, relative to data_root(); setup.py installs them into share/exo_gait/."""
 
+SHIPPED_POLICIES = (
+    "params/policies/hyfydy/gail_gp_short_hamstring_s0.pt",  # the demo's and the README's
+    "params/policies/wearable_short_hamstring_s0.pt",  # through a realistic device
+    "params/policies/vail_gp_unified_s0.pt",  # one policy for several patients
+)
+"""The policy files an install carries: those a user runs. The lab's other checkpoints (the matrices'
+runs, kept in the repository with their records) stay out of share/."""
+
+
+LAB_SUFFIXES = (".md", ".ckpt.pkl", ".history.jsonl")
+"""Data files the repository keeps and an install leaves out: documentation, and the reflex
+optimizer's checkpoints and per-generation histories beside the sets it wrote (a rerun resumes them)."""
+
+
+def installed(path: str) -> bool:
+    """Whether the data file `path` (relative to data_root(), in one of DATA) is installed:
+    every file but LAB_SUFFIXES' and policy checkpoints other than SHIPPED_POLICIES."""
+    if path.endswith(LAB_SUFFIXES):
+        return False
+    return not (path.startswith("params/policies/") and path.endswith(".pt")) or path in SHIPPED_POLICIES
+
 
 class DataNotFound(FileNotFoundError):
     """The package's data is in neither a source checkout nor an ament share directory, or a
@@ -125,3 +146,15 @@ def input_path(path: str | Path) -> Path:
     except DataNotFound:
         return here
     return packaged if packaged.exists() else here
+
+
+BUILTIN_POLICIES = ("zero", "pd")
+"""The policies named rather than read from a file."""
+
+
+def policy_input_path(spec: str | None) -> str | None:
+    """A policy spec (a --policy, the graph's policy) with a policy file made absolute (input_path:
+    the working directory's, else the package's); "zero", "pd", "" and None as they are."""
+    if spec and str(spec).strip() not in BUILTIN_POLICIES:
+        return str(input_path(str(spec).strip()))
+    return spec

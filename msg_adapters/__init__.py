@@ -22,7 +22,8 @@ _MODULES = {
         "from_cdr", "to_cdr",
     ),
     "diagnostics": (
-        "diagnostic_array_to_metrics", "diagnostic_level", "metrics_to_diagnostic_array",
+        "diagnostic_array_to_metrics", "diagnostic_level", "diagnostic_status", "metrics_to_diagnostic_array",
+        "status_to_diagnostic_array",
     ),
     "joint_state": (
         "exo_effort", "joint_state_to_msg", "msg_to_effort", "msg_to_joint_state",
@@ -34,7 +35,8 @@ _MODULES = {
         "clock_msg", "clock_to_seconds", "time_msg", "time_to_seconds",
     ),
     "names": (
-        "CLOCK_TOPIC", "CLOCK_TYPE", "COMMAND_TOPIC", "COMMAND_TYPE", "DTW_TOPIC", "DTW_TYPE",
+        "CLOCK_TOPIC", "CLOCK_TYPE", "COMMAND_TOPIC", "COMMAND_TYPE", "DIAGNOSTICS_TOPIC", "DIAGNOSTICS_TYPE",
+        "DTW_TOPIC", "DTW_TYPE",
         "EVALUATION_TOPIC", "EVALUATION_TYPE", "EXCITATION_TOPIC", "EXCITATION_TYPE", "JOINT_STATES_TOPIC",
         "JOINT_STATES_TYPE", "LEG_STATES_TOPIC", "LEG_STATES_TYPE", "MUSCLE_SENSING_TOPIC",
         "MUSCLE_SENSING_TYPE", "TOPIC_TYPES",

@@ -58,12 +58,15 @@ def msg_to_effort(msg: JointState, joints: Sequence[str] = EXO_JOINTS) -> np.nda
     return np.asarray([msg.effort[index[j]] if j in index else 0.0 for j in joints], dtype=np.float64)
 
 
-def msg_to_joint_state(msg: JointState, names: Sequence[str] = DOF_NAMES) -> tuple[np.ndarray, np.ndarray]:
+def msg_to_joint_state(msg: JointState, names: Sequence[str] = DOF_NAMES,
+                       finite: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """(q (N,), qd (N,)) float64 from a JointState, reordered to `names` (default DOF_NAMES).
 
     The message may hold more joints than asked for (a hardware driver's extra joints are ignored).
     Raises ValueError when a name is missing or repeated, when `position`/`velocity` are not as
-    long as `name`, or when a requested value is not finite.
+    long as `name`, or (unless `finite` is False) when a requested value is not finite. With
+    finite=False non-finite values come back as they are, for a caller that judges them itself
+    (the safety supervisor counts them as a fault and names the joints).
     """
     msg_names = list(msg.name)
     n = len(msg_names)
@@ -83,7 +86,7 @@ def msg_to_joint_state(msg: JointState, names: Sequence[str] = DOF_NAMES) -> tup
     order = [index[x] for x in names]
     q = np.asarray(msg.position, dtype=np.float64)[order]
     qd = np.asarray(msg.velocity, dtype=np.float64)[order]
-    for what, arr in (("position", q), ("velocity", qd)):
+    for what, arr in (("position", q), ("velocity", qd)) if finite else ():
         bad = ~np.isfinite(arr)
         if bad.any():
             raise ValueError(

@@ -34,6 +34,7 @@ LEG_STATES_TOPIC = "/leg_states"
 MUSCLE_SENSING_TOPIC = "/muscle_sensing"
 EVALUATION_TOPIC = "/gait_evaluation"
 DTW_TOPIC = "/gait_evaluation/dtw"
+DIAGNOSTICS_TOPIC = "/diagnostics"
 
 CLOCK_TYPE = "rosgraph_msgs/msg/Clock"
 JOINT_STATES_TYPE = "sensor_msgs/msg/JointState"
@@ -43,6 +44,7 @@ LEG_STATES_TYPE = "std_msgs/msg/Int32MultiArray"
 MUSCLE_SENSING_TYPE = "std_msgs/msg/Float64MultiArray"
 EVALUATION_TYPE = "diagnostic_msgs/msg/DiagnosticArray"
 DTW_TYPE = "std_msgs/msg/Float64"
+DIAGNOSTICS_TYPE = "diagnostic_msgs/msg/DiagnosticArray"
 
 TOPIC_TYPES: Mapping[str, str] = {
     CLOCK_TOPIC: CLOCK_TYPE,
@@ -53,6 +55,7 @@ TOPIC_TYPES: Mapping[str, str] = {
     MUSCLE_SENSING_TOPIC: MUSCLE_SENSING_TYPE,
     EVALUATION_TOPIC: EVALUATION_TYPE,
     DTW_TOPIC: DTW_TYPE,
+    DIAGNOSTICS_TOPIC: DIAGNOSTICS_TYPE,
 }
 
 # Gait-state index of each leg on /leg_states (the reflex controller's state machine order).

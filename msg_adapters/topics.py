@@ -13,6 +13,8 @@ from .names import (  # noqa: F401  (re-exported)
     CLOCK_TYPE,
     COMMAND_TOPIC,
     COMMAND_TYPE,
+    DIAGNOSTICS_TOPIC,
+    DIAGNOSTICS_TYPE,
     DTW_TOPIC,
     DTW_TYPE,
     EVALUATION_TOPIC,

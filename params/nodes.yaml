@@ -40,6 +40,17 @@ assist_policy:
     q_target: [0.0, 0.0, 0.0, 0.0]  # rad (pd)
     control_period: 0.01        # s
     qos_depth: 1000
+    diagnostics_period: 1.0     # s between /diagnostics reports of the safety supervisor while nothing changes
+    # safety supervisor (exo_gait.control.supervisor): the envelope the policies are trained on (bags/' gaits + 0.2 rad)
+    supervisor_envelope_joints: [hip_flexion_r, knee_angle_r, ankle_angle_r, hip_flexion_l, knee_angle_l, ankle_angle_l]
+    supervisor_envelope_min: [-1.35, -1.60, -0.55, -1.35, -1.60, -0.55]  # rad
+    supervisor_envelope_max: [1.40, 0.35, 0.70, 1.40, 0.35, 0.70]        # rad
+    supervisor_tilt_rate_limit: 2.5       # rad/s, |pelvis_tilt rate| (the pelvis IMU)
+    supervisor_fall_height_fraction: 0.87 # a fall: pelvis_ty below this fraction of its start
+    supervisor_fall_tilt: 1.0             # rad, a fall: |pelvis_tilt| beyond this
+    supervisor_stale_timeout: 0.025       # s without a joint state: stale sensing
+    supervisor_ramp_time: 0.1             # s from full torque to zero (and back)
+    supervisor_clear_time: 0.2            # s clean after a transient fault before the ramp back up (a fall: until activate)
 dtw_evaluator:
   ros__parameters:
     use_sim_time: true

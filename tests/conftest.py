@@ -9,9 +9,11 @@ import torch
 
 from exo_gait.ros.graph import FASTDDS_TRANSPORTS
 
-# the test process's own ROS participants use the transport the node processes use
+# the test process's own ROS participants use the transport the node processes use, and discovery
+# never leaves this host (the nodes' environment forces it too: exo_gait.ros.graph.node_env); each
+# test takes its own ROS_DOMAIN_ID (ros_graph.domain_for)
 os.environ.setdefault("FASTDDS_BUILTIN_TRANSPORTS", FASTDDS_TRANSPORTS)
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
 
 # The tests' networks are tiny: a second intra-op thread gains nothing, and its OpenMP threads spin
 # against any other load on a 2-core machine (the point-mass PPO test: 5.7 s on one thread, 62-74 s

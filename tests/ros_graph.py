@@ -52,7 +52,10 @@ class Listener:
         return self.node.create_subscription(msg_type, topic, self.messages[topic].append, qos, raw=raw)
 
     def publisher(self, msg_type, topic: str):
-        return self.node.create_publisher(msg_type, topic, QoSProfile(depth=100))
+        """A reliable keep-all publisher: a subscriber slow to acknowledge (a loaded host) delays
+        its messages and never loses one, as a keep-last history would by overwriting them."""
+        qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
+        return self.node.create_publisher(msg_type, topic, qos)
 
     def spin(self, seconds: float) -> None:
         t0 = time.perf_counter()

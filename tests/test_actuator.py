@@ -1,5 +1,5 @@
 """The exoskeleton's drive and sensors (exo_gait.control.actuator) and the device observation
-(exo_gait.control.observation), issue #31 items 1 and 2."""
+(exo_gait.control.observation)."""
 from __future__ import annotations
 
 import math
@@ -236,8 +236,8 @@ def _device_policy_file(tmp_path, kind="device"):
 
 def test_the_policy_file_carries_the_observation_and_the_node_builds_the_envs(tmp_path):
     import msg_adapters as ma
-    from exo_gait.control.exo_policies import load_policy
     from exo_gait.learning.policy_file import load_policy_file
+    from exo_gait.learning.policy_spec import load_policy
     from exo_gait.ros.assist_policy import AssistPolicyNode
 
     path = _device_policy_file(tmp_path)
@@ -266,7 +266,7 @@ def test_the_policy_file_carries_the_observation_and_the_node_builds_the_envs(tm
     assert np.array_equal(a, runner.torque(from_full(full, "device")))
     runner.reset(1)
     assert np.array_equal(policy(node_obs), a[0])
-    # an old file without the key is "full"
+    # a file without the key is "full"
     payload.pop("observation")
     from exo_gait.learning.policy_file import PolicyRunner
 
@@ -276,7 +276,7 @@ def test_the_policy_file_carries_the_observation_and_the_node_builds_the_envs(tm
 
 def test_evaluate_and_walk_take_an_actuator(tmp_path):
     from exo_gait.evaluation.evaluate import walk_rollouts
-    from exo_gait.experiments.walks import walk_command
+    from exo_gait.evaluation.walks import walk_command
 
     path = _device_policy_file(tmp_path)
     from exo_gait.learning.policy_file import load_policy_file

@@ -31,7 +31,7 @@ def test_the_mp4_opens_with_the_expected_frame_count(tmp_path, renderer):
 def test_a_gif_is_written_with_pillow(tmp_path):
     from PIL import Image
 
-    from exo_gait.evaluation.animate import animate
+    from exo_gait.experiments.animate import animate
 
     out = animate("healthy", tmp_path / "g.gif", duration=0.4, fps=10, renderer="sticks", size=(300, 200))
     with Image.open(out["out"]) as gif:
@@ -41,7 +41,7 @@ def test_a_gif_is_written_with_pillow(tmp_path):
 def test_overlay_shows_each_gait_at_the_sample_dtw_matches_to_the_healthy_time(tmp_path):
     """A gait that is the healthy one delayed by 0.2 s is drawn 0.2 s ahead of the running healthy
     time: the alignment undoes the delay (away from the ends)."""
-    from exo_gait.evaluation.animate import animate, dtw_aligned, walk_gaits
+    from exo_gait.experiments.animate import animate, dtw_aligned, walk_gaits
 
     healthy = walk_gaits("healthy", None, 2.0)["healthy"]
     delayed = np.concatenate([np.repeat(healthy[:1], 20, axis=0), healthy[:-20]])
@@ -55,7 +55,7 @@ def test_overlay_shows_each_gait_at_the_sample_dtw_matches_to_the_healthy_time(t
 
 
 def test_gl_backend_is_the_first_that_opens_and_none_falls_back_to_sticks(monkeypatch):
-    import exo_gait.evaluation.animate as animate_module
+    import exo_gait.experiments.animate as animate_module
 
     monkeypatch.delenv("MUJOCO_GL", raising=False)
     monkeypatch.setattr(animate_module.sys, "modules", {k: v for k, v in sys.modules.items() if k != "mujoco"})
@@ -64,7 +64,7 @@ def test_gl_backend_is_the_first_that_opens_and_none_falls_back_to_sticks(monkey
 
 
 def test_the_module_leaves_mujoco_unimported_until_its_gl_backend_is_chosen():
-    code = ("import sys, exo_gait.evaluation.animate as a; before = 'mujoco' in sys.modules; "
+    code = ("import sys, exo_gait.experiments.animate as a; before = 'mujoco' in sys.modules; "
             "from exo_gait.physics.model import DOF_NAMES; print(before, a.PELVIS_TX == DOF_NAMES.index('pelvis_tx'))")
     probe = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert probe.stdout.split() == ["False", "True"], probe.stderr[-2000:]

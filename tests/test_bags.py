@@ -468,8 +468,8 @@ def test_a_bad_crc_is_named_as_such_not_as_truncation_or_any_damage(tmp_path):
 
 def test_a_bad_crc_before_the_cut_of_a_truncated_file_is_not_taken_for_the_cut(tmp_path):
     """Reading a truncated file's complete messages stops at the cut only: a chunk with a bad CRC
-    before it raises BagError naming the CRC (before, its messages and every later one were dropped
-    silently and the file called truncated)."""
+    before it raises BagError naming the CRC, rather than dropping its messages and every later one
+    silently and calling the file truncated."""
     path = _truncated_bag(tmp_path, n=100, keep=1.0)
     mcap_file, chunks = _with_crcs(path)
     data = mcap_file.read_bytes()

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from exo_gait.experiments import matrix_report as mr
+from exo_gait.experiments import matrix_tables as mt
 from exo_gait.experiments.doc_tables import section
 
 REPO = Path(__file__).resolve().parents[1]
@@ -20,11 +20,12 @@ MATRIX = REPO / "docs" / "results" / "matrix.json"
 RECORDS = json.loads(MATRIX.read_text())
 MATRICES = ["matrix.json", "matrix_hyfydy.json"]
 """The matrices whose headline tables README.md holds: the adapted controllers (previous physics) and
-the thesis's setting (#30), each section's marker naming its file."""
+the thesis's setting (default physics), each section's marker naming its file."""
 README = REPO / "README.md"
 RESULTS_DOC = REPO / "docs" / "results.md"
-LINKED_DOCS = ["README.md", "docs/ros.md", "docs/learning.md", "docs/results.md", "docs/gaits.md",
-               "docs/hardware_contract.md"]
+LINKED_DOCS = ["README.md", "docs/ros.md", "docs/learning.md", "docs/results.md", "docs/hardware_contract.md",
+               "params/policies/README.md", "docs/notebook/README.md", "docs/notebook/gaits.md",
+               "docs/notebook/policies.md"]
 
 
 def _records(algorithm: str, condition: str, experiment: str) -> list[dict]:
@@ -38,12 +39,12 @@ def _dtw(record: dict, kind: str) -> float:
 @pytest.mark.parametrize("matrix", MATRICES)
 def test_readme_results_table_is_the_rendering_of_the_matrix_records(matrix):
     records = json.loads((REPO / "docs" / "results" / matrix).read_text())
-    assert section(README.read_text(), mr.HEADLINE_TAG, f"--matrix docs/results/{matrix} ") == \
-        mr.headline_table(records, mr.load_thesis_numbers()).strip("\n")
+    assert section(README.read_text(), mt.HEADLINE_TAG, f"--matrix docs/results/{matrix} ") == \
+        mt.headline_table(records, mt.load_thesis_numbers()).strip("\n")
 
 
 def test_results_doc_records_table_is_the_rendering_of_the_matrix_records():
-    assert section(RESULTS_DOC.read_text(), mr.RECORDS_TAG) == mr.records_table(RECORDS).strip("\n")
+    assert section(RESULTS_DOC.read_text(), mt.RECORDS_TAG) == mt.records_table(RECORDS).strip("\n")
 
 
 def test_readme_results_table_cells_are_the_records_over_seeds_beside_the_thesis():
@@ -51,10 +52,10 @@ def test_readme_results_table_cells_are_the_records_over_seeds_beside_the_thesis
     pathological DTW, corrected DTW mean ± std over seeds (ddof 0), both ratios, falls over all
     rollouts; the ratio only where neither gait fell (else why not), a falling patient's cell with
     its falls; the rows are GAIL+GP on Table 5.2's patient and VAIL+GP on Tables 5.3 and 5.6's."""
-    thesis = {(t["id"], r["algorithm"], r["condition"]): r for t in mr.load_thesis_numbers() for r in t["rows"]}
+    thesis = {(t["id"], r["algorithm"], r["condition"]): r for t in mt.load_thesis_numbers() for r in t["rows"]}
     experiments = {"5.2": "single", "5.3": "unified", "5.6": "zero_shot"}
     rows = [[c.strip() for c in line.split("|")[1:-1]]
-            for line in section(README.read_text(), mr.HEADLINE_TAG, "--matrix docs/results/matrix.json ").splitlines()[2:]]
+            for line in section(README.read_text(), mt.HEADLINE_TAG, "--matrix docs/results/matrix.json ").splitlines()[2:]]
     assert [r[1] for r in rows] == ["`short_hamstring`", "`short_hamstring`", "`weak_hamstring`", "`weak_iliopsoas`",
                                     "`short_hamstring_0.9`", "`weak_hamstring_0.4`",
                                     "`weak_hamstring_0.8+short_hamstring_0.9`", "`short_iliopsoas_0.7`"]
@@ -100,7 +101,7 @@ def test_results_doc_readings_hold_in_the_records():
         assert len(recs) == 3 and all(improves(r) == better for r in recs), condition
     lstm = [r for r in RECORDS if r["algorithm"] == "gail_lstm_gp"]
     assert len(lstm) == 7 and not any(improves(r) for r in lstm)
-    thesis_lstm = next(t for t in mr.load_thesis_numbers() if t["id"] == "5.4")["rows"]
+    thesis_lstm = next(t for t in mt.load_thesis_numbers() if t["id"] == "5.4")["rows"]
     assert all(r["corrected"]["dtw"]["mean"] > r["pathological"]["dtw"]["mean"] for r in thesis_lstm)
     # the same VAIL policy on the healthy reflex set keeps short_hamstring_0.9 up; on its own set it falls
     healthy_set = json.loads((REPO / "docs" / "results" / "healthy_controller" / "short_hamstring_0.9.json").read_text())
@@ -115,7 +116,7 @@ def test_report_rewrites_the_docs_tables_from_the_records(tmp_path, capsys):
     from exo_gait.cli import main
 
     docs = []
-    for path, tag in ((README, mr.HEADLINE_TAG), (RESULTS_DOC, mr.RECORDS_TAG)):
+    for path, tag in ((README, mt.HEADLINE_TAG), (RESULTS_DOC, mt.RECORDS_TAG)):
         text = path.read_text()
         stale = text
         for matrix in MATRICES:  # README holds one table per matrix; docs/results.md the first only

@@ -225,7 +225,7 @@ def test_gait_stats_of_an_old_trace_without_muscle_states_gives_nan_effort():
     assert s.peak_vertical_grf_bw == pytest.approx(0.6)  # leg_load without GRF vectors
     assert s.exo_positive_work_j == 0.0 and s.exo_negative_work_j == 0.0
     assert s.grf_measure == 0.0
-    # the old fields keep their meaning
+    # the leg_load statistics keep their meaning
     assert s.peak_grf_bw == pytest.approx(0.6)
     fields = {f.name for f in dataclasses.fields(s)}
     assert {"cost_of_transport", "grf_measure", "double_support_s", "exo_negative_work_j"} <= fields
@@ -234,7 +234,7 @@ def test_gait_stats_of_an_old_trace_without_muscle_states_gives_nan_effort():
 @pytest.fixture(scope="module")
 def healthy_walk():
     from exo_gait.control.reflex_params import load_params, reflex_file_for
-    from exo_gait.control.walker import Walker, walk
+    from exo_gait.rollout.walker import Walker, walk
 
     walker = Walker(["healthy"], load_params(reflex_file_for("healthy")))
     walker.reset()

@@ -19,7 +19,7 @@ from exo_gait.evaluation.evaluate import (
     run_evaluation,
 )
 from exo_gait.evaluation.metrics import dtw, mse
-from exo_gait.experiments.walks import record_bag, walk_conditions
+from exo_gait.evaluation.walks import record_bag, walk_conditions
 
 REPO = Path(__file__).resolve().parents[1]
 DURATION = 2.0

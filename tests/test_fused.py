@@ -1,20 +1,21 @@
-"""The fused physics step (exo_gait/physics/fused.py) against the per-step path it replaces."""
+"""The walker's step kernel (exo_gait/rollout/kernel.py) fused into MuJoCo's step (rollout/fused.py)
+against the same kernel run before each one-step batch call (the stepped path)."""
 import mujoco
 import numpy as np
 import pytest
 
 from exo_gait.control.reflex_params import GH2010, load_params, reflex_file_for
-from exo_gait.control.walker import WalkConfig, Walker, walk
 from exo_gait.physics.sim import SimConfig
+from exo_gait.rollout.walker import WalkConfig, Walker, walk
 
 CONDITIONS = ["healthy", "short_hamstring", "weak_hamstring", "healthy", "weak_iliopsoas", "healthy"]
 
 
-def walker(persistent=True, delay_jitter=0.0, nthread=2) -> Walker:
+def walker(persistent=True, delay_jitter=0.0, nthread=2, fused=True) -> Walker:
     params = np.stack([load_params(reflex_file_for(c)) for c in CONDITIONS])
     params[3, GH2010.index("liftoff_fade_load")] = 0.4  # one walk with the trailing vasti fading
     config = WalkConfig(init_noise=0.01, sim=SimConfig(nthread=nthread, persistent=persistent),
-                        delay_jitter=delay_jitter, jitter_seed=5)
+                        delay_jitter=delay_jitter, jitter_seed=5, fused=fused)
     w = Walker(CONDITIONS, params, config)
     w.reset(None, np.random.default_rng(3))
     w.push([1, 4], 0.4, [15.0, -15.0])
@@ -34,12 +35,12 @@ def torques(k: int) -> np.ndarray:
 
 
 def test_a_fused_period_is_bit_identical_to_ten_steps():
-    fused, stepped = walker(), walker()
+    fused, stepped = walker(), walker(fused=False)
     for k in range(80):  # 0.8 s: pushes, gait-state changes, exo torques
         fused.advance(torques(k), 10)
         for _ in range(10):
             stepped.step(torques(k))
-    assert fused._fused is not None  # the fused path ran
+    assert fused._fused and stepped._fused is False  # each path ran
     walking = ~stepped.fallen
     assert walking.sum() >= 3
     a, b = state(fused), state(stepped)
@@ -51,7 +52,7 @@ def test_a_fused_period_is_bit_identical_to_ten_steps():
 
 
 def test_a_non_finite_torque_fails_only_its_simulation():
-    fused, stepped = walker(), walker()
+    fused, stepped = walker(), walker(fused=False)
     bad = torques(0)
     bad[2, 1] = np.nan
     fell = fused.advance(bad, 10)
@@ -63,22 +64,141 @@ def test_a_non_finite_torque_fails_only_its_simulation():
     assert np.isfinite(fused.sim._qpos).all()
 
 
-def test_delay_jitter_and_shared_mjdata_fall_back_to_the_step_path():
-    for make in (lambda: walker(delay_jitter=0.002), lambda: walker(persistent=False)):
-        a, b = make(), make()
-        for k in range(20):
+def test_a_non_finite_excitation_neutralizes_the_torque_too_on_both_paths():
+    """A NaN gain makes one simulation's excitations NaN: on both paths it gets minimal
+    excitations and no exoskeleton torque, is reported as diverged, and the others go on."""
+    walkers = []
+    for fused in (True, False):
+        w = walker(fused=fused)
+        params = w.params.copy()
+        params[2, GH2010.index("S00111.soleus.KF")] = np.nan
+        w.set_params(params)
+        fell = w.advance(np.full((len(CONDITIONS), 4), 20.0), 10)
+        assert list(fell) == [2] and w.fallen[2]
+        assert np.all(w.sim.exo_torque[2] == 0.0) and np.all(w.sim._ctrl[2, 14:] == 0.0)
+        assert np.all(w.sim.excitation[2] == 0.01)
+        assert np.all(w.sim.exo_torque[np.arange(len(CONDITIONS)) != 2] == 20.0)
+        walkers.append(w)
+    others = np.arange(len(CONDITIONS)) != 2
+    a, b = (state(w) for w in walkers)
+    for key in a:
+        assert np.array_equal(a[key][others], b[key][others]), key
+
+
+def test_the_physics_half_neutralizes_a_non_finite_excitation_as_the_walker_does():
+    from exo_gait.physics.sim import BatchSim
+
+    sim = BatchSim(2)
+    excitation = np.full((2, 14), 0.05)
+    excitation[1, 3] = np.nan
+    assert sim.step(excitation, np.full((2, 4), 10.0)).tolist() == [1]
+    assert np.all(sim.exo_torque[1] == 0.0) and np.all(sim.excitation[1] == 0.01)
+    assert np.all(sim.exo_torque[0] == 10.0)
+
+
+def test_delay_jitter_runs_fused_bit_identical_to_the_stepped_path():
+    a, b = walker(delay_jitter=0.002), walker(delay_jitter=0.002, fused=False)
+    for k in range(20):
+        a.advance(torques(k), 10)
+        for _ in range(10):
+            b.step(torques(k))
+    assert a._fused and b._fused is False
+    sa, sb = state(a), state(b)
+    for key in sa:
+        assert np.array_equal(sa[key], sb[key]), key
+
+
+def test_shared_mjdata_takes_the_stepped_path():
+    a, b = walker(persistent=False), walker()
+    for k in range(20):
+        a.advance(torques(k), 10)
+        b.advance(torques(k), 10)
+    assert a._fused is False and b._fused
+    assert np.array_equal(state(a)["qpos"], state(b)["qpos"])
+
+
+def test_another_model_steps_untouched_beside_a_fused_walk_in_another_thread():
+    """The callback is process-wide; a user's model stepped in another thread while a fused walk
+    runs must neither crash (its userdata is not read: it has none) nor change."""
+    import threading
+
+    xml = '<mujoco><worldbody><body pos="0 0 1"><freejoint/><geom size="0.1" mass="1"/></body></worldbody></mujoco>'
+
+    def fall(m, nstep=4000):
+        d = mujoco.MjData(m)
+        d.qvel[:] = [0.3, 0.0, 0.0, 0.1, 0.2, 0.0]
+        for _ in range(nstep):
+            mujoco.mj_step(m, d)
+        return d.qpos.copy()
+
+    m = mujoco.MjModel.from_xml_string(xml)
+    alone = fall(m)
+    beside = {}
+    thread = threading.Thread(target=lambda: beside.update(q=fall(m)))
+    a, b = walker(), walker(fused=False)
+    thread.start()
+    for k in range(30):
+        a.advance(torques(k), 10)
+        b.advance(torques(k), 10)
+    thread.join()
+    assert np.array_equal(beside["q"], alone)
+    sa, sb = state(a), state(b)
+    for key in sa:
+        assert np.array_equal(sa[key], sb[key]), key
+    assert mujoco.get_mjcb_control() is None
+
+
+def test_a_callback_of_the_users_is_left_in_place_and_the_walk_steps():
+    """A C control callback a user installed stays installed and keeps being called; the walk
+    then takes the stepped path, with the same result."""
+    import numba as nb
+    from numba import types
+
+    from exo_gait.rollout.kernel import i64_ptr
+
+    calls = np.zeros(1, dtype=np.int64)
+    address = calls.ctypes.data
+
+    @nb.cfunc(types.void(types.intp, types.intp))
+    def mine(m, d):
+        nb.carray(i64_ptr(address), (1,))[0] += 1
+
+    a, b = walker(), walker(fused=False)
+    mujoco.set_mjcb_control(mine.ctypes)
+    installed = mujoco.get_mjcb_control()
+    try:
+        for k in range(3):
             a.advance(torques(k), 10)
-            for _ in range(10):
-                b.step(torques(k))
-        assert a._fused is None
-        assert np.array_equal(state(a)["qpos"], state(b)["qpos"])
+            b.advance(torques(k), 10)
+        assert mujoco.get_mjcb_control() == installed
+    finally:
+        mujoco.set_mjcb_control(None)
+    assert calls[0] == 2 * 3 * 10 * len(CONDITIONS)  # every physics step of both walkers
+    assert np.array_equal(state(a)["qpos"], state(b)["qpos"])
+
+
+def test_two_walkers_in_two_threads_share_the_callback():
+    import threading
+
+    a, b = walker(nthread=1), walker(nthread=1)
+    ref = walker(fused=False, nthread=1)
+    for k in range(20):
+        ref.advance(torques(k), 10)
+    threads = [threading.Thread(target=lambda w=w: [w.advance(torques(k), 10) for k in range(20)]) for w in (a, b)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for w in (a, b):
+        assert np.array_equal(state(w)["qpos"], state(ref)["qpos"])
+    assert mujoco.get_mjcb_control() is None
 
 
 @pytest.mark.parametrize("nthread", [1, 2])
 def test_walk_records_the_same_gait_fused_and_stepped(nthread):
-    """walk() advances one record period per call; a shared-mjData batch takes the step path."""
-    runs = [walk(walker(persistent=p, nthread=nthread), 1.5, exo_policy=lambda obs: 5.0 * np.tanh(obs[:, 3:7]))
-            for p in (True, False)]
+    """walk() advances one record period per call, fused or stepped."""
+    runs = [walk(walker(fused=f, nthread=nthread), 1.5, exo_policy=lambda obs: 5.0 * np.tanh(obs[:, 3:7]))
+            for f in (True, False)]
     fast, slow = runs
     assert np.array_equal(fast.fall_time, slow.fall_time, equal_nan=True)
     walking = ~fast.fell
@@ -88,17 +208,16 @@ def test_walk_records_the_same_gait_fused_and_stepped(nthread):
 
 
 def test_an_unknown_mjdata_layout_falls_back_to_the_step_path_with_a_warning(monkeypatch):
-    import exo_gait.physics.fused as fused
+    import exo_gait.rollout.fused as fused
 
     def unknown():
         raise RuntimeError("fused step: mjData fields ['qpos'] not found")
 
     monkeypatch.setattr(fused, "mjdata_offsets", unknown)
-    a, b = walker(), walker()
-    with pytest.warns(UserWarning, match="walking with Walker.step instead"):
+    a, b = walker(), walker(fused=False)
+    with pytest.warns(UserWarning, match="walking on the stepped path instead"):
         a.advance(torques(0), 10)
-    for _ in range(10):
-        b.step(torques(0))
+    b.advance(torques(0), 10)
     assert a._fused is False
     assert np.array_equal(state(a)["qpos"], state(b)["qpos"])
 
@@ -108,7 +227,7 @@ def test_an_unknown_mjdata_layout_falls_back_to_the_step_path_with_a_warning(mon
 @pytest.fixture
 def fresh_layout():
     """The validated offsets are cached per process: recompute them in this test and after it."""
-    import exo_gait.physics.fused as fused
+    import exo_gait.rollout.fused as fused
 
     fused._validated_offsets.cache_clear()
     yield fused
@@ -120,6 +239,18 @@ def advance_or_step(fused_walker, stepped_walker, periods=5):
         fused_walker.advance(torques(k), 10)
         for _ in range(10):
             stepped_walker.step(torques(k))
+
+
+def assert_falls_back_to_the_stepped_path() -> None:
+    """A fused walker that cannot trust the mjData layout warns, takes the stepped path and walks
+    exactly as a stepped walker does."""
+    a, b = walker(), walker(fused=False)
+    with pytest.warns(UserWarning, match="walking on the stepped path instead"):
+        advance_or_step(a, b)
+    assert a._fused is False
+    sa, sb = state(a), state(b)
+    for key in sa:
+        assert np.array_equal(sa[key], sb[key]), key
 
 
 def test_the_offsets_are_the_public_headers_layout(fresh_layout):
@@ -151,13 +282,7 @@ def test_an_unvalidated_mujoco_version_walks_the_step_path_reading_nothing(fresh
     monkeypatch.setattr(fused, "mjdata_layout", no_probe)
     with pytest.raises(RuntimeError, match="not a version"):
         fused.mjdata_offsets()
-    a, b = walker(), walker()
-    with pytest.warns(UserWarning, match="walking with Walker.step instead"):
-        advance_or_step(a, b)
-    assert a._fused is False
-    sa, sb = state(a), state(b)
-    for key in sa:
-        assert np.array_equal(sa[key], sb[key]), key
+    assert_falls_back_to_the_stepped_path()
     assert mujoco.get_mjcb_control() is None
 
 
@@ -173,17 +298,11 @@ def test_a_layout_the_probe_refutes_walks_the_step_path(fresh_layout, monkeypatc
     monkeypatch.setattr(fused, "mjdata_layout", swapped)
     with pytest.raises(RuntimeError, match="mjData.qpos is not at byte"):
         fused.mjdata_offsets()
-    a, b = walker(), walker()
-    with pytest.warns(UserWarning, match="walking with Walker.step instead"):
-        advance_or_step(a, b)
-    assert a._fused is False
-    sa, sb = state(a), state(b)
-    for key in sa:
-        assert np.array_equal(sa[key], sb[key]), key
+    assert_falls_back_to_the_stepped_path()
 
 
 def test_userdata_holds_a_context_slot_not_an_address():
-    import exo_gait.physics.fused as fused
+    import exo_gait.rollout.fused as fused
 
     w = walker()
     w.advance(torques(0), 10)
@@ -224,7 +343,7 @@ def test_a_drive_in_the_fused_step_is_bit_identical_to_stepping_it(kind):
     some simulations in mid-walk, and periods with only some simulations active."""
     from exo_gait.control import actuator
 
-    fused, stepped = walker(), walker()
+    fused, stepped = walker(), walker(fused=False)
     (fd, fdraw), (sd, sdraw) = _drive(kind, fused), _drive(kind, stepped)
     period = int(round(0.01 / fused.sim.config.dt))
     assert fd.lag.max() > period  # commands still in flight at a period's end
@@ -261,7 +380,7 @@ def test_a_drive_in_the_fused_step_is_bit_identical_to_stepping_it(kind):
 def test_a_non_finite_drive_torque_fails_only_its_simulation_on_both_paths():
     from exo_gait.control import actuator
 
-    fused, stepped = walker(), walker()
+    fused, stepped = walker(), walker(fused=False)
     (fd, _), (sd, _) = _drive("realistic", fused), _drive("realistic", stepped)
     bad = torques(0)
     bad[2, 1] = np.nan
@@ -299,7 +418,7 @@ def test_an_ideal_drive_keeps_the_walkers_own_path(monkeypatch):
     assert not ideal.last.any()  # and the ideal state untouched, as before
 
 
-@pytest.mark.parametrize("make", [lambda: walker(delay_jitter=0.002), lambda: walker(persistent=False)])
+@pytest.mark.parametrize("make", [lambda: walker(fused=False), lambda: walker(persistent=False)])
 def test_a_drive_without_the_fused_step_walks_the_stepped_path(make):
     from exo_gait.control import actuator
 
@@ -308,5 +427,5 @@ def test_a_drive_without_the_fused_step_walks_the_stepped_path(make):
     for k in range(4):
         actuator.advance(a, da, torques(k), 10)
         actuator.advance_by_steps(b, db, torques(k), 10)
-    assert a._fused is None
+    assert a._fused is False
     assert np.array_equal(state(a)["qpos"], state(b)["qpos"]) and np.array_equal(da.last, db.last)

@@ -7,12 +7,12 @@ import numpy as np
 import pytest
 
 from exo_gait.bags import read_gait_bag
-from exo_gait.control.optimize import Evaluator, OptimizeConfig, run_optimization
 from exo_gait.control.reflex_params import GH2010, load_init_state, load_params
-from exo_gait.control.walker import INITIAL_LOAD, PELVIS_TY, Walker, WalkTrace, walk
 from exo_gait.evaluation.gait_stats import ObjectiveWeights, gait_stats, objective
-from exo_gait.experiments.walks import Push, record_bag, walk_command, walk_conditions
+from exo_gait.evaluation.walks import Push, record_bag, walk_command, walk_conditions
+from exo_gait.experiments.optimize import Evaluator, OptimizeConfig, run_optimization
 from exo_gait.physics.model import DOF_NAMES
+from exo_gait.rollout.walker import INITIAL_LOAD, PELVIS_TY, Walker, WalkTrace, walk
 
 HEALTHY = "params/reflex/healthy.yaml"
 
@@ -207,7 +207,7 @@ def test_a_recorded_bag_holds_the_walk_exactly(tmp_path):
 
 
 def test_a_push_acts_for_its_duration_from_its_time_and_a_reset_clears_it(healthy_params):
-    from exo_gait.control.walker import PUSH_DURATION
+    from exo_gait.rollout.walker import PUSH_DURATION
 
     w = Walker(["healthy"] * 2, healthy_params)
     w.reset()
@@ -252,7 +252,8 @@ def test_a_hard_push_backward_makes_the_gait_fall_and_a_gentle_one_does_not():
 
 
 def test_robustness_counts_falls_per_seed():
-    from exo_gait.experiments.walks import parse_seeds, robustness_command
+    from exo_gait.evaluation.walks import parse_seeds
+    from exo_gait.experiments.robustness import robustness_command
 
     assert parse_seeds("1-3,7") == [1, 2, 3, 7]
     with pytest.raises(ValueError, match="A-B"):
@@ -268,7 +269,7 @@ def test_proximity_term_picks_the_candidate_nearest_the_reference(tmp_path):
                   rel_std=0.3, seed=1)
     free = run_optimization(OptimizeConfig(out=str(tmp_path / "free.yaml"), **common), quiet=True)
     near = run_optimization(OptimizeConfig(out=str(tmp_path / "near.yaml"), proximity=1e6, **common), quiet=True)
-    from exo_gait.control.optimize import optimized_names
+    from exo_gait.experiments.optimize import optimized_names
 
     idx = [GH2010.index(n) for n in optimized_names()]
     ref = load_params(HEALTHY)[idx]
@@ -311,3 +312,35 @@ def test_strike_terms_score_the_sink_speed_and_knee_flexion_at_heel_strike_only_
     assert objective(s, ObjectiveWeights())["strike"] == 0.0  # off by default: old scores are unchanged
     w = ObjectiveWeights(strike_sink=100.0, strike_knee=2.0, strike_knee_max_deg=5.0)
     assert objective(s, w)["strike"] == pytest.approx(100.0 * (0.3 - 0.25) + 2.0 * (s.strike_knee_flexion_deg - 5.0))
+
+
+def test_a_perturbed_walk_is_the_body_its_drawn_muscles_name_and_each_generation_draws_anew():
+    """--perturb-walks: each of the K bodies around the condition walks exactly as the spec string
+    of its drawn factors does as a --model (same score, same falls), and the next generation draws
+    other muscles; the condition's own walks keep theirs."""
+    from exo_gait.learning.randomization import GROUP_OF, muscle_factors
+    from exo_gait.physics.model import MUSCLE_GROUPS
+
+    common = dict(out="unused.yaml", popsize=2, duration=1.0, t_start=0.2, nthread=1, variants=1,
+                  init="params/reflex/healthy.yaml", seed=4)
+    pop = np.stack([load_params("params/reflex/healthy.yaml")] * 2) * np.array([[1.0], [1.01]])
+    perturbed = Evaluator(OptimizeConfig(perturb_walks=1, perturb_fmax=0.4, perturb_lopt=0.1, **common))
+    totals, parts = perturbed(pop, generation=0)
+    rng = np.random.default_rng((4, 0, 7))
+    fmax, lopt = muscle_factors(rng, 1, 0.4)[0], muscle_factors(rng, 1, 0.1)[0]
+    spec = "+".join(f"{g}.{field}={float(factors[list(GROUP_OF).index(k)])!r}" for k, g in enumerate(MUSCLE_GROUPS)
+                    for field, factors in (("fmax", fmax), ("lopt", lopt)))
+    explicit_totals, explicit_parts = Evaluator(OptimizeConfig(models=(spec,), **common))(pop, generation=0)
+    np.testing.assert_array_equal(totals, explicit_totals)
+    assert [p["perturbed"] for p in parts] == [p[spec] for p in explicit_parts]
+    assert [p["perturbed.fell"] for p in parts] == [p[f"{spec}.fell"] for p in explicit_parts]
+    muscles = perturbed.walker.sim.muscles.params
+    ids = np.flatnonzero(perturbed.perturbed_body >= 0)
+    first = muscles.fmax[ids].copy()
+    np.testing.assert_array_equal(muscles.fmax[ids], perturbed.nominal.fmax[ids] * fmax)  # every candidate alike
+    perturbed(pop, generation=1)
+    assert not np.array_equal(muscles.fmax[ids], first)
+    own = np.flatnonzero(perturbed.perturbed_body < 0)
+    np.testing.assert_array_equal(muscles.fmax[own], perturbed.nominal.fmax[own])
+    with pytest.raises(ValueError, match="perturb_fmax or perturb_lopt"):
+        OptimizeConfig(out="unused.yaml", perturb_walks=2)

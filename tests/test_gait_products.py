@@ -1,10 +1,10 @@
-"""The committed gaits do what docs/gaits.md says. docs/gaits.md is the previous physics' (MuJoCo's
+"""The committed gaits do what docs/notebook/gaits.md says. docs/notebook/gaits.md is the previous physics' (MuJoCo's
 contact, Geyer-Herr muscles; `--physics mujoco`): a robust healthy reflex-only gait at 1.2 ± 0.1 m/s
 that keeps walking under initial-state noise, delay jitter and pushes, patients on their adapted
 reflex sets (params/reflex/mujoco/) that walk 20 s and differ from it, and bags (bags/mujoco/) that
 hold exactly those walks. The bags of the default physics (bags/) are checked here too: each is the
 walk of its condition on the healthy set, to its fall. The normal suite checks the robustness claims
-on a few seeds; `-m benchmark` on the full counts of docs/gaits.md."""
+on a few seeds; `-m benchmark` on the full counts of docs/notebook/gaits.md."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -15,13 +15,13 @@ import pytest
 from exo_gait.bags import read_gait_bag
 from exo_gait.demo import gait_observations
 from exo_gait.evaluation.metrics import dtw
+from exo_gait.evaluation.walks import walk_conditions
 from exo_gait.experiments import gait_analysis as ga
-from exo_gait.experiments.walks import walk_conditions
 from exo_gait.physics.impairments import PATIENT_CONDITIONS
 from exo_gait.physics.sim import observation
 
 REPO = Path(__file__).resolve().parents[1]
-PHYSICS = "mujoco"  # docs/gaits.md's physics
+PHYSICS = "mujoco"  # docs/notebook/gaits.md's physics
 BAGS = REPO / "bags" / "mujoco"
 HEALTHY_SET = "params/reflex/mujoco/healthy.yaml"
 HEALTHY_SEEDS = [None, 1, 2, 3, 4, 5]
@@ -45,14 +45,14 @@ def test_healthy_gait_walks_at_1_2_m_s_symmetrically(healthy_walks):
 
 def test_healthy_gait_forces_and_ranges_are_those_docs_gaits_md_states(healthy_walks):
     for s in healthy_walks.stats:
-        assert s.peak_grf_bw <= 1.9  # docs/gaits.md: 1.84-1.88 BW, above the 1.5 BW target (not met yet)
+        assert s.peak_grf_bw <= 1.9  # docs/notebook/gaits.md: 1.84-1.88 BW, above the 1.5 BW target (not met yet)
         assert 30.0 <= s.hip_range_deg <= 50.0
         assert 50.0 <= s.knee_swing_flexion_deg <= 70.0
         assert 20.0 <= s.ankle_range_deg <= 40.0
 
 
 def _falls(seeds, noise=0.0, delay_jitter=0.0, duration=30.0):
-    from exo_gait.experiments.walks import robustness_command
+    from exo_gait.experiments.robustness import robustness_command
 
     return robustness_command("healthy", seeds=seeds, noise=noise, duration=duration, delay_jitter=delay_jitter,
                               physics=PHYSICS)
@@ -60,11 +60,11 @@ def _falls(seeds, noise=0.0, delay_jitter=0.0, duration=30.0):
 
 def test_healthy_gait_walks_under_delay_jitter_and_initial_noise_few_seeds():
     assert _falls("1-4", delay_jitter=0.002, duration=20.0)["falls"] == 0
-    assert _falls("4-7", noise=0.03, duration=10.0)["falls"] == 0  # seeds 4-7 all walk (docs/gaits.md)
+    assert _falls("4-7", noise=0.03, duration=10.0)["falls"] == 0  # seeds 4-7 all walk (docs/notebook/gaits.md)
 
 
 def test_healthy_gait_survives_10_ns_pushes_at_every_phase():
-    from exo_gait.experiments.walks import robustness_command
+    from exo_gait.experiments.robustness import robustness_command
 
     r = robustness_command("healthy", seeds="1", noise=0.0, duration=8.0, pushes=[10.0], push_time=4.0, physics=PHYSICS)
     assert r["largest_push_survived_ns"] == 10.0
@@ -130,7 +130,7 @@ def test_default_physics_bag_is_the_walk_of_the_healthy_set_to_its_fall(conditio
     np.testing.assert_allclose(rec.q[:n], walked.trace.q[0], atol=1e-9)
 
 
-# docs/gaits.md, "Patients": the seeds of 1-20 whose 30 s walk at 0.02 rad initial noise falls,
+# docs/notebook/gaits.md, "Patients": the seeds of 1-20 whose 30 s walk at 0.02 rad initial noise falls,
 # under each patient's committed reflex set (`exo-gait robustness --condition C --seeds 1-20
 # --noise 0.02 --duration 30`).
 PATIENT_FALLING_SEEDS = {
@@ -204,7 +204,7 @@ def test_weight_transfer_profile_refuses_a_walk_without_heel_strikes():
     (HEALTHY_SET, "liftoff_fade_load = 0.5", ("liftoff_fade_load", 0.5)),
 ])
 def test_weight_transfer_of_a_set_is_the_row_docs_gaits_md_states(path, label, vary, tmp_path):
-    table = (REPO / "docs" / "gaits.md").read_text()
+    table = (REPO / "docs" / "notebook" / "gaits.md").read_text()
     line = next(l for l in table.splitlines() if l.startswith(f"| {label} |"))
     reflex = REPO / path if vary is None else ga.with_gain(str(REPO / path), *vary, tmp_path)
     row = ga.row(reflex, label, seeds=0)
@@ -212,7 +212,7 @@ def test_weight_transfer_of_a_set_is_the_row_docs_gaits_md_states(path, label, v
 
 
 def test_the_tradeoff_figure_plots_every_measured_set_of_docs_gaits_md_once(tmp_path):
-    sets = ga.table_sets((REPO / "docs" / "gaits.md").read_text())
+    sets = ga.table_sets((REPO / "docs" / "notebook" / "gaits.md").read_text())
     labels = [s[0] for s in sets]
     assert labels[0] == "healthy.yaml (committed)" and sets[0][1:] == (1.14, 1.85, 2, 20)
     assert "healthy_c2_mean.yaml" in labels and "healthy.yaml" not in labels  # the committed set once
@@ -224,13 +224,13 @@ def test_the_tradeoff_figure_plots_every_measured_set_of_docs_gaits_md_once(tmp_
 
 
 def test_weight_transfer_profile_of_the_healthy_set_is_the_table_docs_gaits_md_states():
-    """The heel-strike course in docs/gaits.md ("What the peak is") from a fresh 10 s walk."""
+    """The heel-strike course in docs/notebook/gaits.md ("What the peak is") from a fresh 10 s walk."""
     from exo_gait.physics.sim import SimConfig
 
     table = ga.profile(ga.fine_walk(REPO / HEALTHY_SET), SimConfig(physics=PHYSICS).dt)
     assert table.shape == (len(ga.PROFILE_MS), len(ga.PROFILE_COLUMNS))
     assert table[ga.PROFILE_MS.index(-40), 0] == 0.0  # the leading foot is in the air before its strike
-    docs = (REPO / "docs" / "gaits.md").read_text().splitlines()
+    docs = (REPO / "docs" / "notebook" / "gaits.md").read_text().splitlines()
     lines = ga.profile_table(table)
     start = docs.index(lines[0])
     assert docs[start : start + len(lines)] == lines
@@ -239,7 +239,7 @@ def test_weight_transfer_profile_of_the_healthy_set_is_the_table_docs_gaits_md_s
 def test_cycle_noise_of_zero_leaves_the_walk_standing_and_noise_can_fell_it():
     """gait_analysis cycle-noise: moving the pelvis to the height where the unperturbed pose carries its
     own load changes nothing that matters (zero noise walks on), while noise at the same moment
-    fells some of the walks (the data of docs/gaits.md's "Noise on the cycle")."""
+    fells some of the walks (the data of docs/notebook/gaits.md's "Noise on the cycle")."""
     from exo_gait.control.reflex_params import load_params
 
     params = load_params(str(REPO / HEALTHY_SET))
@@ -252,6 +252,6 @@ def test_cycle_noise_of_zero_leaves_the_walk_standing_and_noise_can_fell_it():
 @pytest.mark.benchmark
 def test_cycle_noise_table_of_the_committed_set_is_the_one_docs_gaits_md_states():
     lines = ga.cycle_noise_table(str(REPO / HEALTHY_SET))
-    docs = [l.split("|")[1:5] for l in (REPO / "docs" / "gaits.md").read_text().splitlines()
+    docs = [l.split("|")[1:5] for l in (REPO / "docs" / "notebook" / "gaits.md").read_text().splitlines()
             if l.startswith("| SCONE's initial state |") or l.startswith("| 10.")]
     assert [l.split("|")[1:5] for l in lines[2:]] == docs[:11]

@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import dataclasses
+import json
+import time
 
 import numpy as np
 import pytest
@@ -483,7 +485,7 @@ def test_policy_file_acts_like_the_trained_mean(tmp_path):
 # ------------------------------------------------------------------------------- resume --
 @pytest.fixture(scope="module")
 def expert_bag(tmp_path_factory):
-    from exo_gait.experiments.walks import record_bag, walk_conditions
+    from exo_gait.evaluation.walks import record_bag, walk_conditions
 
     path = tmp_path_factory.mktemp("bags") / "healthy"
     return record_bag(walk_conditions(["healthy"], duration=2.0), 0, path)
@@ -556,6 +558,36 @@ def test_a_run_extended_on_resume_is_the_run_trained_that_long_and_other_changes
                      progress=False)
 
 
+def test_the_time_budget_accounts_for_the_run_s_wall_clock(tmp_path, expert_bag):
+    """timing.json (written at each checkpoint and at the end) splits the run's wall-clock into its
+    parts, which sum to it; a resumed run adds its sitting to the checkpoint's. Accounting only: no
+    speed is asserted."""
+    cfg = _tiny(expert_bag, eval_every=1, total_steps=3 * 8 * 4)
+    t0 = time.perf_counter()
+    first = train_config(cfg, run_dir=tmp_path / "run", max_updates=2, progress=False)
+    outer = time.perf_counter() - t0
+    report = json.loads((tmp_path / "run" / "timing.json").read_text())
+    assert report == first["timing"] and (report["updates"], report["steps"]) == (2, 64)
+    parts = report["parts"]
+    assert abs(sum(p["wall_s"] for p in parts.values()) - report["wall_s"]) < 0.01
+    assert 0.9 * outer - 0.05 < report["wall_s"] <= outer + 0.01
+    for part in ("setup", "rollout_env", "rollout_policy", "discriminator", "ppo", "eval", "checkpoint", "log"):
+        assert parts[part]["wall_s"] > 0 and parts[part]["cpu_s"] >= 0, part
+    assert report["cpu_s"] > 0 and report["run_queue_s"] >= 0
+    ck = torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=False)
+    assert set(ck["timing"]) == set(parts) and sum(ck["timing"].values()) <= report["wall_s"]
+    assert abs(sum(first["timing_s"].values()) - report["wall_s"]) < 0.01
+
+    t0 = time.perf_counter()
+    second = train_config(cfg, resume=True, run_dir=tmp_path / "run", progress=False)
+    outer = time.perf_counter() - t0
+    again = json.loads((tmp_path / "run" / "timing.json").read_text())
+    assert again == second["timing"] and again["updates"] == 3
+    before = sum(ck["timing"].values())
+    assert before + 0.9 * outer - 0.05 < again["wall_s"] <= before + outer + 0.01
+    assert again["parts"]["ppo"]["wall_s"] > parts["ppo"]["wall_s"]
+
+
 def test_the_healthy_model_trained_beside_a_patient_has_no_dtw_ratio(tmp_path, expert_bag):
     """Unassisted, the healthy model walks the expert's own gait (pathological DTW 0): its
     corrected/pathological ratio would be a number over zero (1e11 in the with_healthy cells' logs)
@@ -601,16 +633,21 @@ def test_set_overrides_nested_keys_and_the_run_saves_the_effective_config(tmp_pa
     assert saved == effective and result["updates"] == 2
 
 
-def test_bench_train_reports_end_to_end_env_only_and_shares(expert_bag, monkeypatch):
+@pytest.mark.parametrize("as_run", [False, True], ids=["updates", "as_run"])
+def test_bench_train_reports_end_to_end_env_only_and_shares(expert_bag, monkeypatch, as_run):
     from exo_gait.experiments.bench import train as bench
 
     monkeypatch.setattr(bench, "_expert_bag", lambda tmp: expert_bag)
     r = bench.run(updates=2, overrides=("env.nsim=4", "env.nthread=1", "rollout_steps=8", "ppo.hidden=[16, 16]",
-                                        "disc.hidden=[8, 8]", "disc.batch_size=16"))
+                                        "disc.hidden=[8, 8]", "disc.batch_size=16", "eval_every=1", "eval_seconds=0.1"),
+                  as_run=as_run)
     assert r["policy_steps"] == 2 * 8 * 4 and r["policy_steps_per_s"] > 0 and r["env_only_steps_per_s"] > 0
     assert r["env_ratio"] == pytest.approx(r["policy_steps_per_s"] / r["env_only_steps_per_s"], abs=1e-3)  # rounded
-    assert set(r["share"]) == {"rollout_env", "rollout_policy", "discriminator", "ppo", "other"}
+    measured = {"rollout_env", "rollout_policy", "discriminator", "ppo", "other"}
+    assert set(r["share"]) == (measured | {"eval", "checkpoint", "log"} if as_run else measured)
     assert sum(r["share"].values()) == pytest.approx(1.0, abs=0.01)
+    assert (r["timing"]["updates"], r["timing"]["steps"]) == (2, r["policy_steps"])  # the timed ones
+    assert r["env_only_seconds"] > 0 and "env only s" in bench.summary(r)
     from exo_gait.learning.train import bf16_native
 
     assert r["bf16"] == bf16_native()  # what the update ran in: the config asks for bf16

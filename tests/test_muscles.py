@@ -105,7 +105,7 @@ def test_chosen_scheme_does_not_chatter_where_explicit_euler_at_1ms_does():
     smooth = _stretch_run(nsub=4)
     explicit = _stretch_run(nsub=1)
     assert np.abs(np.diff(smooth, axis=0)).max() < 0.01  # < 1 % F_max per 1 ms step
-    assert np.abs(np.diff(explicit, axis=0)).max() > 0.05  # the failure mode docs/gaits.md, The previous physics, describes
+    assert np.abs(np.diff(explicit, axis=0)).max() > 0.05  # the failure mode docs/notebook/gaits.md, The previous physics, describes
 
 
 def test_halving_the_step_barely_changes_the_force():

@@ -57,9 +57,11 @@ def test_bad_and_stale_commands(graph_and_listener):
     assert {k: s["commands"][k] for k in ("accepted", "rejected", "clamped")} == \
         {"accepted": 2, "rejected": 2, "clamped": 1}, s
     log = graph.log("simulator")
-    # faults are counted and logged at most once a second: the first at once, the rest at the stop
-    assert "1 exo command(s) rejected and 0 clamped" in log and "expected 4 values" in log
-    assert "1 exo command(s) rejected and 1 clamped" in log
+    # faults are counted and logged at most once a (wall) second: the first at once, the others in
+    # the lines after it, however the host's load spreads them over seconds
+    counts = [(int(a), int(b)) for a, b in re.findall(r"(\d+) exo command\(s\) rejected and (\d+) clamped", log)]
+    assert counts[0] == (1, 0) and "expected 4 values" in log, log
+    assert (sum(a for a, _ in counts), sum(b for _, b in counts)) == (2, 1), counts
     assert "exceeds ±50.0 N·m" in log and "clamped to [50.0, 0.0, 0.0, -50.0]" in log
     assert "older than 0.05 s: zero exo torque" in log
 
@@ -92,10 +94,12 @@ def test_malformed_command_burst_leaves_the_realtime_walk_unaffected(graph_and_l
     assert 1 <= len(error_lines) <= s["wall_time"] + 2  # one line a (wall) second, not one per message
 
 
-def test_a_realtime_walk_starts_once_its_slow_starting_nodes_answer(graph_and_listener):
+@pytest.mark.parametrize("timed", [False, pytest.param(True, marks=pytest.mark.benchmark)])
+def test_a_realtime_walk_starts_once_its_slow_starting_nodes_answer(graph_and_listener, timed):
     """The simulator starts first; the reflex controller and a trained policy slow to configure
     (3,000 warm-up inferences, a second or more) after it. Step 0 waits for them, so the real-time
-    walk has a command in every control period from the first: none goes stale at the start."""
+    walk has the policy's command from its first step. timed (benchmark only: a real-time bound
+    that a loaded host can miss): a command in nearly every control period after it too."""
     graph, listener, clock = graph_and_listener
     policy = str(REPO / "params/policies/gail_gp_short_hamstring_s0.pt")
     duration = 2.0
@@ -109,8 +113,10 @@ def test_a_realtime_walk_starts_once_its_slow_starting_nodes_answer(graph_and_li
     periods = round(duration / 0.01)
     # a policy that had not answered step 0 would miss the periods of its load and warm-up (seconds)
     assert s["commands"]["first_s"] == 0.0, s["commands"]  # the policy's answer to step 0 is step 0's
-    assert s["commands"]["accepted"] >= periods - 3 and s["commands"]["rejected"] == 0, s["commands"]
+    assert s["commands"]["accepted"] >= 1 and s["commands"]["rejected"] == 0, s["commands"]
     assert s["sim_time"] == pytest.approx(duration)
+    if timed:  # after step 0 the commands come on the wall clock (zero-order hold)
+        assert s["commands"]["accepted"] >= periods - 3, s["commands"]
 
 
 @pytest.mark.parametrize("kill", [signal.SIGKILL])
@@ -137,29 +143,26 @@ def test_missing_reflex_controller_pauses_lockstep(graph_and_listener):
     graph.start("reflex_controller")
     graph.start("simulator", {"excitation_warn": 0.3})
     listener.spin_until(lambda: clock["t"] > 0.3, 90, "the lock-step graph to walk")
-    # a cold start may already have paused once at t = 0 before the controller matched: only a pause
-    # logged after the controller stops counts
     log_before = len(graph.log("simulator"))
-    graph.stop("reflex_controller")
-    paused = wait_for(lambda: re.search(r"lockstep paused at t = ([0-9.]+) s", graph.log("simulator")[log_before:]),
-                      20, "the pause warning")
-    # excitations still in flight from the stopped controller may carry it a few steps further;
-    # then sim time stands still: wait until /clock stops changing and check where it stood
-    standing = {"t": None, "since": 0}
+    graph.stop("reflex_controller")  # returns once its process has exited: no excitation comes after
+    # Excitations still in flight may carry the walk a few steps further, and a loaded host may pause
+    # and resume it before (a controller slow to answer for 0.3 s): the pause that counts is the one
+    # whose warning (every 2 s while paused) comes twice with the same sim time and nothing between
+    paused = r"lockstep paused at t = ([0-9.]+) s[^\n]*\n"
 
-    def stands_still() -> bool:
-        if clock["t"] != standing["t"]:
-            standing["t"], standing["since"] = clock["t"], 0
-        standing["since"] += 1
-        return standing["since"] > 50  # 50 spins of 10 ms without a new /clock
+    def standing_pause():
+        return re.search(paused + r"(?:(?!lockstep resumed).)*?lockstep paused at t = \1 s",
+                         graph.log("simulator")[log_before:], re.S)
 
-    listener.spin_until(stands_still, 30, "sim time to stand still")
-    # /clock goes out every 10 ms: the last one before the pause is at most 10 ms older
-    assert float(paused.group(1)) - 0.0101 <= clock["t"] <= float(paused.group(1)) + 0.1, \
-        f"lock-step went on without excitations: paused at {paused.group(1)} s, clock {clock['t']} s"
+    standing = wait_for(standing_pause, 30, "the pause warning twice at the same sim time")
+    at = float(standing.group(1))
+    # /clock goes out every 10 ms: the last one before the pause is at most 10 ms older, none after it
+    listener.spin_until(lambda: clock["t"] >= at - 0.0101, 30, f"the last /clock before t = {at} s")
+    assert clock["t"] <= at + 1e-9, f"lock-step went on without excitations: paused at {at} s, clock {clock['t']} s"
     assert graph.alive("simulator")
+    resumed_from = log_before + standing.end()
     graph.start("reflex_controller")
-    wait_for(lambda: "lockstep resumed" in graph.log("simulator")[log_before:], 60, "lock-step to resume")
+    wait_for(lambda: "lockstep resumed" in graph.log("simulator")[resumed_from:], 60, "lock-step to resume")
     assert advancing(listener, clock, 15.0)
     assert graph.stop("simulator") == 0
 
@@ -300,17 +303,32 @@ def test_the_player_retries_only_the_middlewares_refusal_and_a_wrong_message_rai
     """publish_waiting retries a publish the middleware refuses (RCLError: a full reliable queue)
     for up to PUBLISH_PATIENCE s; a fault of the player's own (a message of the wrong type) raises
     at once instead of being retried for 10 s."""
-    import time
+    from exo_gait.ros.bag_player import publish_waiting
+    from exo_gait.ros.rclpy_compat import RCLError
 
-    from exo_gait.ros.bag_player import PUBLISH_PATIENCE, publish_waiting
+    class Counted:
+        """A publisher that counts its publish calls and refuses the first `refusals` as a full
+        reliable queue does (RCLError)."""
+
+        def __init__(self, pub, refusals: int = 0):
+            self.pub, self.refusals, self.calls = pub, refusals, 0
+            self.topic_name = pub.topic_name
+
+        def publish(self, msg) -> None:
+            self.calls += 1
+            if self.calls <= self.refusals:
+                raise RCLError("cannot publish data")
+            self.pub.publish(msg)
 
     listener = Listener(domain_for("publish_waiting"))
     try:
         pub = listener.publisher(Float64MultiArray, "/publish_waiting")
-        assert publish_waiting(pub, Float64MultiArray(data=[1.0]), stop=False)
-        t0 = time.perf_counter()
+        refused = Counted(pub, refusals=3)
+        assert publish_waiting(refused, Float64MultiArray(data=[1.0]), stop=False) and refused.calls == 4
+        wrong = Counted(pub)
         with pytest.raises(TypeError):
-            publish_waiting(pub, Clock(), stop=False)
-        assert time.perf_counter() - t0 < 1.0 < PUBLISH_PATIENCE
+            publish_waiting(wrong, Clock(), stop=False)
+        assert wrong.calls == 1  # raised at its first try, not retried for PUBLISH_PATIENCE s
+        assert not publish_waiting(Counted(pub, refusals=1), Float64MultiArray(data=[1.0]), stop=True)
     finally:
         listener.close()

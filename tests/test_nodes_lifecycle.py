@@ -8,15 +8,21 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 from lifecycle_msgs.msg import Transition
 from lifecycle_msgs.srv import ChangeState, GetState
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from ros_graph import Graph, Listener, domain_for
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 import msg_adapters as ma
+from exo_gait.control.exo_policies import ZeroPolicy
+from exo_gait.control.observation import build_observation
+from exo_gait.physics.model import DOF_NAMES, EXO_JOINTS
+from exo_gait.ros.common import subscribed
 
 pytestmark = pytest.mark.ros
 
@@ -37,57 +43,156 @@ def change(listener, client, transition: int) -> bool:
     return call(listener, client, ChangeState.Request(transition=Transition(id=transition)), f"transition {transition}").success
 
 
-def test_no_commands_while_inactive_and_commands_within_a_period_of_activation(tmp_path):
+class LockstepDriver:
+    """The test as the exoskeleton's driver, stepping sim time itself: `step()` publishes /clock
+    and the /joint_states of the next 10 ms control period. Sim time moves only when the test steps
+    it, so "within one control period" is read in sim time and no host load can stretch it. Each
+    joint state is told apart by its hip_r velocity (k·1 mrad/s more at period k), so the torques
+    of a command (the policy's, run here too) name the joint state it answers."""
+
+    PERIOD = 0.01  # s, the policy's control_period
+
+    def __init__(self, listener: Listener, policy):
+        from exo_gait.control.reflex_params import load_init_state
+
+        self.listener = listener
+        self.policy = policy
+        self.k = 0  # the period of the last joint state published
+        init = load_init_state()
+        self.q, self.qd = np.asarray(init.positions, float), np.asarray(init.velocities, float)
+        self.joints = listener.publisher(JointState, ma.JOINT_STATES_TOPIC)
+        self.clock = listener.publisher(Clock, ma.CLOCK_TOPIC)
+        self.commands: list[tuple[int, list[float]]] = []  # (the period published last when it came, torques)
+        qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
+        self.command_sub = listener.node.create_subscription(
+            Float64MultiArray, ma.COMMAND_TOPIC, lambda m: self.commands.append((self.k, list(m.data))), qos)
+
+    def velocities(self, k: int) -> np.ndarray:
+        qd = self.qd.copy()
+        qd[DOF_NAMES.index(EXO_JOINTS[0])] += 1e-3 * k
+        return qd
+
+    def step(self) -> None:
+        self.k += 1
+        t = self.k * self.PERIOD
+        self.clock.publish(ma.clock_msg(t))
+        self.joints.publish(ma.joint_state_to_msg(self.q, self.velocities(self.k), t))
+
+    def idle(self, periods: int) -> None:
+        """Step `periods` periods with a pause (20 ms, wall) after each, as an inactive policy is
+        given: nothing waits for its answer."""
+        for _ in range(periods):
+            self.step()
+            self.listener.spin(0.02)
+
+    def answers(self, torques) -> int:
+        """The period whose joint state `torques` answer (-1: none published so far)."""
+        for k in range(self.k, 0, -1):
+            expected = self.policy(build_observation(self.q, self.velocities(k)))
+            if np.allclose(torques, expected, rtol=0, atol=1e-12):
+                return k
+        return -1
+
+    def step_and_wait(self) -> list[int]:
+        """Lock-step: step one period and wait (up to 30 s, wall) for the command answering it.
+        Returns the periods answered by the commands that came meanwhile, its own last."""
+        n = len(self.commands)
+        self.step()
+        self.listener.spin_until(lambda: any(self.answers(c) == self.k for _, c in self.commands[n:]), 30,
+                                 f"the command of period {self.k}")
+        return [self.answers(c) for _, c in self.commands[n:]]
+
+
+def test_no_commands_while_inactive_and_the_first_joint_state_after_activation_is_answered_in_its_period(tmp_path):
+    """Unconfigured, configured but inactive, and deactivated, the policy stays silent however many
+    joint states it gets; once activated (the change_state answer comes after it has matched its
+    command subscribers), the very next joint state, one control period after activation in sim
+    time, gets its command, and so does every period after. A joint state still queued from before
+    the activation (a host too loaded to take it while inactive) may be answered first: a lock-step
+    driver waits on it. The driver's side (commands older than 50 ms give zero torque) is
+    test_nodes_faults'."""
+    from exo_gait.learning.policy_spec import load_policy
+
     dom = domain_for("lifecycle")
     graph = Graph(dom, tmp_path / "run")
     listener = Listener(dom)
-    clock = {"t": -1.0}
-    commands = []  # (sim time at arrival, torques)
+    kd = [1.0, 1.0, 1.0, 1.0]
     try:
-        listener.node.create_subscription(Clock, ma.CLOCK_TOPIC, lambda m: clock.__setitem__("t", ma.clock_to_seconds(m)), 10)
-        command_sub = listener.node.create_subscription(Float64MultiArray, ma.COMMAND_TOPIC,
-                                                        lambda m: commands.append((clock["t"], list(m.data))), 100)
-        joint_states = listener.subscribe(JointState, ma.JOINT_STATES_TOPIC)  # noqa: F841 - keeps the walk going
+        driver = LockstepDriver(listener, load_policy("pd", kd=kd))
         change_state = listener.node.create_client(ChangeState, "/assist_policy/change_state")
         get_state = listener.node.create_client(GetState, "/assist_policy/get_state")
-        graph.start("reflex_controller")
-        graph.start("assist_policy", {"policy": "pd", "autostart": False, "use_sim_time": True,
-                                      "command_subscribers": ["simulator"]})
-        # reset on a fall: this test is about the lifecycle, and a real-time start starved by the
-        # other processes starting beside it can make the healthy gait fall in its first seconds.
-        # An unconfigured policy has no /joint_states subscription, so the walk waits for the listener only.
-        graph.start("simulator", {"mode": "realtime", "on_fall": "reset", "joint_state_subscribers": ["test_listener"]})
+        graph.start("assist_policy", {"policy": "pd", "kd": kd, "autostart": False, "use_sim_time": True,
+                                      "command_subscribers": ["test_listener"]})
         assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "unconfigured"
         # matched with the (inactive) command publisher: its silence is then the node's, not discovery's
-        listener.spin_until(lambda: command_sub.get_publisher_count() >= 1, 30, "the command publisher to match")
-        listener.spin_until(lambda: clock["t"] > 0.5, 60, "the walk to run")
-        assert commands == []  # unconfigured: silent
+        listener.spin_until(lambda: driver.command_sub.get_publisher_count() >= 1, 30, "the command publisher to match")
         assert "assist_policy" not in subscriber_names(listener, ma.JOINT_STATES_TOPIC)
+        driver.idle(20)
+        assert driver.commands == []  # unconfigured: silent
+
         assert change(listener, change_state, Transition.TRANSITION_CONFIGURE)
-        # configured: loaded, warm, and now subscribed (CI once saw the first command 1.65 s after
-        # activation with the subscription unmatched until then: wait for it to be known)
-        listener.spin_until(lambda: "assist_policy" in subscriber_names(listener, ma.JOINT_STATES_TOPIC), 30,
-                            "the policy's /joint_states subscription")
-        listener.spin_until(lambda: clock["t"] > 1.0, 30, "more walking")
-        assert commands == []  # configured but inactive: silent
+        # configured: loaded, warm, and now subscribed; its joint states reach it once matched
+        listener.spin_until(lambda: subscribed(listener.node, driver.joints, ["assist_policy"]), 30,
+                            "the policy's /joint_states subscription to match")
+        driver.idle(50)
+        listener.spin(0.5)
+        assert driver.commands == []  # configured but inactive: silent
+
         assert change(listener, change_state, Transition.TRANSITION_ACTIVATE)
-        activated = clock["t"]
-        listener.spin_until(lambda: len(commands) >= 20, 30, "commands after activation")
-        # the command of the next control period (10 ms), both ends read on the 10 ms /clock
-        assert commands[0][0] - activated <= 0.01 + 2 * 0.01 + 1e-9
+        activated = driver.k
+        answered = driver.step_and_wait()
+        assert answered[-1] == activated + 1 and all(0 < k <= activated for k in answered[:-1]), answered
+        for i in range(2, 21):  # lock-step: each period's joint state, then its command, and only it
+            assert driver.step_and_wait() == [activated + i]
         assert call(listener, get_state, GetState.Request(), "get_state").current_state.label == "active"
+
         assert change(listener, change_state, Transition.TRANSITION_DEACTIVATE)
-        deactivated = clock["t"]
-        n = len(commands)
-        listener.spin_until(lambda: clock["t"] > deactivated + 0.5, 30, "walking after deactivation")
-        assert len(commands) - n <= 2  # at most what was in flight
-        assert graph.alive("assist_policy") and graph.alive("simulator")
-        assert graph.stop("simulator") == 0
+        published = len(driver.commands)
+        driver.idle(50)
+        listener.spin(0.5)
+        assert len(driver.commands) == published  # deactivated: silent (each command was awaited: none in flight)
+
+        assert change(listener, change_state, Transition.TRANSITION_ACTIVATE)  # resumed, same process
+        reactivated = driver.k
+        answered = driver.step_and_wait()
+        assert answered[-1] == reactivated + 1 and all(activated + 20 < k <= reactivated for k in answered[:-1]), \
+            answered
+        published = len(driver.commands)
+        assert graph.stop("assist_policy") == 0, graph.log("assist_policy")[-3000:]
     finally:
-        graph.stop_all(["simulator", "assist_policy", "reflex_controller"])
+        graph.stop_all(["assist_policy"])
         listener.close()
-    log = graph.log("simulator")
-    assert "older than 0.05 s: zero exo torque" in log  # the driver's timeout took over after deactivation
+    assert graph.summary("assist_policy")["published"] == {ma.COMMAND_TOPIC: published}
+
+
+def test_activation_waits_for_the_command_subscribers_so_the_first_joint_state_does_not(tmp_path):
+    """The wait for the named command subscribers belongs to *activate*, not to the first joint
+    state's callback (the control path): with a named subscriber that never comes, activation
+    gives up after start_timeout with its warning, before the node says it is active, and the
+    next joint state is answered in its own period."""
+    dom = domain_for("lifecycle_wait")
+    graph = Graph(dom, tmp_path / "run")
+    listener = Listener(dom)
+    try:
+        driver = LockstepDriver(listener, ZeroPolicy())
+        change_state = listener.node.create_client(ChangeState, "/assist_policy/change_state")
+        graph.start("assist_policy", {"policy": "zero", "autostart": False, "warmup_calls": 0,
+                                      "command_subscribers": ["test_listener", "simulator"], "start_timeout": 1.0})
+        assert change(listener, change_state, Transition.TRANSITION_CONFIGURE)
+        assert change(listener, change_state, Transition.TRANSITION_ACTIVATE)
+        log = graph.log("assist_policy")
+        gave_up = log.find("no subscription of simulator after 1.0 s; publishing anyway")
+        assert 0 <= gave_up < log.find("active: publishing exo commands"), log[-3000:]
+        listener.spin_until(lambda: subscribed(listener.node, driver.joints, ["assist_policy"]), 30,
+                            "the policy's /joint_states subscription to match")
+        driver.step()
+        listener.spin_until(lambda: len(driver.commands) == 1, 30, "the first command")
+        assert driver.commands == [(driver.k, [0.0, 0.0, 0.0, 0.0])]
+        assert graph.stop("assist_policy") == 0
+    finally:
+        graph.stop_all(["assist_policy"])
+        listener.close()
+    assert graph.log("assist_policy").count("publishing anyway") == 1  # the joint states never waited
 
 
 @pytest.mark.benchmark  # long graph run; fast twins: the activation and refused-transition tests

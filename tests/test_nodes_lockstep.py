@@ -7,11 +7,11 @@ import pytest
 from ros_graph import Graph, domain_for, wait_for
 
 from exo_gait.bags import BagReader, read_joint_states
-from exo_gait.control.exo_policies import load_policy
 from exo_gait.control.reflex_params import load_params, reflex_file_for
 from exo_gait.control.safety import check_command
-from exo_gait.control.walker import WalkConfig, Walker, walk
+from exo_gait.learning.policy_spec import load_policy
 from exo_gait.physics.sim import SimConfig
+from exo_gait.rollout.walker import WalkConfig, Walker, walk
 from exo_gait.ros.graph import publisher_waits
 
 pytestmark = pytest.mark.ros
@@ -39,7 +39,10 @@ def run_lockstep(tmp_path, name: str, policy: str, duration: float, record: bool
             graph.start("bag_recorder", {"output": str(bag), "topics": RECORD_TOPICS})
         graph.start("reflex_controller", waits["reflex_controller"])
         graph.start("assist_policy", {"policy": policy, **waits["assist_policy"]})
-        graph.start("simulator", {"duration": duration, "require_policy": True, **waits["simulator"]})
+        # command_wait: every period's command is waited for (a liveness bound, not a deadline that a
+        # loaded host could miss and walk a period on the previous torque)
+        graph.start("simulator", {"duration": duration, "require_policy": True, "command_wait": 60.0,
+                                  **waits["simulator"]})
         wait_for(lambda: not graph.alive("simulator"), 120 + 3 * duration, "the simulator to finish")
     finally:
         codes = graph.stop_all(["simulator", "assist_policy", "reflex_controller", "bag_recorder"])
@@ -56,6 +59,8 @@ def test_lockstep_matches_in_process_walker(tmp_path, policy):
     assert q.shape == ref.q[0].shape, (q.shape, ref.q.shape, graph.log("simulator"))
     assert np.max(np.abs(q - ref.q[0])) <= 1e-9
     assert np.max(np.abs(qd - ref.qd[0])) <= 1e-9
+    supervisor = graph.summary("assist_policy")["supervisor"]  # a healthy walk never trips it
+    assert supervisor["trips"] == 0 and supervisor["min_scale"] == 1.0, supervisor
     if policy == "pd":
         assert graph.summary("simulator")["commands"]["accepted"] == round(duration / 0.01)
 

@@ -21,7 +21,10 @@ def _answered_walk(graph, listener, pub, answer, simulator_params: dict) -> None
     `pub`): the reflex controller and the simulator with `simulator_params`, run to its end."""
     listener.node.create_subscription(JointState, ma.JOINT_STATES_TOPIC, answer, 100)
     graph.start("reflex_controller")
-    graph.start("simulator", {**simulator_params, "require_policy": True, "joint_state_subscribers": ["test_listener"]})
+    # lock-step waits for every period's command however long the test takes to answer (command_wait:
+    # a liveness bound, not a deadline), so the torques applied are the commands', period by period
+    graph.start("simulator", {**simulator_params, "require_policy": True, "command_wait": 60.0,
+                              "joint_state_subscribers": ["test_listener"]})
     listener.spin_until(lambda: pub.get_subscription_count() > 0, 60, "the simulator")
     listener.spin_until(lambda: not graph.alive("simulator"), 120, "the simulator to finish")
     assert graph.stop("simulator") == 0, graph.log("simulator")
@@ -54,7 +57,7 @@ def test_torque_limit_30_clamps_in_newton_metres_and_effort_reports_it(tmp_path)
 
 
 def test_the_simulator_applies_its_actuator_a_20_ms_latency_lags_the_effort_two_periods(tmp_path):
-    """Lock-step with `actuator` = a 20 ms latency device (#31): the torque /joint_states reports
+    """Lock-step with `actuator` = a 20 ms latency device: the torque /joint_states reports
     (the applied one) is the command of three periods before (one without latency)."""
     device = tmp_path / "latency.yaml"
     device.write_text("latency_s: 0.02\n")

@@ -61,19 +61,24 @@ def test_colcon_builds_an_installable_ros_package(colcon_install, tmp_path):
 
 
 def test_the_install_carries_every_data_file_the_code_reads(colcon_install, tmp_path):
-    """share/exo_gait holds the package's data trees file for file (documentation aside), and the
-    installed code finds it there: through ament_index_python, not through the source tree."""
-    from exo_gait.resources import DATA
+    """share/exo_gait holds the package's data trees file for file (documentation and the lab's
+    policy checkpoints aside: the policies a user runs only), and the installed code finds it there:
+    through ament_index_python, not through the source tree."""
+    from exo_gait.resources import DATA, SHIPPED_POLICIES, installed
 
     share = colcon_install["prefix"] / "share" / "exo_gait"
     src = colcon_install["src"]
     for top in DATA:
-        shipped = {p.relative_to(src).as_posix() for p in (src / top).rglob("*") if p.is_file() and p.suffix != ".md"}
-        installed = {p.relative_to(share).as_posix() for p in (share / top).rglob("*") if p.is_file()}
+        shipped = {p.relative_to(src).as_posix() for p in (src / top).rglob("*")
+                   if p.is_file() and installed(p.relative_to(src).as_posix())}
+        there = {p.relative_to(share).as_posix() for p in (share / top).rglob("*") if p.is_file()}
         assert shipped, f"{top}: nothing in the clean copy; the data tree moved? (exo_gait.resources.DATA)"
-        assert installed == shipped, (f"share/exo_gait/{top} differs from the repository's: missing "
-                                      f"{sorted(shipped - installed)[:5]}, extra {sorted(installed - shipped)[:5]}; "
-                                      "see setup.py DATA_TREES")
+        assert there == shipped, (f"share/exo_gait/{top} differs from the repository's: missing "
+                                  f"{sorted(shipped - there)[:5]}, extra {sorted(there - shipped)[:5]}; "
+                                  "see setup.py DATA_TREES")
+    policies = {p.relative_to(share).as_posix() for p in (share / "params" / "policies").rglob("*.pt")}
+    assert policies == set(SHIPPED_POLICIES)
+    assert sum((share / p).stat().st_size for p in policies) < 5e6  # bytes: no lab checkpoints
     code = ("import json, exo_gait; from exo_gait import resources as r; from exo_gait.control.reflex_params import "
             "reflex_file_for; from exo_gait.learning.train import load_config; print(json.dumps({'pkg': exo_gait.__file__, "
             "'root': str(r.locate()[0]), 'how': r.locate()[1], 'reflex': str(reflex_file_for('weak_hamstring')), "

@@ -714,8 +714,8 @@ def test_unbalanced_or_truncated_files_are_parse_errors(tmp_path, broken):
 # ------------------------------------------------------------------ 7. fused == stepped --
 def _walker(physics: PhysicsConfig, reflex: Path):
     from exo_gait.control.reflex_params import load_params
-    from exo_gait.control.walker import WalkConfig, Walker
     from exo_gait.physics.sim import SimConfig
+    from exo_gait.rollout.walker import WalkConfig, Walker
 
     conditions = ["healthy", "short_hamstring", "healthy"]  # the patient may fall: compared while it walks
     config = WalkConfig(init_noise=0.01, sim=SimConfig(nthread=2, physics=physics))

@@ -64,7 +64,7 @@ def test_every_result_under_the_benchmark_config_walks_as_recorded_fast_twin():
 
 
 def test_under_the_physics_they_were_optimized_in_d30_and_gait10_meet_their_targets():
-    """#29: the D30 config with the benchmark's own H0914.hfd (dynamic friction 0.6): the record's
+    """The D30 config with the benchmark's own H0914.hfd (dynamic friction 0.6): the record's
     verdicts, and a fresh 10 s walk of the three results reproduces its row."""
     home = SCONE["home"]
     rows = {r["result"]: r for r in home["rows"]}
@@ -87,7 +87,7 @@ def test_under_the_physics_they_were_optimized_in_d30_and_gait10_meet_their_targ
 
 def test_patients_fall_from_sconess_start_when_the_record_says():
     """Every patient on the healthy set, from SCONE's start, 5 s: the record's fall times."""
-    from exo_gait.control.walker import walk
+    from exo_gait.rollout.walker import walk
 
     names = list(PATIENTS["patients"])
     walker = patients_mod._walker(names, None, PATIENTS["physics"])

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 import torch
 
-from exo_gait.control.exo_policies import load_policy
 from exo_gait.learning.normalization import RunningMeanStd
 from exo_gait.learning.policy_file import ARCHS, build_agent, export_policy, load_policy_file, strip_policy_file
+from exo_gait.learning.policy_spec import load_policy
 from exo_gait.learning.ppo import ActorCritic, PPOConfig
 
 REPO = Path(__file__).resolve().parents[1]
@@ -78,11 +78,14 @@ def test_strip_policy_command_rewrites_files_in_place_and_reports_their_sizes(tm
 
 
 def test_a_policy_file_says_the_physics_it_was_trained_on_and_the_graph_takes_it(tmp_path, capsys):
-    """export_policy records the training physics by name; files from before #29 read as mujoco;
-    `exo-gait up` without --physics runs a policy on its own, and warns when told another."""
-    from exo_gait.learning.policy_file import trained_physics
+    """export_policy records the training physics by name; a file that names none reads as mujoco;
+    every command without --physics runs a policy on its own (policy_settings), says so, and warns
+    when told another."""
+    from exo_gait.learning.policy_file import policy_settings, trained_physics
     from exo_gait.learning.train import load_config
-    from exo_gait.ros.graph import physics_for_policy
+
+    def physics_for_policy(policy, physics):
+        return policy_settings(policy, physics=physics).physics or ""
 
     agent = ActorCritic(18, 4, PPOConfig(hidden=(8,)))
     rms = RunningMeanStd.zeros(18)
@@ -94,9 +97,10 @@ def test_a_policy_file_says_the_physics_it_was_trained_on_and_the_graph_takes_it
     old = REPO / "params" / "policies" / "gail_gp_short_hamstring_s0.pt"  # the previous physics' matrix
     assert trained_physics(old) == "mujoco"
     assert physics_for_policy(str(old), "") == "mujoco"
-    assert physics_for_policy(str(old), "mujoco") == "mujoco" and capsys.readouterr().err == ""
+    assert "physics mujoco" in capsys.readouterr().err  # said where it came from
+    assert physics_for_policy(str(old), "mujoco") == "mujoco" and "warning" not in capsys.readouterr().err
     assert physics_for_policy(str(old), "hyfydy") == "hyfydy"
-    assert "trained on physics 'mujoco'" in capsys.readouterr().err
+    assert "trained with physics mujoco" in capsys.readouterr().err
     assert physics_for_policy("zero", "") == "" and physics_for_policy(None, "gait10") == "gait10"
 
 
@@ -110,7 +114,7 @@ def test_every_sweep_policy_is_stripped_named_after_its_run_and_says_its_physics
     """The sweeps' own policies (params/policies/hyfydy/, wearable/): stripped like the shipped ones,
     named after a run of their matrix, with the config they trained on beside them, and trained on
     the default physics (the one their matrices name)."""
-    from exo_gait.experiments.sweep import load_matrix
+    from exo_gait.experiments.sweep.schema import load_matrix
     from exo_gait.learning.policy_file import trained_physics
     from exo_gait.physics.hyfydy import physics_table
 
@@ -126,3 +130,30 @@ def test_every_sweep_policy_is_stripped_named_after_its_run_and_says_its_physics
         runner = load_policy_file(path)
         torque = runner.torque(np.zeros((2, int(payload["obs_dim"]))))
         assert torque.shape == (2, 4) and np.all(np.isfinite(torque)), path
+
+
+def test_evaluate_runs_a_policy_on_the_physics_and_device_its_file_names_and_says_so(capsys, monkeypatch):
+    """`exo-gait evaluate --policy P` with no flags walks P's own physics (an adapted-matrix policy:
+    mujoco, where its record was made; on the default physics it corrects another body) and says
+    so on stderr; --physics overrides it with a warning. The walks themselves are replaced by a
+    spy: what is checked is what evaluate is asked to walk."""
+    from exo_gait import cli
+    from exo_gait.evaluation import evaluate as evaluate_module
+
+    asked = []
+
+    def spy(condition, **kwargs):
+        asked.append(kwargs)
+        return {"condition": condition, "reflex": "r", "physics": kwargs["physics"]}
+
+    monkeypatch.setattr(evaluate_module, "evaluate", spy)
+    policy = "params/policies/gail_gp_short_hamstring_s0.pt"
+    assert cli.main(["evaluate", "--condition", "short_hamstring", "--policy", policy, "--json"]) == 0
+    assert asked[-1]["physics"] == "mujoco" and asked[-1]["actuator"] is None
+    assert "physics mujoco" in capsys.readouterr().err
+    assert cli.main(["evaluate", "--condition", "short_hamstring", "--policy", policy, "--physics", "hyfydy", "--json"]) == 0
+    assert asked[-1]["physics"] == "hyfydy"
+    assert "warning: gail_gp_short_hamstring_s0.pt was trained with physics mujoco" in capsys.readouterr().err
+    wearable = "params/policies/wearable_short_hamstring_s0.pt"
+    assert cli.main(["evaluate", "--condition", "short_hamstring", "--policy", wearable, "--json"]) == 0
+    assert asked[-1]["actuator"]  # its realistic device, not ideal motors

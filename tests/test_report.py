@@ -18,7 +18,7 @@ from exo_gait.evaluation.condition_report import (
 )
 from exo_gait.evaluation.evaluate import Gait
 from exo_gait.evaluation.plots import STICK_POINTS, stick_figure_points
-from exo_gait.experiments.walks import record_bag, walk_conditions
+from exo_gait.evaluation.walks import record_bag, walk_conditions
 from exo_gait.physics.model import DOF_NAMES, load_model
 
 IMAGE = re.compile(r"!\[[^\]]*\]\(([^)]+)\)")
@@ -213,7 +213,7 @@ def test_report_has_gait_cycle_figures_with_exo_torque_and_power(tmp_path):
 
 
 # ----------------------------------------------------------------------------------------------
-# The experiment matrix beside the thesis (exo_gait.experiments.matrix_report, `exo-gait report --matrix`)
+# The experiment matrix beside the thesis (exo_gait.experiments.matrix_tables and matrix_report, `exo-gait report --matrix`)
 # ----------------------------------------------------------------------------------------------
 THESIS_TEXT = Path(__file__).resolve().parents[2] / "shared" / "reference" / "000_29ee481f9e5d6615.txt"
 THESIS_TABLES = Path(__file__).resolve().parent / "data" / "thesis_tables.md"  # exo_gait.experiments.thesis_tables
@@ -221,7 +221,7 @@ PM = re.compile(r"\$([0-9.]+) \\pm ([0-9.]+)\$")
 
 
 def _record(algorithm, condition, seed, pathological, corrected, experiment="single"):
-    """A sweep record (exo_gait.experiments.sweep.evaluate_run): mse, mae rollout means; dtw {mean, std}."""
+    """A sweep record (exo_gait.experiments.sweep.orchestration.evaluate_run): mse, mae rollout means; dtw {mean, std}."""
     gait = lambda d: {"mse": d, "mae": 2 * d, "dtw": {"mean": d / 2, "std": 0.02}, "falls": 1}  # noqa: E731
     return {"experiment": experiment, "algorithm": algorithm, "trained_on": [condition], "condition": condition,
             "seed": seed, "rollouts": 10, "run": f"{algorithm}_{condition}_s{seed}",
@@ -243,7 +243,7 @@ def _thesis_rows(table_id):
 
 
 def test_thesis_numbers_yaml_equals_the_tables_printed_in_the_thesis_text():
-    from exo_gait.experiments.matrix_report import load_thesis_numbers
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers
 
     if THESIS_TEXT.is_file():  # beside ../shared: the shipped excerpt is the thesis's own lines
         thesis = THESIS_TEXT.read_text(encoding="utf-8").splitlines()
@@ -266,7 +266,7 @@ def test_thesis_numbers_yaml_equals_the_tables_printed_in_the_thesis_text():
 
 
 def test_matrix_tables_put_the_thesis_beside_ours_and_name_the_disagreements():
-    from exo_gait.experiments.matrix_report import load_thesis_numbers, matrix_tables
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers, matrix_tables
 
     records = [_record("gail_gp", "short_hamstring", 0, 1.0, 0.4), _record("gail_gp", "short_hamstring", 1, 1.0, 0.6),
                _record("gail_sn", "short_hamstring", 0, 1.0, 1.2),  # thesis improves (DTW .529 -> .413), ours not
@@ -275,7 +275,7 @@ def test_matrix_tables_put_the_thesis_beside_ours_and_name_the_disagreements():
     # two seeds: corrected MSE 0.4, 0.6 -> 0.500 ± 0.100 over seeds; DTW 0.2, 0.3 -> 0.250 ± 0.050, rollout std 0.02
     assert ("| With gradient penalty | Pathological | 1.000 ± 0.000 | 0.909 ± 0.300 | 2.000 ± 0.000 | 1.904 ± 0.344 "
             "| 0.500 ± 0.000 (r ± 0.020) | 0.530 ± 0.015 | falls (2/20) |  |  |") in md
-    # one fall of each gait per record (no fall time recorded): no ratio of ours (#30 §2)
+    # one fall of each gait per record (no fall time recorded): no ratio of ours
     assert ("|  | Corrected | 0.500 ± 0.100 | 0.995 ± 0.137 | 1.000 ± 0.200 | 1.890 ± 0.163 "
             "| 0.250 ± 0.050 (r ± 0.020) | 0.173 ± 0.130 | falls (2/20) | — (patient falls) | 0.33 |") in md
     assert "| Short hamstring 0.9 | Pathological | 1.000 | 0.967 ± 0.104 |" in md  # one seed: the mean alone
@@ -295,7 +295,7 @@ def test_matrix_tables_put_the_thesis_beside_ours_and_name_the_disagreements():
 
 def test_a_zero_shot_algorithm_the_thesis_lacks_gets_one_more_table_beside_its_pathological_numbers():
     """Issue: "The unified LSTM policy on the same four, as one more row" of Table 5.6."""
-    from exo_gait.experiments.matrix_report import load_thesis_numbers, matrix_tables
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers, matrix_tables
 
     records = [_record("vail_gp", "short_hamstring_0.9", 0, 1.0, 0.5, "zero_shot"),
                _record("gail_lstm_gp", "short_hamstring_0.9", 0, 1.0, 1.6, "zero_shot"),
@@ -319,8 +319,126 @@ def test_a_zero_shot_algorithm_the_thesis_lacks_gets_one_more_table_beside_its_p
     assert "| Short hamstring 0.9 | Pathological | 1.000 | 0.967 ± 0.104 |" in table and "1.600" not in table
 
 
+def _walks(record):
+    """A constructed record whose two gaits walk every rollout."""
+    for kind in ("pathological", "corrected"):
+        record[kind]["falls"] = 0
+    return record
+
+
+THESIS_ROW = {"algorithm": "gail_gp", "condition": "short_hamstring",
+              "pathological": {"dtw": {"mean": 0.5, "std": 0.01}}, "corrected": {"dtw": {"mean": 0.2, "std": 0.01}}}
+"""A thesis row of ratio 0.2 / 0.5 = 0.40: one seed of ours matches within ± 0.04 (10 % of it)."""
+
+
+def test_the_verdict_rule_matches_better_worse_and_none_where_the_ratio_is_undefined():
+    """`verdict`: our corrected/pathological DTW ratio (pathological 1.0: the ratio is the corrected
+    value given _record) against the thesis's 0.40, band ± max(seed std, 0.04)."""
+    from exo_gait.experiments.matrix_tables import MATCH_BAND, VERDICT_RULE, verdict
+
+    row = THESIS_ROW
+    one = lambda corrected: [_walks(_record("gail_gp", "short_hamstring", 0, 1.0, corrected))]  # noqa: E731
+    matching = verdict(one(0.42), row)  # inside 0.36–0.44
+    assert matching["verdict"] == "matches" and matching["ours"] == pytest.approx(0.42)
+    assert matching["thesis"] == pytest.approx(0.4) and matching["band"] == pytest.approx((0.36, 0.44))
+    assert matching["std"] == 0.0 and matching["why"] == "" and MATCH_BAND == 0.10
+    assert verdict(one(0.3), row)["verdict"] == "better"  # 0.30 < 0.36
+    assert verdict(one(0.5), row)["verdict"] == "worse"  # 0.50 > 0.44
+    assert verdict(one(0.37), row)["verdict"] == "matches"
+    # three seeds at 0.3, 0.5, 0.7: mean 0.50, std 0.163 > 0.04, so 0.50 lies inside the band: not worse
+    seeds = [_walks(_record("gail_gp", "short_hamstring", k, 1.0, d)) for k, d in enumerate((0.3, 0.5, 0.7))]
+    spread = verdict(seeds, row)
+    assert spread["verdict"] == "matches" and spread["std"] == pytest.approx(np.std([0.3, 0.5, 0.7]))
+    assert spread["band"] == pytest.approx((0.4 - spread["std"], 0.4 + spread["std"])) and spread["seeds"] == 3
+    # undefined: the unassisted patient falls (whether or not the corrected gait walks), no record, no thesis ratio
+    fallen = _falling(one(0.2)[0], "pathological", 10, 0.7)
+    none = verdict([fallen], row)
+    assert none["verdict"] == "no verdict" and none["ours"] is None and none["band"] is None
+    assert none["why"] == "the unassisted patient falls at 0.7 s (10/10)"
+    assert verdict([], row) | {} == verdict([], row) and verdict([], row)["why"] == "not run"
+    assert verdict([], row)["verdict"] == "no verdict"
+    assert verdict(one(0.42), row | {"corrected": None})["why"] == "no thesis ratio"
+    # the corrected gait falls where the patient walks: worse, no ratio
+    pushed = verdict([_falling(one(0.2)[0], "corrected", 2, 3.0)], row)
+    assert pushed["verdict"] == "worse" and pushed["band"] is None and "falls at 3.0 s (2/10)" in pushed["why"]
+    assert "max(our std over seeds, 10% of the thesis's ratio)" in VERDICT_RULE
+
+
+def test_matrix_tables_state_the_rule_once_give_each_row_a_verdict_and_the_worse_rows_in_words():
+    from exo_gait.experiments.matrix_tables import VERDICT_RULE, load_thesis_numbers, matrix_tables
+
+    tables = [{"id": "9.9", "caption": "A constructed table.", "experiment": "single", "steps": 18_000_000,
+               "rows": [THESIS_ROW | {"algorithm": a} for a in ("gail", "gail_sn", "gail_gp", "gail_sn_gp")]}]
+    record = lambda a, corrected, seed=0: _walks(_record(a, "short_hamstring", seed, 1.0, corrected)) | {  # noqa: E731
+        "physics": "mujoco", "reflex": "params/reflex/mujoco/short_hamstring.yaml", "steps": 6_000_000}
+    records = [record("gail", 0.42), record("gail_sn", 0.3), record("gail_gp", 0.5), record("gail_gp", 0.7, 1)]
+    md = matrix_tables(records, tables)
+    assert md.count(VERDICT_RULE) == 1 and md.index(VERDICT_RULE) < md.index("### Table 9.9")
+    assert "| Vanilla | Pathological | 1.000 | — | 2.000 | — | 0.500 (r ± 0.020) | 0.500 ± 0.010 | 0/10 |  |  |  | 0 |" in md
+    assert "| 0/10 | 0.42 | 0.40 | matches (0.36–0.44) |  |" in md
+    assert "| 0/10 | 0.30 | 0.40 | better (0.36–0.44) |  |" in md
+    # two seeds: ratios 0.50 and 0.70, 0.60 ± 0.10 (the band widens to ± 0.10); seeds on the pathological line
+    assert "| 0/20 | 0.60 ± 0.10 | 0.40 | worse (0.30–0.50) |  |" in md
+    assert "| 0/20 |  |  |  | 0, 1 |" in md
+    assert "| 0.500 ± 0.010 | — |  |  |  | — |" in md and "| — | — | 0.40 | no verdict |  |" in md  # not run
+    verdicts = md.split("### Verdicts")[1].split("### Whether")[0]
+    assert "Of the thesis's 4 rows, by the rule above: 1 matches, 1 better, 1 worse, 1 no verdict (1 of them not run)." in verdicts
+    assert ("- Table 9.9, With gradient penalty on Short hamstring: ratio 0.60 ± 0.10 over 2 seeds against the thesis's "
+            "0.40 (band 0.30–0.50), worse by 0.10 beyond the band; both gaits walk every rollout (0/20, 0/20). The "
+            "records: our unassisted patient's DTW 0.500 against the thesis's 0.500 (1.00×), corrected 0.300 against "
+            "0.200; physics mujoco, the patient's own reflex set (`params/reflex/mujoco/short_hamstring.yaml`), "
+            "6.0·10⁶ training steps (the thesis's 18·10⁶).") in verdicts
+    assert "Better than the thesis: Table 9.9, With spectral norm on Short hamstring (0.30 against 0.40)." in verdicts
+    # a patient that falls: no verdict, its fall time and the setting it walked on in words
+    fallen = _falling(record("gail", 0.42), "pathological", 10, 1.2) | {"reflex": "params/reflex/healthy.yaml",
+                                                                       "physics": "hyfydy"}
+    words = matrix_tables([fallen], tables).split("### Verdicts")[1]
+    assert "Table 9.9, Vanilla on Short hamstring: falls at 1.2 s (10/10)." in words
+    assert "These patients walk on hyfydy, the healthy reflex set (`params/reflex/healthy.yaml`)." in words
+    assert "Worse than the thesis (beyond the band, so by more than the seed spread):\n\n- none" in words
+    # the thesis's own tables: each row's corrected line carries a verdict
+    md = matrix_tables([], load_thesis_numbers())
+    assert md.count("| no verdict |") == 22 and md.count(VERDICT_RULE) == 1
+
+
+def test_the_report_of_each_committed_matrix_has_one_table_per_thesis_table_and_a_verdict_per_row():
+    """docs/results/matrix.json and matrix_hyfydy.json rendered (the committed matrix.md of each is this
+    rendering: tests/test_result_products.py): the six thesis tables once each, in order, one verdict
+    per thesis row, the rule once, the counts those of `verdict`."""
+    from exo_gait.experiments.matrix_tables import (
+        VERDICT_RULE,
+        VERDICTS,
+        _cells,
+        load_matrix_records,
+        load_thesis_numbers,
+        matrix_tables,
+        verdict,
+    )
+
+    repo = Path(__file__).resolve().parents[1]
+    tables = load_thesis_numbers()
+    for name in ("matrix.json", "matrix_hyfydy.json"):
+        records = load_matrix_records(repo / "docs" / "results" / name)
+        md = matrix_tables(records, tables)
+        assert md.count(VERDICT_RULE) == 1, name
+        headings = re.findall(r"^### Table (\S+)$", md, flags=re.M)
+        assert headings == [t["id"] for t in tables], name  # no extra table: every record is a thesis cell
+        for t in tables:
+            block = md.split(f"### Table {t['id']}\n")[1].split("\n### ")[0]
+            corrected = [[c.strip() for c in line.split("|")[1:-1]] for line in block.splitlines()
+                         if line.startswith("|  | Corrected |")]
+            assert len(corrected) == len(t["rows"]), (name, t["id"])
+            assert all(cols[11].split(" (")[0] in VERDICTS for cols in corrected), (name, t["id"])
+            expected = [verdict(c["records"], c["row"])["verdict"] for c in _cells([t], records)]
+            assert [cols[11].split(" (")[0] for cols in corrected] == expected, (name, t["id"])
+        got = [verdict(c["records"], c["row"])["verdict"] for c in _cells(tables, records)]
+        counts = ", ".join(f"{got.count(w)} {w}" for w in VERDICTS)
+        assert f"Of the thesis's 22 rows, by the rule above: {counts}" in md, name
+        assert (repo / "docs" / "results" / name.replace(".json", "") / "matrix.md").read_text().count(VERDICT_RULE) == 1
+
+
 def test_matrix_rankings_differing_from_the_thesis_are_named():
-    from exo_gait.experiments.matrix_report import load_thesis_numbers, matrix_tables
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers, matrix_tables
 
     # thesis (Table 5.2, corrected DTW): SN+GP .139 < GP .173 < Vanilla .190 < SN .413; ours reversed
     dtw = {"gail": 0.1, "gail_sn": 0.2, "gail_gp": 0.3, "gail_sn_gp": 0.4}
@@ -335,7 +453,7 @@ def test_matrix_rankings_differing_from_the_thesis_are_named():
 
 
 def test_matrix_report_gives_each_records_assistance_cost_as_the_mean_of_both_sides():
-    from exo_gait.experiments.matrix_report import exo_section
+    from exo_gait.experiments.matrix_tables import exo_section
 
     cost = lambda rms, dtau: {"rms_torque_nm": rms, "mean_abs_power_w": 2 * rms, "mean_abs_dtorque_nm": dtau}  # noqa: E731
     record = _record("gail_gp", "short_hamstring", 0, 1.0, 0.4)
@@ -366,7 +484,7 @@ def test_report_matrix_cli_writes_matrix_md_and_refuses_bad_files(tmp_path, caps
 
 
 def test_plateau_compares_the_last_quarter_of_the_steps_with_the_quarter_before():
-    from exo_gait.experiments.matrix_report import plateau
+    from exo_gait.experiments.matrix_tables import plateau
 
     steps = np.arange(1, 41) * 100
     flat = plateau(steps, np.r_[np.linspace(1.0, 0.5, 20), np.full(20, 0.5)])
@@ -378,12 +496,14 @@ def test_plateau_compares_the_last_quarter_of_the_steps_with_the_quarter_before(
 
 
 def test_matrix_report_plots_each_runs_training_curve_from_its_tensorboard_export(tmp_path):
-    """A real TensorBoard log -> sweep.export_eval_curve -> the matrix report's training table
+    """A real TensorBoard log -> sweep.storage.export_eval_curve -> the matrix report's training table
     (first step at the thesis's ratio, plateau) and figure; a record without a curve is named."""
     from torch.utils.tensorboard import SummaryWriter
 
-    from exo_gait.experiments.matrix_report import load_eval_curve, load_thesis_numbers, write_matrix_report
-    from exo_gait.experiments.sweep import eval_curve_path, export_eval_curve
+    from exo_gait.experiments.eval_curves import eval_curve_path
+    from exo_gait.experiments.matrix_report import write_matrix_report
+    from exo_gait.experiments.matrix_tables import load_eval_curve, load_thesis_numbers
+    from exo_gait.experiments.sweep.storage import export_eval_curve
 
     writer = SummaryWriter(str(tmp_path / "tb"))
     ratios = np.r_[np.linspace(1.2, 0.3, 10), np.full(10, 0.3)]
@@ -416,8 +536,9 @@ def test_a_unified_runs_training_rows_use_each_conditions_own_ratio_and_zero_sho
     """A unified run logs one ratio per training patient and their mean: each Table 5.3 row plots its
     patient's own; a zero-shot patient was never evaluated during training, so Table 5.6 gets no
     curve (not the training patients' mean under its name)."""
-    from exo_gait.experiments.matrix_report import load_thesis_numbers, write_matrix_report
-    from exo_gait.experiments.sweep import eval_curve_path
+    from exo_gait.experiments.eval_curves import eval_curve_path
+    from exo_gait.experiments.matrix_report import write_matrix_report
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers
 
     trained = ["short_hamstring", "weak_hamstring", "weak_iliopsoas"]
     policy = tmp_path / "vail_gp_unified_s0.pt"
@@ -439,7 +560,7 @@ def test_a_unified_runs_training_rows_use_each_conditions_own_ratio_and_zero_sho
 
 
 # ----------------------------------------------------------------------------------------------
-# #30: patients that fall, effort, and three ways side by side (matrix_report, matrix_compare)
+# Patients that fall, effort, and three ways side by side (matrix_tables, matrix_report, matrix_compare)
 # ----------------------------------------------------------------------------------------------
 def _falling(record, kind, falls, at, rollouts=10):
     record[kind] |= {"falls": falls, "mean_fall_time": at if falls else None,
@@ -458,7 +579,7 @@ def _effort(record, pathological, corrected, exo=(5.0, -3.0), physics="hyfydy"):
 
 
 def test_a_falling_baseline_shows_its_fall_time_and_a_ratio_only_where_both_walk():
-    from exo_gait.experiments.matrix_report import baseline_section, kept_walking, load_thesis_numbers, matrix_tables
+    from exo_gait.experiments.matrix_tables import baseline_section, kept_walking, load_thesis_numbers, matrix_tables
 
     def walking(r):
         return _falling(_falling(r, "pathological", 0, 0), "corrected", 0, 0)
@@ -481,7 +602,7 @@ def test_a_falling_baseline_shows_its_fall_time_and_a_ratio_only_where_both_walk
     assert "**1 of 2** policies keep the falling patient walking" in section and "1 more make it fall less often" in section
     assert "| gail_gp_short_hamstring_s0 | Short hamstring | falls at 0.7 s (10/10) | walks (0/10 falls) |" in section
     # several seeds: the fall time weighted by each seed's falls; an older record without it, all fallen
-    from exo_gait.experiments.matrix_report import seed_stats
+    from exo_gait.experiments.matrix_tables import seed_stats
 
     a = _falling(_record("gail_gp", "short_hamstring", 0, 1.0, 0.4), "pathological", 10, 1.0)
     b = _falling(_record("gail_gp", "short_hamstring", 1, 1.0, 0.4), "pathological", 5, 4.0)
@@ -492,7 +613,7 @@ def test_a_falling_baseline_shows_its_fall_time_and_a_ratio_only_where_both_walk
 
 
 def test_the_effort_table_gives_healthy_pathological_corrected_cost_of_transport_and_names_a_costlier_correction(tmp_path):
-    from exo_gait.experiments.matrix_report import costlier_corrections, effort_section, healthy_cost_of_transport
+    from exo_gait.experiments.matrix_tables import costlier_corrections, effort_section, healthy_cost_of_transport
 
     healthy = tmp_path / "healthy_gait.json"
     healthy.write_text(json.dumps({"hyfydy": {"walk": {"cost_of_transport": 3.21}}}))
@@ -516,7 +637,7 @@ def test_the_effort_table_gives_healthy_pathological_corrected_cost_of_transport
 
 def test_three_ways_count_cells_improved_zero_shot_and_rank_agreement_by_kendall_tau():
     from exo_gait.experiments.matrix_compare import kendall_tau, three_way, three_way_section
-    from exo_gait.experiments.matrix_report import load_thesis_numbers
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers
 
     assert kendall_tau([1, 2, 3, 4], [10, 20, 30, 40]) == 1.0 and kendall_tau([1, 2, 3, 4], [4, 3, 2, 1]) == -1.0
     assert kendall_tau([1, 2, 3, 4], [2, 1, 3, 4]) == pytest.approx(4 / 6) and kendall_tau([1], [1]) is None
@@ -546,6 +667,10 @@ def test_three_ways_count_cells_improved_zero_shot_and_rank_agreement_by_kendall
     assert c["improved"]["other"]["run"] == 4
     assert c["zero_shot"]["ours"] == {"improved": 1, "run": 2, "cells": 4} and c["zero_shot"]["thesis"]["improved"] == 3
     assert c["kept_walking"]["ours"] == {"kept": 1, "falling": 1}
+    # ratios against the thesis's: SN+GP 0.20 < 0.26 better, GP 0.40 and Vanilla 0.60 worse, SN 0.80 matches
+    # 0.78, the falling zero-shot patient none, Short iliopsoas 0.7 1.40 worse; the 16 other rows not run
+    assert c["verdicts"]["ours"] == {"matches": 1, "better": 1, "worse": 3, "no verdict": 17}
+    assert [x["verdict"]["ours"] for x in result["cells"][:4]] == ["worse", "matches", "worse", "better"]
     short = result["ranks"][0]
     assert short["condition"] == "short_hamstring" and short["tau_ours"] == 1.0 and short["tau_other"] == -1.0
     assert short["tau_ours_other"] == -1.0 and result["ranks"][1]["tau_ours"] is None
@@ -553,6 +678,7 @@ def test_three_ways_count_cells_improved_zero_shot_and_rank_agreement_by_kendall
     assert "| 5.2 | GAIL+GP | Short hamstring | 0.530 → 0.173 (0.33) ✓ | 0.500 → 0.200 (0.40) ✓ | 0.500 → 0.300 (0.60) ✓ |" in md
     assert "| 5.6 | VAIL+GP | Short hamstring 0.9 | 0.258 → 0.239 (0.93) ✓ | 0.500, falls at 1.5 s (10/10) → 0.600 ✓ | — |" in md
     assert "| zero-shot improved | 3 of 4 | 1 of 4 (2 run) | 0 of 4 (0 run) |" in md
+    assert "| verdict: matches / better / worse / no verdict | — | 1 / 1 / 3 / 17 (16 not run) |" in md
     assert "| Short hamstring | GAIL+SN+GP < GAIL+GP < GAIL < GAIL+SN | GAIL+SN+GP < GAIL+GP < GAIL < GAIL+SN | 1.00 |" in md
     reasons = "\n".join(result["reasons"])
     assert ("Ours (hyfydy, healthy set): the unassisted patients are as far from healthy as the thesis's (pathological "

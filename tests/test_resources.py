@@ -74,7 +74,7 @@ def test_commands_read_package_data_from_any_directory(tmp_path, monkeypatch):
     sets: their repository-relative names work away from the repository, and outputs go to the
     working directory."""
     from exo_gait.control.reflex_params import reflex_file_for
-    from exo_gait.experiments.sweep import load_matrix
+    from exo_gait.experiments.sweep.schema import load_matrix
     from exo_gait.learning.train import expert_bags, load_config
 
     monkeypatch.chdir(tmp_path)

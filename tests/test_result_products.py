@@ -17,7 +17,7 @@ from exo_gait.learning.policy_file import load_policy_file
 REPO = Path(__file__).resolve().parents[1]
 MATRIX = REPO / "docs" / "results" / "matrix.json"
 THESIS_SETTING = REPO / "docs" / "results" / "matrix_hyfydy.json"
-"""#30's matrix: the thesis's setting on the default physics (params/experiments/thesis_hyfydy.yaml)."""
+"""The thesis's setting on the default physics (params/experiments/thesis_hyfydy.yaml)."""
 WEARABLE = REPO / "docs" / "results" / "wearable.json"
 WEARABLE_PARETO = REPO / "docs" / "results" / "wearable_pareto.png"
 SHIPPED = REPO / "docs" / "results" / "gail_gp_short_hamstring_s0.json"
@@ -63,7 +63,8 @@ def test_a_clone_resumes_the_matrix_after_every_committed_run(tmp_path):
     rather than training it again, and `--status` counts it done."""
     import dataclasses
 
-    from exo_gait.experiments.sweep import committed_records, load_matrix
+    from exo_gait.experiments.sweep.schema import load_matrix
+    from exo_gait.experiments.sweep.storage import committed_records
 
     matrix = dataclasses.replace(load_matrix(REPO / "params/experiments/thesis.yaml"), out_dir=tmp_path)
     recorded = {r["run"] for r in json.loads(MATRIX.read_text())}
@@ -96,7 +97,7 @@ def test_committed_thesis_setting_report_is_what_its_records_and_curves_give(tmp
     docs/results/matrix_hyfydy.json --compare docs/results/matrix.json --out docs/results/matrix_hyfydy`),
     is what the committed records and curves give, and every record is a run of its matrix on the
     healthy reflex set and the default physics, with its policy committed."""
-    from exo_gait.experiments.sweep import load_matrix
+    from exo_gait.experiments.sweep.schema import load_matrix
     from exo_gait.physics.hyfydy import physics_table
 
     runs = {run.name for run in load_matrix(REPO / "params/experiments/thesis_hyfydy.yaml").runs}
@@ -116,7 +117,7 @@ def test_every_wearable_record_is_a_cell_of_its_matrix_through_the_realistic_dev
     from exo_gait.experiments import pareto
     from exo_gait.experiments.doc_tables import section
     from exo_gait.experiments.pareto import write_pareto
-    from exo_gait.experiments.sweep import load_matrix
+    from exo_gait.experiments.sweep.schema import load_matrix
 
     runs = {run.name: run for run in load_matrix(REPO / "params/experiments/wearable.yaml").runs}
     records = json.loads(WEARABLE.read_text())
@@ -165,7 +166,7 @@ def test_dtw_scale_table_agrees_with_the_matrix_and_the_thesis():
     docs/results/matrix.json (the same rollouts)."""
     import numpy as np
 
-    from exo_gait.experiments.matrix_report import load_thesis_numbers
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers
 
     records = {r["condition"]: r["pathological"] for r in json.loads(MATRIX.read_text())}
     thesis = [r for t in load_thesis_numbers() if t["experiment"] == "single" for r in t["rows"]]
@@ -205,7 +206,7 @@ def test_healthy_controller_table_is_its_evaluations_and_weak_iliopsoas_is_the_m
 def test_patients_alone_on_the_healthy_set_fall_when_the_healthy_controller_table_says():
     """The table's "alone" column, live for seed 0: each patient on the healthy reflex set falls at the
     time its evaluation JSON recorded (one batch of 2.5 s walks)."""
-    from exo_gait.experiments.walks import walk_conditions
+    from exo_gait.evaluation.walks import walk_conditions
     results = healthy_controller.load_results(HEALTHY_CONTROLLER)
     falling = [c for c, r in results.items() if r["pathological"]["rollouts"][0]["walked_time"] < 2.0]
     assert len(falling) >= 6, "six of the seven patients fall alone on the healthy set"
@@ -229,7 +230,7 @@ def test_healthy_controller_evaluation_reproduces(condition):
 
 
 def test_sample_efficiency_table_is_what_the_committed_eval_curves_give(capsys, monkeypatch):
-    """docs/training_speed.md's sample-efficiency table is the output of the command it names
+    """docs/notebook/training_speed.md's sample-efficiency table is the output of the command it names
     (exo_gait.experiments.steps_to_ratio over committed eval curves), run again here."""
     import re
     import shlex
@@ -238,7 +239,7 @@ def test_sample_efficiency_table_is_what_the_committed_eval_curves_give(capsys, 
 
     monkeypatch.chdir(REPO)
 
-    section = (REPO / "docs" / "training_speed.md").read_text().split("## Sample efficiency")[1]
+    section = (REPO / "docs" / "notebook" / "training_speed.md").read_text().split("## Sample efficiency")[1]
     command = re.search(r"`python -m exo_gait\.experiments\.steps_to_ratio ([^`]+)`", section).group(1)
     table = next(block for block in section.split("\n\n") if block.startswith("| run |"))
     assert steps_to_ratio.main(shlex.split(command)) == 0
@@ -253,7 +254,7 @@ def test_lever_policies_evaluate_as_docs_training_speed_states():
 
     import numpy as np
 
-    section = (REPO / "docs" / "training_speed.md").read_text().split("## Sample efficiency")[1]
+    section = (REPO / "docs" / "notebook" / "training_speed.md").read_text().split("## Sample efficiency")[1]
     stated = re.findall(r"^\| `ppo\.(\w+)=(\w+)`(?:, seed (\d+))? .*?10 rollouts at 3·10⁶: DTW ([\d.]+) ± ([\d.]+)",
                         section, re.M)
     assert len(stated) >= 3, stated

@@ -1,4 +1,4 @@
-"""`exo-gait robustness --policy P` and `--suite` (issue #31 item 5): the walks of the robustness
+"""`exo-gait robustness --policy P` and `--suite`: the walks of the robustness
 protocol with an exoskeleton policy acting through the device model, beside the patient alone."""
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ import pytest
 
 from exo_gait.cli import main
 from exo_gait.control.actuator import IDEAL, ActuatorConfig
+from exo_gait.evaluation.walks import Push
 from exo_gait.experiments import robustness
 from exo_gait.experiments.doc_tables import section
-from exo_gait.experiments.walks import Push
 from exo_gait.physics.hyfydy import PhysicsConfig
 
 SHIPPED = "params/policies/gail_gp_short_hamstring_s0.pt"
@@ -94,8 +94,9 @@ def test_the_device_defaults_to_the_policy_files_and_the_flags_override_it():
 ])
 def test_bad_input_gives_one_line_before_anything_walks(args, needle, capsys):
     assert main(["robustness", *args, "--duration", "0.1"]) == 2
-    line, = capsys.readouterr().err.strip().splitlines()
+    *notes, line = capsys.readouterr().err.strip().splitlines()
     assert line.startswith("exo-gait robustness: error: ") and needle in line, line
+    assert all("(as the policy file names)" in n for n in notes), notes  # at most what a policy file set
 
 
 def test_the_suite_table_goes_into_a_doc_between_its_markers(tmp_path, capsys):
@@ -119,7 +120,7 @@ def test_the_suite_table_goes_into_a_doc_between_its_markers(tmp_path, capsys):
     ("gail_gp_short_hamstring_s0", "params/policies/hyfydy/gail_gp_short_hamstring_s0.pt"),
     ("wearable_short_hamstring_s0", "params/policies/wearable_short_hamstring_s0.pt")])
 def test_each_shipped_policy_robustness_table_is_its_committed_record(name, policy):
-    """params/policies/README.md's robustness tables of the shipped policy and of the wearable one
+    """docs/results.md's robustness tables of the shipped policy and of the wearable one
     are `render_markdown` of docs/results/robustness_<name>.json (`exo-gait robustness --suite
     --from-json ... --doc`, the section naming that file), and each record walked the suite on the
     policy's patient with it, through the device it was trained with."""
@@ -134,5 +135,5 @@ def test_each_shipped_policy_robustness_table_is_its_committed_record(name, poli
     record = json.loads((repo / source).read_text())
     assert record["policy"] == policy and record["condition"] == "short_hamstring"
     assert record["actuator"] == describe(load_actuator(trained_actuator(repo / policy) or None))
-    assert section((repo / "params" / "policies" / "README.md").read_text(), robustness.DOC_TAG, source) == \
+    assert section((repo / "docs" / "results.md").read_text(), robustness.DOC_TAG, source) == \
         robustness.render_markdown(record).strip("\n")

@@ -4,9 +4,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from exo_gait.control.exo_policies import PDPolicy, load_policy
+from exo_gait.control.exo_policies import PDPolicy
 from exo_gait.control.safety import CommandGuard, check_command
 from exo_gait.evaluation.live import GaitEvaluator, Reference
+from exo_gait.learning.policy_spec import load_policy
 from exo_gait.physics.sim import observation
 
 
@@ -46,7 +47,7 @@ def test_pd_baseline_damps_the_exo_joints_and_the_healthy_model_walks_with_it():
     every joint over the walk; the torque is held for a control period, so not at every sample), and the healthy gait keeps walking 10 s under it."""
     from exo_gait.control.exo_policies import EXO_DOF
     from exo_gait.control.reflex_params import HEALTHY_REFLEX, load_params
-    from exo_gait.control.walker import PELVIS_TX, Walker, walk
+    from exo_gait.rollout.walker import PELVIS_TX, Walker, walk
 
     pd = load_policy("pd")
     walker = Walker(["healthy"], load_params(HEALTHY_REFLEX))

@@ -53,7 +53,7 @@ def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
         assert (tmp / "policies" / f"{name}.pt").is_file()
         assert (tmp / "policies" / f"{name}.config.yaml").read_text() == (tmp / "runs" / name / "config.yaml").read_text()
     # the training evaluations beside each policy: the last update is always evaluated
-    from exo_gait.experiments.matrix_report import load_eval_curve
+    from exo_gait.experiments.matrix_tables import load_eval_curve
 
     curve = load_eval_curve(tmp / "policies" / "vail_gp_unified_s0.eval_curve.csv")
     assert {"eval/dtw_ratio/short_hamstring", "eval/dtw_ratio/weak_hamstring", "eval/dtw_ratio"} <= set(curve)
@@ -67,7 +67,7 @@ def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
         assert FIELDS <= set(r), FIELDS - set(r)
         assert load_eval_curve(Path(r["policy"]).with_name(f"{r['run']}.eval_curve.csv"))["step"][-1] == r["steps"]
         assert r["features"] == "positions" and r["steps"] >= 64
-        assert r["reflex"] == "params/reflex/healthy.yaml" and r["physics"] == "hyfydy"  # what it walked (#30)
+        assert r["reflex"] == "params/reflex/healthy.yaml" and r["physics"] == "hyfydy"  # what it walked
         assert r["observation"] == "full"  # what the smoke matrix's policies see (the thesis's)
         for kind in ("pathological", "corrected"):
             assert set(r[kind]) == {"mse", "mae", "dtw", "falls", "mean_walked_time", "mean_fall_time", "effort"}
@@ -106,13 +106,13 @@ def test_a_record_reproduces_with_exo_gait_evaluate(smoke):
         assert got[kind]["dtw"]["mean"] == pytest.approx(r[kind]["dtw"]["mean"], rel=1e-12)
         assert got[kind]["mse"]["mean"] == pytest.approx(r[kind]["mse"], rel=1e-12)
     assert got["corrected"]["exo"] == r["exo"]  # the assistance's cost too
-    for kind in ("pathological", "corrected"):  # and the effort (#30 §5)
+    for kind in ("pathological", "corrected"):  # and the effort
         assert got[kind]["effort"]["cost_of_transport"] == r[kind]["effort"]["cost_of_transport"]
 
 
 @pytest.mark.benchmark  # two extra sweeps; the report's three-way rendering is tested on records in test_report
 def test_three_ways_from_the_smoke_matrix_swept_on_the_default_physics_and_on_mujoco(smoke, tmp_path):
-    """#30 §6: the smoke matrix swept again on the previous physics with its per-patient sets
+    """The smoke matrix swept again on the previous physics with its per-patient sets
     (matrix-level `set` and `evaluation.physics`, as params/experiments/thesis.yaml), then
     `exo-gait report --matrix A --compare B`: every cell of the thesis beside both, the counts."""
     _, _, results, _ = smoke
@@ -173,7 +173,7 @@ def test_exo_cost_of_a_known_torque_profile_over_walked_spans():
 
 
 def test_a_run_is_named_after_its_one_patient_with_the_healthy_model_beside_it_or_unified():
-    from exo_gait.experiments.sweep import Run
+    from exo_gait.experiments.sweep.schema import Run
 
     def name(*trained_on):
         return Run("single", "wearable", "params/train/wearable.yaml", trained_on, 64).name
@@ -184,7 +184,7 @@ def test_a_run_is_named_after_its_one_patient_with_the_healthy_model_beside_it_o
 
 
 def test_runs_are_selected_by_glob_patterns_and_an_unmatched_pattern_is_refused():
-    from exo_gait.experiments.sweep import load_matrix, select_runs
+    from exo_gait.experiments.sweep.schema import load_matrix, select_runs
 
     runs = load_matrix(REPO / "params/experiments/thesis.yaml").runs
     names = [r.name for r in select_runs(runs, ["gail_gp_*_s0"])]
@@ -195,7 +195,7 @@ def test_runs_are_selected_by_glob_patterns_and_an_unmatched_pattern_is_refused(
 
 
 def test_a_matrix_names_its_results_file_and_a_misspelt_key_is_refused(tmp_path):
-    from exo_gait.experiments.sweep import load_matrix
+    from exo_gait.experiments.sweep.schema import load_matrix
 
     assert load_matrix(REPO / "params/experiments/thesis.yaml").results == REPO / "docs/results/matrix.json"
     assert load_matrix(REPO / "params/experiments/smoke.yaml").results is None
@@ -207,7 +207,8 @@ def test_a_matrix_names_its_results_file_and_a_misspelt_key_is_refused(tmp_path)
 
 
 def test_a_run_goes_on_by_a_quarter_of_its_steps_until_its_eval_curve_plateaus():
-    from exo_gait.experiments.sweep import Run, more_steps
+    from exo_gait.experiments.sweep.schema import Run
+    from exo_gait.experiments.sweep.status import more_steps
 
     run = Run("single", "gail_gp", "params/train/gail_gp.yaml", ("short_hamstring",), steps=1000, max_steps=2000)
     steps = np.arange(1, 21) * 50
@@ -252,7 +253,7 @@ def test_status_says_where_each_run_stands_and_a_clone_skips_the_committed_runs(
     """`--status` reads the run directories (and the results for runs finished elsewhere) without
     training; a clone (no run directories, the policies and results committed) trains nothing. The
     results file is the matrix's own `results:` unless `--results` names another."""
-    from exo_gait.experiments.sweep import matrix_status
+    from exo_gait.experiments.sweep.status import matrix_status
 
     tmp, path, results, _ = smoke
     records = json.loads(results.read_text())
@@ -299,7 +300,10 @@ def test_a_run_parked_part_way_resumes_where_its_run_directory_is_gone(smoke, tm
     """`--park` packs a run trained part-way into the matrix's park_dir; on a machine without its
     run directory (a clone, a session that kept no files) the status reads it and the sweep resumes
     it from its checkpoint, to its target; its archive goes once its records land."""
-    from exo_gait.experiments.sweep import load_matrix, matrix_status, parked_path, read_checkpoint, run_one
+    from exo_gait.experiments.sweep.orchestration import run_one
+    from exo_gait.experiments.sweep.schema import load_matrix
+    from exo_gait.experiments.sweep.status import matrix_status
+    from exo_gait.experiments.sweep.storage import parked_path, read_checkpoint
 
     tmp, path, _, _ = smoke
     matrix = yaml.safe_load(path.read_text())
@@ -345,7 +349,8 @@ def test_a_task_gets_the_package_and_its_bags_from_the_driver_and_a_file_outside
     exo_gait.resources, without the bags, shipped policies or bytecode; a reflex set of the user's
     own (outside that data) is refused on the driver, before any task."""
     from exo_gait import resources
-    from exo_gait.experiments.sweep import load_matrix, make_task, stage_package
+    from exo_gait.experiments.sweep.orchestration import make_task, stage_package
+    from exo_gait.experiments.sweep.schema import load_matrix
 
     matrix = load_matrix(REPO / "params/experiments/smoke.yaml")
     shipped: dict = {}
@@ -484,7 +489,10 @@ def test_a_run_that_continues_another_trains_on_from_its_checkpoint_to_the_run_t
     import torch
 
     from exo_gait.errors import UserError
-    from exo_gait.experiments.sweep import load_matrix, matrix_status, read_checkpoint, run_one
+    from exo_gait.experiments.sweep.orchestration import run_one
+    from exo_gait.experiments.sweep.schema import load_matrix
+    from exo_gait.experiments.sweep.status import matrix_status
+    from exo_gait.experiments.sweep.storage import read_checkpoint
 
     tmp, path, _, _ = smoke
     matrix = yaml.safe_load(path.read_text())

@@ -1,4 +1,4 @@
-"""The wearable policy (#31 items 3-4): domain randomization of device and patient, the torque
+"""The wearable policy: domain randomization of device and patient, the torque
 penalty beside the smoothness penalty, params/train/wearable.yaml trained on the smoke scale, the
 (smooth_coef, torque_coef) matrix, and the Pareto figure of its records."""
 from __future__ import annotations
@@ -160,7 +160,8 @@ def test_the_wearable_config_trains_on_the_smoke_scale_with_randomization_and_bo
     the straight one (the randomization's stream is in the checkpoint), and the sweep's record of it
     evaluated through the device carries what the Pareto figure reads."""
     from exo_gait.experiments.pareto import pareto_points
-    from exo_gait.experiments.sweep import Run, evaluate_run
+    from exo_gait.experiments.sweep.orchestration import evaluate_run
+    from exo_gait.experiments.sweep.schema import Run
     from exo_gait.learning.policy_file import load_policy_file
 
     cfg = load_config(REPO / "params/train/wearable.yaml", TINY)
@@ -208,7 +209,7 @@ def test_the_wearable_matrix_is_a_three_by_three_grid_of_the_two_penalties_throu
     device does not measure costs) and with the healthy model trained beside the patient, as it is,
     with an LSTM, with a short observation history and with its torque penalised more on the healthy
     model; and cells trained longer."""
-    from exo_gait.experiments.sweep import load_matrix
+    from exo_gait.experiments.sweep.schema import load_matrix
 
     m = load_matrix(REPO / "params/experiments/wearable.yaml")
     cells, full, with_healthy, longer = {}, [], [], []
@@ -333,7 +334,7 @@ def test_the_pick_is_the_walking_cell_within_ten_percent_of_the_best_ratio_neare
     assert [p["label"] for p in full if p["front_all"]] == ["strong", "gentle"] and full[pick(full)]["label"] == "strong"
     assert not any(full[-1]["front"].values())
     old = dict(_record("old", 0.29, 6.0, 0.4))
-    del old["observation"]  # a record from before records said: its policy saw the full observation
+    del old["observation"]  # a record that does not say: its policy saw the full observation
     assert pareto_points([old])[0]["observation"] == "full" and pick(mark_fronts(pareto_points([old]))) is None
 
 

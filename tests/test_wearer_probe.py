@@ -45,12 +45,12 @@ def test_the_classifier_is_at_chance_on_one_process_and_sees_through_the_history
     assert with_changes["accuracy"] > 0.9 and with_changes["inputs"] == 2, with_changes
 
 
-def test_the_committed_probe_reproduces_and_its_table_is_in_the_policies_readme():
+def test_the_committed_probe_reproduces_and_its_table_is_in_the_policies_notebook():
     """`exo-gait wearer-probe --policy params/policies/wearable_short_hamstring_s0.pt --out
     docs/results/wearer_probe.json` made the committed file (accuracies to 0.01: another CPU's SIMD
     rounds a policy's last bits otherwise, and an 8 s walk carries them)."""
     committed = json.loads(COMMITTED.read_text())
-    assert section((REPO / "params" / "policies" / "README.md").read_text(), wp.DOC_TAG) == wp.render_markdown(committed).strip("\n")
+    assert section((REPO / "docs" / "notebook" / "policies.md").read_text(), wp.DOC_TAG) == wp.render_markdown(committed).strip("\n")
     again = wp.wearer_probe(REPO / committed["policy"], committed["patient"], committed["rollouts"],
                             committed["duration_s"], tuple(r["history"] for r in committed["pairs"][0]["rows"]),
                             committed["reflex"], committed["seed"])

@@ -25,9 +25,9 @@ latency, bandwidth and rate limit act inside the policy's 10 ms hold; `advance(w
 command, nstep)` runs a Walker through it. The state holds the drive's parameters per simulation
 (rows), so one batch may hold many devices (domain randomization draws them:
 exo_gait.learning.randomization.RandomizedDrive), and one compiled function, `drive_row`, is the
-drive of one simulation for one physics step: `step` calls it for every row, and the fused physics
-step (exo_gait.physics.fused) calls it inside MuJoCo's step, so a control period through a drive
-runs as one compiled call as the ideal one does. `observe(config, obs, rng)` adds the sensor noise
+drive of one simulation for one physics step: `step` calls it for every row, and the walker's step
+kernel (exo_gait.rollout.kernel) calls it in every physics step, so a control period through a
+drive runs as one compiled call as the ideal one does. `observe(config, obs, rng)` adds the sensor noise
 to the 18-d full observation (exo_gait.physics.sim.observation), before a device observation
 selects its columns (exo_gait.control.observation).
 
@@ -306,7 +306,7 @@ def observe(config: ActuatorConfig, obs: np.ndarray, rng: np.random.Generator | 
 
 def advance(walker, state: ActuatorState | None, command: np.ndarray | None, nstep: int,
             active: np.ndarray | None = None) -> np.ndarray:
-    """`nstep` physics steps of `walker` (exo_gait.control.walker.Walker) with the policy's
+    """`nstep` physics steps of `walker` (exo_gait.rollout.walker.Walker) with the policy's
     `command` (nsim, 4) N·m held and the drive in between: `walker.advance(command, nstep, active,
     drive=state)`, one compiled call (the fused path) wherever the walker has it, with the drive's
     torque of every physics step; with an ideal drive (or no state) `walker.advance(command, nstep,
@@ -319,8 +319,8 @@ def advance(walker, state: ActuatorState | None, command: np.ndarray | None, nst
 def advance_by_steps(walker, state: ActuatorState, command: np.ndarray | None, nstep: int,
                      active: np.ndarray | None = None) -> np.ndarray:
     """`advance` one physics step at a time: `step` of the drive, then one `walker.advance` with its
-    torque. The Walker's path where it has no fused step (delay jitter, a non-persistent batch),
-    and the reference the fused drive is checked against (tests/test_fused.py)."""
+    torque: the drive outside the walker's step kernel, the reference the kernel's drive is
+    checked against (tests/test_fused.py)."""
     sim = walker.sim
     dt = sim.config.dt
     fell = []

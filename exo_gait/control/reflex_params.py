@@ -7,6 +7,16 @@ What is here (the controller code in `controller.py` interprets it; nothing here
   as data, with the `~value<lo,hi>` initial guesses as defaults and bounds.
 - `read_par`: SCONE's `.par` result files.
 - YAML in ROS-parameter form: `params/reflex/*.yaml`.
+- Which set a condition walks with (`reflex_set_for`, `reflex_file_for`, `reflex_params_for`): the
+  set of record (`--reflex`, else the physics' `reflex`) when it is one file; when it is a
+  directory of per-condition sets, `<dir>/<condition>.yaml`, else `<dir>/healthy.yaml`.
+- A severity `<family>@<s>` (exo_gait.physics.impairments) walks by one rule (`severity_sets`):
+  with a shared file, that file at every s; with a directory, the set of its own where there is one
+  (`<family>@<s>.yaml`, or a named condition that is the same body: `short_hamstring_0.9.yaml` for
+  `short_hamstring@0.9`), else the gains linearly interpolated in s between the two nearest
+  severities that have a set, the family's named condition's set (`<family>.yaml`, else
+  healthy.yaml) at its end severity and healthy.yaml at s = 1. Training draws s per episode and sets
+  each simulation's gains from the same `SeveritySets` (exo_gait.learning.randomization).
 
 Parameter names are SCONE's, e.g. `stance_load_threshold`, `S11111.tib_ant.KL`,
 `S11111.tib_ant-soleus.KF` (target-source), `S00011.vasti-knee_angle.pos_max` (the conditional
@@ -38,7 +48,7 @@ import yaml
 
 from exo_gait import resources
 from exo_gait.errors import MissingInput, UserError
-from exo_gait.physics.impairments import parse_condition
+from exo_gait.physics.impairments import CONDITIONS, HEALTHY, parse_condition, parse_severity, severity_range
 from exo_gait.physics.model import DOF_NAMES, MUSCLE_GROUPS
 
 
@@ -487,25 +497,22 @@ def load_init_state(path: str | Path | None = None) -> InitialState:
     return InitialState(*arrays)
 
 
-def reflex_file_for(condition: str, given: str | Path | None = None, physics=None) -> Path:
-    """The reflex parameter file a condition walks with: `given` when set (a `--reflex` or
-    `reflex_file` override), else the set of the physics (params/physics.yaml's `reflex`: the
-    healthy set for every condition, as the thesis keeps it). Either may be a directory of
-    per-condition sets: `<dir>/<condition>.yaml` when it exists (a patient re-optimized on that
-    physics), else `<dir>/healthy.yaml` (the previous physics' adapted controllers,
-    params/reflex/mujoco/). physics: a name, a PhysicsConfig or None (the default)."""
-    parse_condition(condition)  # a clear error for a bad condition
+def _reflex_location(given: str | Path | None, physics) -> Path:
+    """The reflex set of record: `given` when set, else the physics' (an existing file or directory)."""
     if given:
         path = resources.input_path(given)
     else:
         from exo_gait.physics.hyfydy import physics_products
 
         path = resources.input_path(physics_products(physics).reflex)
-    if not path.is_dir():
-        if not path.exists():
-            raise MissingInput(f"{given or path}: no such reflex parameter file; give an existing .yaml or .par file "
-                               "(--reflex) or optimize one (exo-gait optimize-reflex --condition healthy --out FILE)")
-        return path
+    if not path.exists():
+        raise MissingInput(f"{given or path}: no such reflex parameter file; give an existing .yaml or .par file "
+                           "(--reflex) or optimize one (exo-gait optimize-reflex --condition healthy --out FILE)")
+    return path
+
+
+def _own_set(path: Path, condition: str) -> Path:
+    """In a directory of sets: `<condition>.yaml` when it exists, else healthy.yaml."""
     own = path / f"{condition}.yaml"
     if own.exists():
         return own
@@ -513,3 +520,161 @@ def reflex_file_for(condition: str, given: str | Path | None = None, physics=Non
     if not healthy.exists():
         raise MissingInput(f"{healthy} is missing: a directory of reflex sets needs a healthy.yaml")
     return healthy
+
+
+def interpolate_params(a: np.ndarray, b: np.ndarray, w: float | np.ndarray,
+                       description: ControllerDescription = GH2010) -> np.ndarray:
+    """Parameter rows a + w·(b − a), rows (n, nparam) or vectors; w in [0, 1] per row. A NaN
+    `swing_load_threshold` ("equal to stance_load_threshold") takes its row's stance value where
+    the other side has a number, so that both mean what they say."""
+    a, b = np.array(a, dtype=np.float64), np.array(b, dtype=np.float64)
+    swing, stance = description.index("swing_load_threshold"), description.index("stance_load_threshold")
+    for x, y in ((a, b), (b, a)):
+        own = np.isnan(x[..., swing]) & ~np.isnan(y[..., swing])
+        x[..., swing] = np.where(own, x[..., stance], x[..., swing])
+    w = np.asarray(w, dtype=np.float64)
+    return a + (w[..., None] if w.ndim else w) * (b - a)
+
+
+@dataclass(frozen=True)
+class SeveritySets:
+    """The reflex sets of a severity family along its severities (the rule in `severity_sets`):
+    `severities` (k,) ascending, the `files` at them and their parameter rows `params` (k, nparam).
+    Between two severities the gains are linear in s; at one, its file's."""
+
+    family: str
+    severities: np.ndarray
+    files: tuple[Path, ...]
+    params: np.ndarray
+
+    def _bracket(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Index j of the lower neighbour of each s (s in [severities[j], severities[j + 1]]) and the
+        weight w in [0, 1] of the upper one."""
+        lo, hi = severity_range(self.family)
+        if np.any(~((lo <= s) & (s <= hi))):
+            raise UserError(f"severity {s} of {self.family} is outside [{lo:g}, {hi:g}]")
+        k = len(self.severities)
+        if k == 1:
+            return np.zeros(s.shape, dtype=np.int64), np.zeros(s.shape)
+        j = np.clip(np.searchsorted(self.severities, s, side="right") - 1, 0, k - 2)
+        a, b = self.severities[j], self.severities[j + 1]
+        return j, (s - a) / (b - a)
+
+    def gains(self, s: float | np.ndarray) -> np.ndarray:
+        """Parameter rows (n, nparam) at severities s (n,), or (nparam,) for one s."""
+        s_arr = np.atleast_1d(np.asarray(s, dtype=np.float64))
+        j, w = self._bracket(s_arr)
+        p = self.params
+        if len(self.severities) == 1:
+            out = p[j].copy()
+        else:
+            out = interpolate_params(p[j], p[j + 1], w)
+            out[w == 0.0] = p[j[w == 0.0]]
+            at_upper = w == 1.0
+            out[at_upper] = p[j[at_upper] + 1]  # a neighbour's own gains, exactly
+        return out if np.ndim(s) else out[0]
+
+    def sources(self, s: float) -> tuple[tuple[Path, float], ...]:
+        """The files the gains at s come from and their weights: one file (weight 1), or the two
+        neighbours' (1 − w, w)."""
+        [j], [w] = self._bracket(np.array([float(s)]))
+        if w == 0.0 or self.files[j] == self.files[min(j + 1, len(self.files) - 1)]:
+            return ((self.files[j], 1.0),)
+        if w == 1.0:
+            return ((self.files[j + 1], 1.0),)
+        return ((self.files[j], float(1.0 - w)), (self.files[j + 1], float(w)))
+
+
+def severity_sets(family: str, given: str | Path | None = None, physics=None) -> SeveritySets:
+    """The sets a severity family walks with (module exo_gait.physics.impairments, `<family>@<s>`).
+
+    The rule: when the set of record (`given`, else the physics') is one file, every severity walks
+    with it. When it is a directory of per-condition sets, a severity walks with a set of its own
+    where there is one: `<family>@<s>.yaml` (s read as a number: `@0.9` and `@0.90` are one), or
+    the set of a named condition that is the same body (`short_hamstring_0.9.yaml` for
+    `short_hamstring@0.9`); else with the gains linearly interpolated in s between the two nearest
+    severities that have a set, the family's end severity having the named condition's
+    (`reflex_file_for(family)`: `<family>.yaml`, else healthy.yaml) and s = 1 healthy.yaml."""
+    lo, hi = severity_range(family)
+    path = _reflex_location(given, physics)
+    if not path.is_dir():
+        return SeveritySets(family, np.array([lo]), (path,), load_params(path)[None, :])
+    found: dict[float, Path] = {lo: _own_set(path, family), hi: _own_set(path, HEALTHY)}
+    term = CONDITIONS[family].split("=")[0]
+    for name, spec in CONDITIONS.items():  # named conditions that are a severity of the family
+        file = path / f"{name}.yaml"
+        if name not in (family, HEALTHY) and "+" not in spec and spec.split("=")[0] == term and file.exists():
+            s = float(spec.split("=")[1])
+            if lo < s < hi:
+                found[s] = file
+    for file in sorted(path.glob(f"{family}@*.yaml")):
+        try:
+            s = parse_severity(file.stem)[1]
+        except UserError:
+            continue  # not a severity of the family (a name parse_severity refuses)
+        found[s] = file
+    severities = np.array(sorted(found))
+    files = tuple(found[s] for s in severities)
+    return SeveritySets(family, severities, files, np.stack([load_params(f) for f in files]))
+
+
+@dataclass(frozen=True)
+class ReflexSet:
+    """The reflex parameters a condition walks with (`reflex_set_for`): one file, or the weighted
+    sum of two (an interpolated severity)."""
+
+    condition: str
+    sources: tuple[tuple[Path, float], ...]
+
+    @property
+    def interpolated(self) -> bool:
+        return len(self.sources) > 1
+
+    @property
+    def file(self) -> Path:
+        """The one file; a UserError for an interpolated set, which has none."""
+        if self.interpolated:
+            raise UserError(f"{self.condition} walks with reflex gains interpolated between {self.describe()} and "
+                            f"has no file of its own; write one (e.g. {self.sources[0][0].parent}/"
+                            f"{self.condition}.yaml) or give --reflex FILE")
+        return self.sources[0][0]
+
+    def params(self, description: ControllerDescription = GH2010) -> np.ndarray:
+        """Parameter vector (nparam,)."""
+        if not self.interpolated:
+            return load_params(self.sources[0][0], description)
+        (a, wa), (b, wb) = self.sources
+        return interpolate_params(load_params(a, description), load_params(b, description), wb, description)
+
+    def describe(self, name=str) -> str:
+        """The file (`name(path)`), or `0.5 × A + 0.5 × B`."""
+        if not self.interpolated:
+            return name(self.sources[0][0])
+        return " + ".join(f"{w:.4g} × {name(f)}" for f, w in self.sources)
+
+
+def reflex_set_for(condition: str, given: str | Path | None = None, physics=None) -> ReflexSet:
+    """The reflex set a condition walks with: `given` when set (a `--reflex` or `reflex_file`
+    override), else the set of the physics (params/physics.yaml's `reflex`: the healthy set for
+    every condition, as the thesis keeps it). Either may be a directory of per-condition sets:
+    `<dir>/<condition>.yaml` when it exists (a patient re-optimized on that physics), else
+    `<dir>/healthy.yaml` (the previous physics' adapted controllers, params/reflex/mujoco/); a
+    severity `<family>@<s>` follows `severity_sets`. physics: a name, a PhysicsConfig or None (the
+    default)."""
+    severity = parse_severity(condition)
+    parse_condition(condition)  # a clear error for a bad condition
+    if severity is not None:
+        return ReflexSet(condition, severity_sets(severity[0], given, physics).sources(severity[1]))
+    path = _reflex_location(given, physics)
+    return ReflexSet(condition, ((_own_set(path, condition) if path.is_dir() else path, 1.0),))
+
+
+def reflex_params_for(condition: str, given: str | Path | None = None, physics=None) -> np.ndarray:
+    """The parameter vector (nparam,) a condition walks with (`reflex_set_for`)."""
+    return reflex_set_for(condition, given, physics).params()
+
+
+def reflex_file_for(condition: str, given: str | Path | None = None, physics=None) -> Path:
+    """The reflex parameter file a condition walks with (`reflex_set_for`); a UserError for a
+    severity whose gains are interpolated, which has no file."""
+    return reflex_set_for(condition, given, physics).file

@@ -43,11 +43,11 @@ import numpy as np
 
 from exo_gait import resources
 from exo_gait.bags import BagError, read_gait_bag
-from exo_gait.control.reflex_params import reflex_file_for
+from exo_gait.control.reflex_params import reflex_set_for
 from exo_gait.errors import UserError
 from exo_gait.evaluation.features import DTW_SETTINGS, FEATURES, check_features, select_features  # noqa: F401
 from exo_gait.evaluation.metrics import dtw, mae, mse
-from exo_gait.experiments.walks import physics_label, repo_relative, resolve_physics, walk_conditions
+from exo_gait.evaluation.walks import physics_label, repo_relative, resolve_physics, walk_conditions
 from exo_gait.physics.model import DOF_NAMES, EXO_JOINTS
 from exo_gait.physics.sim import observation
 
@@ -402,7 +402,7 @@ def run_evaluation(condition: str, exo_policy: Policy | None = None, rollouts: i
         "reference_duration": float(ref.t[-1]),
         "features": features,
         "alignment": ALIGNMENT,
-        "reflex": repo_relative(reflex_file_for(condition, reflex, physics_config)),
+        "reflex": reflex_set_for(condition, reflex, physics_config).describe(repo_relative),
         "physics": physics_label(physics_config),
     }
     if not device.ideal:

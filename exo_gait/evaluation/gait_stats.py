@@ -1,6 +1,6 @@
 """Gait statistics of a walk and the reflex-optimization objective (in the spirit of SCONE's
 MeasureGait10Grf: survive, move at the target speed, little effort, no joint-limit pressing, ground
-forces under a bound) plus the healthy-gait targets of the gait issue (symmetry, joint ranges).
+forces under a bound) plus healthy-gait targets (step-time symmetry, joint ranges).
 
 All statistics are per simulation, computed over the analysis window [t_start, end or fall],
 except SCONE's measures, which keep SCONE's own windows: the GRF measure from 1 s (its
@@ -15,10 +15,10 @@ from functools import lru_cache
 import numpy as np
 
 from exo_gait.control.reflex_params import EARLY_STANCE
-from exo_gait.control.walker import PELVIS_TX, WalkTrace
 from exo_gait.evaluation import effort as _effort
 from exo_gait.physics.model import DOF_NAMES, GRAVITY
 from exo_gait.physics.muscles import MuscleParams
+from exo_gait.rollout.walker import PELVIS_TX, WalkTrace
 
 HIP = [DOF_NAMES.index(f"hip_flexion_{s}") for s in "rl"]
 KNEE = [DOF_NAMES.index(f"knee_angle_{s}") for s in "rl"]
@@ -51,8 +51,8 @@ class GaitStats:
     knee_limit_nm: float  # mean knee soft-limit torque beyond 5 N·m
     strike_sink_speed: float  # m/s, mean over heel strikes of the pelvis's downward velocity at the strike
     strike_knee_flexion_deg: float  # mean over heel strikes of the striking knee's flexion (positive)
-    # figures of the physics issue (#29) and the effort records (#30); NaN where a trace lacks what
-    # they need (traces recorded before muscle states and GRF vectors were)
+    # ground-force, double-support, effort and work figures (SCONE's measures, the records' effort); NaN
+    # where a trace lacks what they need (muscle states, GRF vectors)
     peak_vertical_grf_bw: float = float("nan")  # highest single-leg vertical GRF (z; leg_load without GRF vectors), as peak_grf_bw's window
     grf_measure: float = float("nan")  # SCONE's ReactionForceMeasure: mean from 1 s of max(0, Σ_legs |GRF|/BW − max), max = 1.5
     double_support_s: float = float("nan")  # mean over weight transfers (heel strikes) in the window of the double support (to the sampling period)
@@ -233,7 +233,7 @@ class ObjectiveWeights:
     ankle_range_deg: tuple[float, float] = (22.0, 38.0)
     stance_fraction: tuple[float, float] = (0.58, 0.62)  # human ≈ 0.60
     stance: float = 300.0  # per unit of stance fraction outside its range
-    # how the leading leg meets the ground (docs/gaits.md "What the peak is"); off unless weighted
+    # how the leading leg meets the ground (docs/notebook/gaits.md "What the peak is"); off unless weighted
     strike_sink: float = 0.0  # per m/s of the pelvis's sink speed at heel strike beyond strike_sink_max
     strike_sink_max: float = 0.25  # m/s
     strike_knee: float = 0.0  # per degree of knee flexion at heel strike beyond strike_knee_max_deg

@@ -17,7 +17,8 @@ patient's muscles miss of the healthy moments at the healthy gait: the torque an
 add for the patient's body to move exactly as the healthy one under the healthy controller's
 excitations. It is a reference, not a bound: the patient's reflexes answer the impairment (other
 muscles can take over) and a corrected gait need not be the healthy one exactly. Its RMS is set
-beside #31's hip target (≤ 10 N·m) and the policies' hip torques in params/policies/README.md.
+beside the wearable hip target (≤ 10 N·m, experiments/pareto.TORQUE_TARGETS) and the policies'
+hip torques in docs/notebook/policies.md.
 
 The figures are over the recording from `skip_s` on (the start's equilibration left out), each
 joint's mean and RMS, and the hips' RMS pooled as experiments/pareto pools the policies' torques.

@@ -388,7 +388,7 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
         ax.scatter([], [], s=40, marker="D", color="white", edgecolors="tab:blue",
                    label="full observation (no device measures it)")
     if targets and set(targets) & set(costs):
-        ax.plot([], [], color="tab:purple", ls="--", lw=1.0, label="#31's target (shaded: met)")
+        ax.plot([], [], color="tab:purple", ls="--", lw=1.0, label="the wearable target (shaded: met)")
     if any(p.get("picked") for p in points):
         ax.scatter([], [], s=120, marker="*", color="gold", edgecolors="black", label="picked (shipped)")
     handles, labels = ax.get_legend_handles_labels()

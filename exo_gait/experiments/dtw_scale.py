@@ -19,7 +19,7 @@ import dtw as dtw_python
 import numpy as np
 
 from exo_gait.evaluation.evaluate import FEATURES, compare, load_reference, walk_rollouts
-from exo_gait.experiments.matrix_report import load_thesis_numbers
+from exo_gait.experiments.matrix_tables import load_thesis_numbers
 
 CONDITIONS = ("short_hamstring", "weak_hamstring", "weak_iliopsoas")
 COSTS = {"euclidean": "euclidean", "city block": "cityblock"}

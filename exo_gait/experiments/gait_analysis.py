@@ -1,16 +1,16 @@
-"""The analyses behind docs/gaits.md: how the weight passes between the legs at heel strike, noise
+"""The analyses behind docs/notebook/gaits.md: how the weight passes between the legs at heel strike, noise
 added on the gait's cycle, the trade-off figure of the healthy sets and the table of the committed
 gaits. Run from the repository root as
 
     python -m exo_gait.experiments.gait_analysis weight-transfer [--reflex FILE] [--vary NAME=V1,V2] [--seeds N] [--profile]
     python -m exo_gait.experiments.gait_analysis cycle-noise [--reflex FILE] [--seeds N]
-    python -m exo_gait.experiments.gait_analysis tradeoff [--doc docs/gaits.md] [--out docs/figures/gait_tradeoff.png]
+    python -m exo_gait.experiments.gait_analysis tradeoff [--doc docs/notebook/gaits.md] [--out docs/figures/gait_tradeoff.png]
     python -m exo_gait.experiments.gait_analysis table [bags]
 
 They analyse the previous physics' gaits (PHYSICS = "mujoco", params/reflex/mujoco/), on which
-docs/gaits.md's tables were made.
+docs/notebook/gaits.md's tables were made.
 
-**weight-transfer** (docs/gaits.md's "Why the ground force is high"). Per set, one 10 s walk from the
+**weight-transfer** (docs/notebook/gaits.md's "Why the ground force is high"). Per set, one 10 s walk from the
 exact start sampled every 1 ms (a physics step): the peak vertical ground force (body weights) after
 2 s, the stance fraction, and per heel strike of either leg in 2–10 s (its load rising over
 CONTACT_LOAD for at least 100 ms), means over the strikes: the trailing leg's load at the strike,
@@ -21,7 +21,7 @@ walks from starts with 0.03 rad initial-state noise (seeds 1..N, `exo-gait robus
 the pelvis's vertical velocity, the excitations of the muscles that take and give the weight), every
 10 ms from -40 to +160 ms.
 
-**cycle-noise** (docs/gaits.md's "Noise on the cycle"). Is the start the narrow part? Most noisy
+**cycle-noise** (docs/notebook/gaits.md's "Noise on the cycle"). Is the start the narrow part? Most noisy
 starts that fall do so in the first 3 s, which suggests that the start from SCONE's initial state
 (InitStateGait10 plus the set's optimized offsets, muscles at rest) is the narrow part rather than
 the limit cycle. This walks the set from the exact start and, at --phases times spread over one
@@ -33,7 +33,7 @@ unperturbed pose's load at rest, so that the noise neither sinks a foot into the
 row: the noise at SCONE's start, the same seeds (`exo-gait robustness`).
 
 **tradeoff**: peak ground force against falls. Every row of the weight-transfer tables in
-docs/gaits.md (set, speed, peak GRF, ..., "N of M" falls at 0.03 rad) that walks and has a fall
+docs/notebook/gaits.md (set, speed, peak GRF, ..., "N of M" falls at 0.03 rad) that walks and has a fall
 count becomes one point of docs/figures/gait_tradeoff.png.
 
 **table**: the Markdown table of the committed gaits from the `bags/<condition>.json` files that
@@ -50,14 +50,15 @@ from pathlib import Path
 import numpy as np
 
 from exo_gait.control.reflex_params import GH2010, STATE_NAMES, load_gains_yaml, load_params, write_gains_yaml
-from exo_gait.control.walker import PELVIS_TY, WalkConfig, Walker, state_noise, walk
 from exo_gait.evaluation.gait_stats import CONTACT_LOAD, gait_stats
-from exo_gait.experiments.walks import robustness_command, walk_conditions
+from exo_gait.evaluation.walks import walk_conditions
+from exo_gait.experiments.robustness import robustness_command
 from exo_gait.physics.model import DOF_NAMES, MUSCLE_NAMES
 from exo_gait.physics.sim import BatchSim, SimConfig
+from exo_gait.rollout.walker import PELVIS_TY, WalkConfig, Walker, state_noise, walk
 
 HEALTHY = "params/reflex/mujoco/healthy.yaml"
-PHYSICS = "mujoco"  # docs/gaits.md's gaits were made on the previous physics
+PHYSICS = "mujoco"  # docs/notebook/gaits.md's gaits were made on the previous physics
 STRIDE = 1.1  # s: about one stride of the healthy sets (1.05–1.15 s)
 
 
@@ -228,7 +229,7 @@ def _span(times) -> str:
 
 
 # ---------------------------------------------------------------------------------------------
-# tradeoff: peak ground force against falls, from docs/gaits.md's weight-transfer tables
+# tradeoff: peak ground force against falls, from docs/notebook/gaits.md's weight-transfer tables
 # ---------------------------------------------------------------------------------------------
 TRADEOFF_HEADER = "| set | speed (m/s) | peak GRF (BW) |"
 _FALLS = re.compile(r"^(\d+) of (\d+)$")
@@ -308,21 +309,21 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m exo_gait.experiments.gait_analysis",
                                  description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("weight-transfer", help="the legs around a heel strike (docs/gaits.md, 'Why the ground force is high')")
+    p = sub.add_parser("weight-transfer", help="the legs around a heel strike (docs/notebook/gaits.md, 'Why the ground force is high')")
     p.add_argument("--reflex", default=HEALTHY, help=f"reflex set (default {HEALTHY})")
     p.add_argument("--vary", metavar="NAME=V1,V2,...", help="one gain, each value in its own row")
     p.add_argument("--seeds", type=int, default=0, help="also count falls over this many noisy starts (default 0)")
     p.add_argument("--profile", action="store_true",
                    help="instead, the mean course of the leading and trailing legs from 40 ms before to 160 ms after a heel strike")
-    p = sub.add_parser("cycle-noise", help="initial-state noise added on the gait's cycle (docs/gaits.md, 'Noise on the cycle')")
+    p = sub.add_parser("cycle-noise", help="initial-state noise added on the gait's cycle (docs/notebook/gaits.md, 'Noise on the cycle')")
     p.add_argument("--reflex", default=HEALTHY, help=f"reflex set (default {HEALTHY})")
     p.add_argument("--at", type=float, default=10.0, help="first time of the noise, s (default 10)")
     p.add_argument("--phases", type=int, default=10, help="times of the noise over one stride (default 10)")
     p.add_argument("--seeds", type=int, default=30, help="noisy walks per time, seeds 1..N (default 30)")
     p.add_argument("--noise", type=float, default=0.03, help="state noise std, rad and rad/s (default 0.03)")
     p.add_argument("--duration", type=float, default=20.0, help="simulated seconds after the noise (default 20)")
-    p = sub.add_parser("tradeoff", help="peak ground force against falls of docs/gaits.md's sets, as a PNG")
-    p.add_argument("--doc", default="docs/gaits.md", help="markdown with the tables (default docs/gaits.md)")
+    p = sub.add_parser("tradeoff", help="peak ground force against falls of docs/notebook/gaits.md's sets, as a PNG")
+    p.add_argument("--doc", default="docs/notebook/gaits.md", help="markdown with the tables (default docs/notebook/gaits.md)")
     p.add_argument("--out", default="docs/figures/gait_tradeoff.png", help="PNG to write")
     p = sub.add_parser("table", help="the table of the committed gaits from bags/<condition>.json")
     p.add_argument("folder", nargs="?", default="bags", help="folder of the walk JSONs (default bags)")

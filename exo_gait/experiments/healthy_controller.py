@@ -1,7 +1,7 @@
 """A trained policy on the thesis's patients as the thesis builds them: on the healthy reflex set.
 
 The thesis's patients keep the healthy low-level controller (its Fig. 5.1). Ours mostly cannot walk
-that way (docs/gaits.md: six of seven fall within 0.7-1.9 s), so each walks the matrix on a reflex set
+that way (docs/notebook/gaits.md: six of seven fall within 0.7-1.9 s), so each walks the matrix on a reflex set
 re-optimized for it. This evaluates one policy (default: the unified VAIL+GP policy of seed 0) on
 every condition with the healthy set instead, as
 

@@ -1,9 +1,10 @@
 """The healthy gait of each physics, side by side (`exo-gait healthy-gait`): a 30 s walk's statistics
-and the robustness protocol of docs/gaits.md — falls of 50 noisy starts at 0.03 and 0.05 rad, of 50
+and the robustness protocol of docs/notebook/gaits.md — falls of 50 noisy starts at 0.03 and 0.05 rad, of 50
 walks under ±2 ms delay jitter, and the pelvis pushes survived at 10 phases of a stride."""
 from __future__ import annotations
 
-from exo_gait.experiments.walks import robustness_command, walk_command
+from exo_gait.evaluation.walks import walk_command
+from exo_gait.experiments.robustness import robustness_command
 
 PHYSICS = ("hyfydy", "mujoco")  # the default, then the previous one
 ROWS = (  # key, label, format

@@ -1,5 +1,5 @@
 """Three ways side by side: the thesis, this setting and another matrix (`exo-gait report --matrix A
---compare B`, issue #30 §6).
+--compare B`).
 
 For every cell of the thesis's tables (params/experiments/thesis_numbers.yaml): the thesis's
 pathological → corrected DTW and ratio, then the same from the records of A (this setting, e.g.
@@ -7,6 +7,8 @@ docs/results/matrix_hyfydy.json: the default physics, every patient on the healt
 of B (e.g. docs/results/matrix.json: the previous physics' "adapted controllers"), each with its
 falls. Counts:
 
+- verdicts: each cell's verdict against the thesis (exo_gait.experiments.matrix_tables.verdict),
+  of this setting and of the other;
 - cells improved: a cell improves when its corrected gait falls in fewer rollouts than the
   pathological one, or as often and with a lower DTW (both walk: ratio < 1); the thesis reports
   no falls, so its cells improve when the corrected DTW is lower;
@@ -28,22 +30,24 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from exo_gait.evaluation.condition_report import display_name
-from exo_gait.experiments.matrix_report import (
+from exo_gait.experiments.matrix_tables import (
     MISSING,
     SHORT_NAMES,
+    VERDICTS,
     _cells,
     _check_records,
     _fmt,
     _ratio,
     falls_text,
     seed_stats,
+    verdict,
     walks,
 )
 
 GAIL_VARIANTS = ("gail", "gail_sn", "gail_gp", "gail_sn_gp")
 """The single-patient variants whose order per patient the thesis reports (Tables 5.2, A.1, A.2)."""
 TRAINING_PATIENTS = ("short_hamstring", "weak_hamstring", "weak_iliopsoas")
-PATHOLOGICAL_TARGET = 1.5  # #30 Targets: pathological DTW within a factor of 1.5 of the thesis's
+PATHOLOGICAL_TARGET = 1.5  # the target: pathological DTW within a factor of 1.5 of the thesis's
 
 
 def setting_label(records: Sequence[Mapping], source: str | Path | None = None) -> str:
@@ -121,7 +125,9 @@ def three_way(tables: Sequence[Mapping], records: Sequence[Mapping], other: Sequ
         row, table = a["row"], a["table"]
         cells.append({"table": table["id"], "experiment": table["experiment"], "algorithm": row["algorithm"],
                       "condition": row["condition"], "thesis": thesis_cell(row),
-                      "ours": ours_cell(a["records"]), "other": ours_cell(b["records"])})
+                      "ours": ours_cell(a["records"]), "other": ours_cell(b["records"]),
+                      "verdict": {"ours": verdict(a["records"], row)["verdict"],
+                                  "other": verdict(b["records"], row)["verdict"]}})
 
     def count(select, who):
         chosen = [c for c in cells if select(c)]
@@ -138,6 +144,7 @@ def three_way(tables: Sequence[Mapping], records: Sequence[Mapping], other: Sequ
                          for who in ("ours", "other")},
         "agree_with_thesis": {who: sum(c[who]["improved"] == c["thesis"]["improved"] for c in cells
                                        if c[who] and c["thesis"]) for who in ("ours", "other")},
+        "verdicts": {who: {v: sum(c["verdict"][who] == v for c in cells) for v in VERDICTS} for who in ("ours", "other")},
     }
     ranks = []
     for condition in TRAINING_PATIENTS:
@@ -294,6 +301,9 @@ def three_way_section(result: Mapping) -> list[str]:
         md.append(f"| {c['table']} | {SHORT_NAMES.get(c['algorithm'], c['algorithm'])} | {display_name(c['condition'])} "
                   f"| {mark(c['thesis'])} | {mark(c['ours'])} | {mark(c['other'])} |")
     imp, z, kept = counts["improved"], counts["zero_shot"], counts["kept_walking"]
+    not_run = lambda who: sum(c[who] is None for c in result["cells"])  # noqa: E731
+    verdicts = lambda who: " / ".join(str(counts["verdicts"][who][v]) for v in VERDICTS) + (  # noqa: E731
+        f" ({not_run(who)} not run)" if not_run(who) else "")
     md += ["", "✓: the cell improves.", "", "### Counts", "",
            "| | Thesis | Ours | Other |", "|---|---|---|---|",
            f"| cells improved | {imp['thesis']['improved']} of {imp['thesis']['cells']} | "
@@ -304,7 +314,10 @@ def three_way_section(result: Mapping) -> list[str]:
            f"| agree with the thesis on improving | — | {counts['agree_with_thesis']['ours']} | "
            f"{counts['agree_with_thesis']['other']} |",
            f"| falling patient kept walking | — | {kept['ours']['kept']} of {kept['ours']['falling']} | "
-           f"{kept['other']['kept']} of {kept['other']['falling']} |", "",
+           f"{kept['other']['kept']} of {kept['other']['falling']} |",
+           f"| verdict: {' / '.join(VERDICTS)} | — | {verdicts('ours')} | {verdicts('other')} |", "",
+           "Verdict: each cell of ours and of the other beside the thesis's by the rule stated above the tables "
+           "(the corrected/pathological DTW ratio against the thesis's).", "",
            "### Rank agreement of the four GAIL variants", "",
            f"{result['rank_statistic']}; 1: the same order, −1: the reverse, {MISSING}: fewer than two variants run.", "",
            "| Patient | Thesis (best first) | Ours | τ ours–thesis | Other | τ other–thesis | τ ours–other |",

@@ -1,4 +1,4 @@
-"""The wearable trade-off (#31): how much correction a cell buys with how much assistance.
+"""The wearable trade-off: how much correction a cell buys with how much assistance.
 
     exo-gait report --matrix docs/results/wearable.json --pareto docs/results/wearable_pareto.png
 
@@ -11,7 +11,7 @@ evaluation): the RMS torque of both hips pooled, √((rms_r² + rms_l²) / 2) N�
 the ratio are to be low. A cell on the non-dominated front (`non_dominated`) is one no other cell
 beats on both axes of a panel (lower or equal on both, lower on one); a cell whose corrected gait
 fell in any rollout is drawn but on no front, nor picked. The fronts and the pick are of policies
-for hardware: a cell whose policy sees states no device measures (observation "full", item 2's
+for hardware: a cell whose policy sees states no device measures (observation "full", the matrix's
 comparison cell) is drawn as a reference, on no front and never picked. Where the unassisted
 patient falls, its DTW is over the span it walked (as the training's eval/dtw_ratio), which the
 figure's note says.
@@ -77,7 +77,7 @@ def pareto_points(records: Sequence[Mapping], condition: str | None = None) -> l
     DTW), hip_rms_nm, hip_dtorque_nm (see the module docstring), corrected_falls, pathological_falls,
     rollouts, and healthy_hip_rms_nm and healthy_falls (the cell's healthy-model records; None
     without), and observation (what the cell's policy sees, control.observation kind; "full" for a
-    record from before records said). Raises UserError for a record without the exoskeleton's cost (`exo`)."""
+    record that does not say). Raises UserError for a record without the exoskeleton's cost (`exo`)."""
     for r in records:
         exo = r.get("exo") or {}
         if not all(h in exo for h in EXO_HIPS):
@@ -171,17 +171,17 @@ def mark_fronts(points: list[dict]) -> list[dict]:
 DOC_TAG = "wearable-pareto"
 """The docs' section of the table (`exo-gait report --matrix ... --pareto ... --readme docs/results.md`)."""
 PICK_TOLERANCE = 0.10
-"""The default's rule (#31): within this fraction of the best walking cell's DTW ratio."""
+"""`pick`'s default rule: within this fraction of the best walking cell's DTW ratio."""
 TORQUE_TARGETS = {"hip_rms_nm": 10.0, "hip_dtorque_nm": 1.0}
-"""#31's targets of the hips' assistance: RMS torque ≤ 10 N·m, mean |Δτ| ≤ 1 N·m per 10 ms."""
+"""The wearable device's targets of the hips' assistance: RMS torque ≤ 10 N·m, mean |Δτ| ≤ 1 N·m per 10 ms."""
 
 
 HEALTHY_TARGET = {"healthy_hip_rms_nm": 3.0}
-"""#31's target on the healthy model: ≤ 3 N·m RMS at the hips, out of the way of a gait needing none."""
+"""The target on the healthy model: ≤ 3 N·m RMS at the hips, out of the way of a gait needing none."""
 
 
 def torque_cost(point: Mapping) -> float:
-    """How far a cell's hip assistance is from #31's targets: the sum over TORQUE_TARGETS of
+    """How far a cell's hip assistance is from its targets: the sum over TORQUE_TARGETS of
     cost / target (2: on both targets; the two weigh alike, each in units of its own target)."""
     return float(sum(point[k] / target for k, target in TORQUE_TARGETS.items()))
 

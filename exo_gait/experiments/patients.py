@@ -18,11 +18,11 @@ from dataclasses import fields
 import numpy as np
 
 from exo_gait.control.reflex_params import load_params, reflex_file_for
-from exo_gait.control.walker import WalkConfig, Walker, walk
-from exo_gait.experiments.walks import physics_label, repo_relative, resolve_physics
+from exo_gait.evaluation.walks import physics_label, repo_relative, resolve_physics
 from exo_gait.physics.impairments import CONDITIONS, impaired_params
 from exo_gait.physics.muscles import MuscleParams
 from exo_gait.physics.sim import SimConfig
+from exo_gait.rollout.walker import WalkConfig, Walker, walk
 
 PATIENTS = tuple(c for c in CONDITIONS if c != "healthy")
 

@@ -2,7 +2,7 @@
 initial-state noise (and reflex delay jitter) or one per pelvis push: how many fall, and when.
 
 The reflex controller walks alone, or with an exoskeleton policy (`--policy`: "zero", "pd" or a
-policy file, exo_gait.control.exo_policies.load_policy) acting every 10 ms through the device model
+policy file, exo_gait.learning.policy_spec.load_policy) acting every 10 ms through the device model
 (exo_gait.control.actuator): the device is `--actuator` (a name of params/actuator/ or a YAML), by
 default the one the policy file was trained with (its `actuator`; none recorded: ideal);
 `--latency S` sets its command latency (0-0.03 s, round(S / dt) physics steps) and
@@ -10,7 +10,7 @@ default the one the policy file was trained with (its `actuator`; none recorded:
 (SENSOR_NOISE_FIELDS: encoders 1 mrad and 0.02 rad/s, pelvis IMU 0.017 rad and 0.02 rad/s at R = 1;
 R = 0: noiseless). The patient alone wears no device.
 
-`robustness_suite` (`exo-gait robustness --suite`, issue #31 item 5) walks SUITE's perturbations
+`robustness_suite` (`exo-gait robustness --suite`) walks SUITE's perturbations
 unassisted and assisted, one batch each: initial-state noise, delay jitter, pushes at 10 phases,
 each command latency of a ladder, sensor noise; the latency and sensor rows add the noise row's
 initial-state noise, and their unassisted walks are the noise row's (no device to perturb).
@@ -29,12 +29,12 @@ import numpy as np
 
 from exo_gait import resources
 from exo_gait.control.actuator import MAX_LATENCY, ActuatorConfig, describe, load_actuator
-from exo_gait.control.reflex_params import reflex_file_for
-from exo_gait.control.walker import PUSH_DURATION
+from exo_gait.control.reflex_params import reflex_set_for
 from exo_gait.errors import UserError
-from exo_gait.experiments import walks
-from exo_gait.experiments.walks import Push, Walked, parse_seeds, physics_label, repo_relative, resolve_physics
+from exo_gait.evaluation import walks
+from exo_gait.evaluation.walks import Push, Walked, parse_seeds, physics_label, repo_relative, resolve_physics
 from exo_gait.physics.hyfydy import PhysicsConfig
+from exo_gait.rollout.walker import PUSH_DURATION
 
 PHASES = 10  # pushes per direction, at push_time + PHASE_STEP·i s: 10 phases of a ~1.1 s stride
 PHASE_STEP = 0.11  # s
@@ -124,10 +124,10 @@ def sensor_noise_stds(device: ActuatorConfig) -> dict:
 
 
 def load_assist(policy, actuator=None, latency: float | None = None, sensor_noise: float | None = None) -> Assist:
-    """The Assist of `--policy` (a spec of exo_policies.load_policy: "zero", "pd" or a policy file;
+    """The Assist of `--policy` (a spec of policy_spec.load_policy: "zero", "pd" or a policy file;
     or a batched callable) through `--actuator` (None: the device the policy file was trained with,
     else ideal) with `device_with`'s latency and sensor noise. Checks every value before anything walks."""
-    from exo_gait.control.exo_policies import load_policy
+    from exo_gait.learning.policy_spec import load_policy
 
     if latency is not None:
         check_latency(latency)
@@ -200,7 +200,7 @@ def robustness_command(
                               delay_jitter=delay_jitter, jitter_seed=seed_list[0], physics=physics_config)
     fell = walked.trace.fell
     result = {
-        "condition": condition, "reflex": repo_relative(walked.reflex_file), "physics": physics_label(physics_config),
+        "condition": condition, "reflex": walked.reflex_record, "physics": physics_label(physics_config),
         "duration": duration, "noise": noise,
         "delay_jitter_s": delay_jitter, "seeds": seeds, "walks": len(seed_list), "falls": int(fell.sum()),
         "fall_times": {str(s): round(float(t), 3) for s, t, f in zip(seed_list, walked.trace.fall_time, fell) if f},
@@ -225,7 +225,7 @@ def robustness_command(
 
 
 # ----------------------------------------------------------------------------------------------
-# The suite of issue #31 item 5
+# The suite: every perturbation, unassisted and assisted
 # ----------------------------------------------------------------------------------------------
 def _falls(walked: Walked, names: list[str]) -> dict:
     tr = walked.trace
@@ -239,7 +239,7 @@ def robustness_suite(
     latencies: tuple[float, ...] = (0.01, 0.02, 0.03), sensor_noise: float = 1.0, actuator=None,
     physics: str | None = None,
 ) -> dict:
-    """Falls under each perturbation of issue #31 item 5, the patient alone and with `policy`
+    """Falls under each perturbation of SUITE, the patient alone and with `policy`
     through its device (load_assist(policy, actuator)), each batch of walks one BatchSim:
 
     - "noise": `noise` rad initial-state noise, seeds `seeds`;
@@ -306,7 +306,7 @@ def robustness_suite(
         rows.append(row)
     return {
         "condition": condition, "policy": assist.label, "actuator": describe(assist.device),
-        "reflex": repo_relative(reflex_file_for(condition, reflex, physics_config)),
+        "reflex": reflex_set_for(condition, reflex, physics_config).describe(repo_relative),
         "physics": physics_label(physics_config), "duration": duration, "seeds": seeds, "noise": noise,
         "delay_jitter_s": delay_jitter, "push_ns": push, "push_time": push_time, "latencies_s": list(latencies),
         "sensor_noise_scale": sensor_noise,

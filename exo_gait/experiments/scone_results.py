@@ -12,7 +12,7 @@ velocities or pelvis translations, `initial_state_offset_exclude = *_tx;*_ty;*_u
 `component_table` isolates what each law does: from a config's physics, one law at a time is put
 back to the previous MuJoCo physics, and each result's seconds walked are recorded.
 
-`home_rows` walks D30 and Gait10 under the physics SCONE optimized them in (#29): the D30 config
+`home_rows` walks D30 and Gait10 under the physics SCONE optimized them in: the D30 config
 with the model file that sits beside it in SCONE's `scenarios/Benchmarks/230119.H0914.GH2010.D30/`,
 whose one difference from the shipped H0914.hfd (SCONE's `scenarios/Examples/data/`) is the
 material's `dynamic_friction = 0.6` (0.9 here). That file is also `scenarios/Examples2/data/H0914.hfd`,
@@ -30,7 +30,6 @@ import numpy as np
 from tqdm import tqdm
 
 from exo_gait.control.reflex_params import load_params
-from exo_gait.control.walker import PELVIS_TX, PELVIS_TY, WalkConfig, Walker, walk
 from exo_gait.evaluation.gait_stats import gait_stats
 from exo_gait.physics.activation import ActivationParams
 from exo_gait.physics.contact import ContactParams
@@ -38,6 +37,7 @@ from exo_gait.physics.hyfydy import PhysicsConfig, read_scone_physics
 from exo_gait.physics.model import DOF_NAMES
 from exo_gait.physics.sim import SimConfig
 from exo_gait.resources import data_path
+from exo_gait.rollout.walker import PELVIS_TX, PELVIS_TY, WalkConfig, Walker, walk
 
 SCONE_DIR = ("third_party", "scone-h0914")
 D30 = "Benchmark_230119.H0914.GH2010.D30.par"
@@ -48,7 +48,7 @@ GAIT10_CONFIG = "Gait_-_H0914_-_Hyfydy.scone"
 GH2010_CONFIG = "HfdConfigGH2010Planar.zml"
 M2012_CONFIG = "HfdConfigM2012Planar.zml"
 CONFIGS = (D30_CONFIG, GAIT10_CONFIG, GH2010_CONFIG, M2012_CONFIG)
-TARGETS = (  # result, the config it is judged under, seconds it must walk (the targets)
+TARGETS = (  # result, the config it is judged under, seconds it must walk
     (D30, D30_CONFIG, 30.0),
     (GAIT10, GAIT10_CONFIG, 10.0),
     (S10W, D30_CONFIG, 10.0),

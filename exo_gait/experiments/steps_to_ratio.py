@@ -24,7 +24,7 @@ def curve(run: str) -> tuple[np.ndarray, np.ndarray]:
     """(steps, ratios) of a run folder or an eval_curve.csv."""
     path = Path(run)
     if path.suffix == ".csv":
-        from exo_gait.experiments.matrix_report import load_eval_curve
+        from exo_gait.experiments.matrix_tables import load_eval_curve
 
         columns = load_eval_curve(path)
         return columns["step"], columns[TAG]

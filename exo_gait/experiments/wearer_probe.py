@@ -1,4 +1,4 @@
-"""Can a policy tell which body it is on? A probe of what its observation holds (#31's healthy target).
+"""Can a policy tell which body it is on? A probe of what its observation holds.
 
 A policy that corrects a patient and gets out of a healthy wearer's way must give the two different
 torques, so its observation must tell them apart. This probe asks that of the observation, not of
@@ -15,7 +15,7 @@ Two pairs:
 - "patient assisted / healthy assisted": what the policy does tell apart when it is on both.
 
     exo-gait wearer-probe --policy params/policies/wearable_short_hamstring_s0.pt \
-        --out docs/results/wearer_probe.json --doc params/policies/README.md
+        --out docs/results/wearer_probe.json --doc docs/notebook/policies.md
 """
 from __future__ import annotations
 
@@ -96,7 +96,7 @@ def wearer_probe(policy: str | Path, patient: str = "short_hamstring", rollouts:
     """Walk the patient assisted, the healthy model unassisted and assisted (`rollouts` each,
     initial-state noise seeds 1..rollouts, `duration` s, through the policy's device) and classify
     each pair at each history (`classify`). Returns the record (see module docstring)."""
-    from exo_gait.experiments.walks import repo_relative, walk_conditions
+    from exo_gait.evaluation.walks import repo_relative, walk_conditions
     from exo_gait.learning.policy_file import load_policy_file, trained_actuator, trained_physics
 
     runner = load_policy_file(policy)

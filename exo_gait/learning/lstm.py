@@ -58,7 +58,7 @@ class LSTMActorCritic(nn.Module):
         `encode_step` gives step by step, as one fused LSTM call (torch.lstm, the kernel behind
         nn.LSTM, on the cell's weights) per stretch of steps in which no sequence restarts, the
         state zeroed where one does. Forward and backward ~3x faster than the step loop at
-        T = 64, B = 32 (docs/training_speed.md); the same to float rounding."""
+        T = 64, B = 32 (docs/notebook/training_speed.md); the same to float rounding."""
         h, c = state0
         restarts = (torch.nonzero(starts[1:].any(dim=1)).flatten() + 1).tolist()
         bounds = [0, *restarts, obs.shape[0]]

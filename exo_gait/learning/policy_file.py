@@ -9,8 +9,8 @@ Format: one `torch.save` file (default name `policy.pt`) holding a plain dict, l
                   "device_ankles" (14); a file without it is "full"
     actuator      the drive and sensors it was trained with (ActuatorConfig fields; absent: ideal)
     physics       the params/physics.yaml name (or .scone file) it was trained on; absent: read by
-                  `trained_physics` from its config (a file from before #29 has no env.physics:
-                  "mujoco", the only physics then)
+                  `trained_physics` from its config (no env.physics there: "mujoco", the
+                  physics such files were trained on)
     hidden        [512, 512]            lstm_hidden 128 (lstm only)
     history       H past observations the policy also sees (history only; learning/history.py)
     chunk_k       k future actions per call (network output k·4); 1 = no chunking
@@ -37,7 +37,7 @@ A runner is stateful (ensemble and memory per simulation): call `reset()` at epi
 """
 from __future__ import annotations
 
-from dataclasses import asdict, is_dataclass
+from dataclasses import asdict, dataclass, is_dataclass
 from pathlib import Path
 
 import numpy as np
@@ -147,7 +147,12 @@ def export_policy(path: str | Path, agent, normalizer: RunningMeanStd, chunk_k: 
                   conditions=(), config=None, clip: float = 10.0) -> Path:
     """Write the complete policy file (the critic included) atomically (temp file + os.replace).
     The observation kind and actuator are the config's (`config.env.observation`, `.actuator`)."""
-    path = Path(path)
+    return _save(policy_payload(agent, normalizer, chunk_k, chunk_m, conditions, config, clip), Path(path))
+
+
+def policy_payload(agent, normalizer: RunningMeanStd, chunk_k: int, chunk_m: float, conditions=(), config=None,
+                   clip: float = 10.0) -> dict:
+    """The complete policy file's dict (export_policy's), in memory: what PolicyRunner takes."""
     env = getattr(config, "env", None)
     kind = check_kind(getattr(env, "observation", FULL))
     if observation_dim(kind) != int(agent.obs_dim):
@@ -177,7 +182,7 @@ def export_policy(path: str | Path, agent, normalizer: RunningMeanStd, chunk_k: 
         device = load_actuator(env.actuator)
         if not device.ideal:
             payload["actuator"] = as_plain(device)
-    return _save(payload, path)
+    return payload
 
 
 class PolicyRunner:
@@ -242,9 +247,24 @@ class PolicyRunner:
 
 def trained_physics(path: str | Path) -> str:
     """The physics a policy file was trained on: its `physics`; else its config's env.physics
-    ("" there: params/physics.yaml's default, hyfydy since #29, when the field came); else, in a
-    file from before #29 (no env.physics), "mujoco"."""
-    payload = _read_payload(Path(path))
+    ("" there: params/physics.yaml's default, hyfydy); else, where the config has no env.physics,
+    "mujoco" (the physics such files were trained on)."""
+    return _trained_physics(_read_payload(Path(path)))
+
+
+def trained_actuator(path: str | Path) -> dict:
+    """The drive and sensors a policy file was trained with: its `actuator` (ActuatorConfig
+    fields), {} for an ideal device (none recorded)."""
+    return _trained_actuator(_read_payload(Path(path)))
+
+
+def trained_reflex(path: str | Path) -> str:
+    """The reflex set a policy file was trained with: its `reflex`, else its config's env.reflex;
+    "" where neither names one (the physics' own set, params/physics.yaml)."""
+    return _trained_reflex(_read_payload(Path(path)))
+
+
+def _trained_physics(payload: dict) -> str:
     if payload.get("physics"):
         return str(payload["physics"])
     env = (payload.get("config") or {}).get("env") or {}
@@ -255,10 +275,60 @@ def trained_physics(path: str | Path) -> str:
     return str(env["physics"] or physics_table()["default"])
 
 
-def trained_actuator(path: str | Path) -> dict:
-    """The drive and sensors a policy file was trained with: its `actuator` (ActuatorConfig
-    fields), {} for an ideal device (none recorded)."""
-    return dict(_read_payload(Path(path)).get("actuator") or {})
+def _trained_actuator(payload: dict) -> dict:
+    return dict(payload.get("actuator") or {})
+
+
+def _trained_reflex(payload: dict) -> str:
+    env = (payload.get("config") or {}).get("env") or {}
+    return str(payload.get("reflex") or env.get("reflex") or "")
+
+
+@dataclass(frozen=True)
+class PolicySettings:
+    """The physics, reflex set and device a command runs a policy with. physics: a name of
+    params/physics.yaml or a .scone file ("" or None: the default); reflex: a set file or
+    directory ("" or None: the physics' own); actuator: a params/actuator/ name, a YAML file or a
+    mapping of ActuatorConfig fields ("" or None or {}: ideal)."""
+
+    physics: str | None
+    reflex: str | None
+    actuator: str | dict | None
+
+
+def policy_settings(policy, physics: str | None = None, reflex: str | None = None, actuator=None,
+                    stream=None) -> PolicySettings:
+    """What every command that takes `--policy` runs it with: each of physics, reflex set and
+    device as given, else as the policy file names it (trained_physics, trained_reflex,
+    trained_actuator). On `stream` (default stderr) it says what it took from the file, and warns
+    where a given one differs from the file's: a policy on a body or device it was not trained
+    with acts on another patient. A policy that is not a file ("zero", "pd", None, a callable)
+    takes the settings as given, silently."""
+    import sys
+
+    given = PolicySettings(physics or None, reflex or None, actuator or None)
+    if not isinstance(policy, (str, Path)) or not Path(policy).is_file():
+        return given
+    stream = sys.stderr if stream is None else stream
+    name = Path(policy).name
+    payload = _read_payload(Path(policy))  # read once for all three
+    trained = {"physics": _trained_physics(payload), "reflex": _trained_reflex(payload),
+               "actuator": _trained_actuator(payload)}
+    shown = {"physics": trained["physics"] or "the default", "reflex": trained["reflex"] or "the physics' own",
+             "actuator": trained["actuator"] or "ideal"}
+    out, taken = {}, []
+    for key, value in (("physics", physics), ("reflex", reflex), ("actuator", actuator)):
+        if value in (None, "", {}):
+            out[key] = trained[key] or None
+            taken.append(f"{key} {shown[key]}")
+        else:
+            out[key] = value
+            if not (value == trained[key] or (key == "actuator" and value == "ideal" and not trained[key])):
+                print(f"warning: {name} was trained with {key} {shown[key]!s}; running it with {value!r} as asked",
+                      file=stream)
+    if taken:
+        print(f"{name}: {', '.join(taken)} (as the policy file names)", file=stream)
+    return PolicySettings(**out)
 
 
 def load_policy_file(path: str | Path) -> PolicyRunner:

@@ -14,7 +14,10 @@ gail.py, vail.py; the rest onto `TrainConfig`). Per update (Algorithms 3, 5, 6):
    (bootstrap), at a fall not;
 4. PPO update (GAE, clipped surrogate).
 
-Run directory `<out_dir>/<name>/`: `tb/` TensorBoard events, `checkpoint.pt`, `policy.pt`.
+Run directory `<out_dir>/<name>/`: `tb/` TensorBoard events, `checkpoint.pt`, `policy.pt`, `timing.json`
+(the run's time budget over all its sittings, learning/timing.py: wall and CPU seconds of setup,
+environment stepping, policy inference in the rollout, discriminator, PPO, evaluation,
+checkpoint + export, logging and the rest; rewritten at each checkpoint).
 Checkpoints are written atomically (temp + os.replace) every `checkpoint_every` updates, at the
 boundary of a *segment*: every simulation restarts its episode at the start of each segment, in
 a straight run as in a resumed one, so a resumed run continues the very same run (same RNG
@@ -46,18 +49,19 @@ from exo_gait import resources
 from exo_gait.bags import read_gait_bag
 from exo_gait.control.actuator import observe
 from exo_gait.control.observation import from_full, observation_dim
-from exo_gait.control.reflex_params import load_params, reflex_file_for
-from exo_gait.control.walker import WalkConfig, Walker, walk
+from exo_gait.control.reflex_params import reflex_params_for
 from exo_gait.errors import AlreadyExists, MissingInput, UserError
 from exo_gait.evaluation.metrics import dtw
 from exo_gait.learning.gail import REWARD_FORMS, Discriminator, DiscriminatorConfig, update_discriminator
 from exo_gait.learning.normalization import ReturnNormalizer, RunningMeanStd
-from exo_gait.learning.policy_file import PolicyRunner, as_plain, export_policy, make_agent
+from exo_gait.learning.policy_file import PolicyRunner, as_plain, export_policy, make_agent, policy_payload
 from exo_gait.learning.ppo import PPOConfig, Rollout, log_prob, ppo_update
+from exo_gait.learning.timing import Budget, write_report
 from exo_gait.learning.vail import VAILConfig, VAILDiscriminator
 from exo_gait.learning.vec_env import ChunkedEnv, EnvConfig, ExoEnv
 from exo_gait.physics.impairments import HEALTHY
 from exo_gait.physics.sim import SimConfig, observation
+from exo_gait.rollout.walker import WalkConfig, Walker, walk
 
 OBS_CLIP = 10.0
 POSITION_FEATURES = slice(0, 9)  # the thesis's features: the 9 DoF positions (pelvis_tx zeroed) of the observation
@@ -289,12 +293,18 @@ class Trainer:
         self.expert_std = all_obs.std(axis=0) + 1e-3
         self.update = 0
         self.global_step = 0
-        self.timing = {"rollout_env": 0.0, "rollout_policy": 0.0, "discriminator": 0.0, "ppo": 0.0, "eval": 0.0}
+        self.budget = Budget()  # wall and CPU seconds by part (learning/timing.py); train_config starts its sitting
         eval_conds = list(dict.fromkeys(c.env.conditions))
-        params = np.stack([load_params(reflex_file_for(x, c.env.reflex or None, c.env.physics or None)) for x in eval_conds])
+        params = np.stack([reflex_params_for(x, c.env.reflex or None, c.env.physics or None) for x in eval_conds])
         self.eval_walker = Walker(eval_conds, params, WalkConfig(c.env.fall_fraction, 0.0, SimConfig(dt=c.env.dt, physics=c.env.physics or None)))
         self.eval_conditions = eval_conds
         self.pathological_dtw: list[float] | None = None  # positions DTW of the eval walks without exo
+
+    @property
+    def timing(self) -> dict[str, float]:
+        """Wall seconds by part over every sitting (Budget.wall; a checkpoint's `timing`): they sum to
+        the run's wall-clock as of the last settle."""
+        return self.budget.wall
 
     # ------------------------------------------------------------------ features & policy --
     def _norm(self, obs: np.ndarray) -> torch.Tensor:
@@ -320,6 +330,7 @@ class Trainer:
     # ---------------------------------------------------------------------------- rollout --
     @torch.no_grad()
     def rollout(self) -> tuple[Rollout, torch.Tensor, torch.Tensor, dict]:
+        w_start, c_start = time.perf_counter(), time.process_time()
         c, env, agent = self.config, self.env, self.agent
         T, n = c.rollout_steps, env.nsim
         if self.update % c.checkpoint_every == 0 or not hasattr(self, "obs"):  # segment start: every episode restarts
@@ -335,9 +346,8 @@ class Trainer:
         lengths = []
         state0 = self.state
         std = agent.log_std.exp()
-        t_env = t_pol = 0.0
+        t_env = c_env = 0.0
         for t in range(T):
-            t0 = time.perf_counter()
             self.normalizer.update(self.obs)
             x = self._norm(self.obs)
             starts = torch.from_numpy(self.starts)
@@ -345,9 +355,10 @@ class Trainer:
             action = mean + std * torch.randn(mean.shape, generator=self.gen)
             obs_b[t], act_b[t], val_b[t], start_b[t] = x, action, value, starts
             lp_b[t] = log_prob(mean, agent.log_std, action)
-            t1 = time.perf_counter()
+            t1, c1 = time.perf_counter(), time.process_time()
             out = env.step(action.numpy().astype(np.float64))
-            t2 = time.perf_counter()
+            t_env += time.perf_counter() - t1
+            c_env += time.process_time() - c1
             if c.lstm:
                 z = agent.features(self._norm(out.final_obs), self.state)
                 feat_b.append(z)
@@ -361,21 +372,21 @@ class Trainer:
             lengths += out.episode_length[out.done].tolist()
             self.obs = out.obs
             self.starts = out.done.astype(np.float32)
-            t_pol += (t1 - t0) + (time.perf_counter() - t2)
-            t_env += t2 - t1
         _, next_value, _ = agent.step(self._norm(self.obs), self.state, torch.from_numpy(self.starts))
-        self.timing["rollout_env"] += t_env
-        self.timing["rollout_policy"] += t_pol
         ro = Rollout(obs_b, act_b, lp_b, val_b, torch.zeros(T, n), done_b, start_b, state0, next_value, self.healthy)
         info = {"episode/length_s": float(np.mean(lengths)) * c.env.control_period if lengths else float("nan"),
                 "episode/count": float(len(lengths))}
-        return ro, torch.stack(feat_b), boot_b, info
+        feats = torch.stack(feat_b)
+        # the env's steps, and all the rest of the rollout as its policy's
+        self.budget.add("rollout_env", t_env, c_env)
+        self.budget.add("rollout_policy", time.perf_counter() - w_start - t_env, time.process_time() - c_start - c_env)
+        return ro, feats, boot_b, info
 
     # ----------------------------------------------------------------------------- update --
     def train_update(self) -> dict[str, float]:
         c = self.config
         ro, feats, boot, info = self.rollout()
-        t0 = time.perf_counter()
+        w0, c0 = time.perf_counter(), time.process_time()
         # the LSTM encodes the expert one step at a time (batch 1): more threads only spin there
         expert_feats = self.expert_features()
         torch.set_num_threads(c.update_threads)
@@ -387,29 +398,23 @@ class Trainer:
             reward = self.disc.reward(agent_feats).reshape(T, n)
         scaled = self.reward_scale(reward, ro.dones) if c.ppo.norm_reward else reward
         ro.rewards = scaled + c.ppo.gamma * boot
-        t1 = time.perf_counter()
-        if c.ppo.anneal_lr:
-            frac = 1.0 - self.global_step / c.total_steps
-            for g in self.opt.param_groups:
-                g["lr"] = frac * c.ppo.learning_rate
-        p_stats = ppo_update(self.agent, self.opt, ro, c.ppo, self.gen)
-        t2 = time.perf_counter()
-        torch.set_num_threads(c.torch_threads)
-        self.timing["discriminator"] += t1 - t0
-        self.timing["ppo"] += t2 - t1
+        self.budget.add("discriminator", time.perf_counter() - w0, time.process_time() - c0)
+        with self.budget.part("ppo"):
+            if c.ppo.anneal_lr:
+                frac = 1.0 - self.global_step / c.total_steps
+                for g in self.opt.param_groups:
+                    g["lr"] = frac * c.ppo.learning_rate
+            p_stats = ppo_update(self.agent, self.opt, ro, c.ppo, self.gen)
+            torch.set_num_threads(c.torch_threads)
         self.update += 1
         self.global_step += T * n
         return {**d_stats, **p_stats, **info, "reward/mean": float(reward.mean())}
 
     # ------------------------------------------------------------------------------- eval --
     def policy_payload(self) -> dict:
-        """The policy file's dict, in memory (see policy.py)."""
-        tmp = self.run_dir / "policy.eval.pt"
-        export_policy(tmp, self.agent, self.normalizer, self.config.chunk_k, self.config.chunk_m,
-                      self.config.env.conditions, self.config, OBS_CLIP)
-        payload = torch.load(tmp, weights_only=True)
-        tmp.unlink()
-        return payload
+        """The policy file's dict, in memory (policy_file.policy_payload: what export writes), no file."""
+        return policy_payload(self.agent, self.normalizer, self.config.chunk_k, self.config.chunk_m,
+                              self.config.env.conditions, self.config, OBS_CLIP)
 
     def _eval_walk(self, exo_policy=None) -> list[np.ndarray]:
         """One deterministic walk per eval condition (exact initial state, eval_seconds): the
@@ -431,7 +436,7 @@ class Trainer:
         corrected/pathological ratio of the latter (eval/dtw_ratio; the pathological walk is the
         same rollout without the exoskeleton), over the conditions whose unassisted walk is not the
         expert's own gait (NO_RATIO_BELOW; NaN when none is)."""
-        t0 = time.perf_counter()
+        w0, c0 = time.perf_counter(), time.process_time()
         positions = POSITION_FEATURES
         if self.pathological_dtw is None:
             self.pathological_dtw = [self._dtw(obs, positions) for obs in self._eval_walk()]
@@ -447,12 +452,13 @@ class Trainer:
         for key in ("dtw", "dtw_positions", "dtw_ratio", "walk_seconds"):
             values = [out[k] for k in (f"eval/{key}/{x}" for x in self.eval_conditions) if k in out]
             out[f"eval/{key}"] = float(np.mean(values)) if values else float("nan")
-        self.timing["eval"] += time.perf_counter() - t0
+        self.budget.add("eval", time.perf_counter() - w0, time.process_time() - c0)
         return out
 
     # ------------------------------------------------------------------------- checkpoint --
     def checkpoint(self) -> Path:
         path = self.run_dir / "checkpoint.pt"
+        self.budget.settle()  # the timing the checkpoint keeps sums to the run's wall-clock so far
         _atomic_save({
             "config": dataclasses.asdict(self.config), "update": self.update, "global_step": self.global_step,
             "agent": self.agent.state_dict(), "opt": self.opt.state_dict(),
@@ -461,7 +467,7 @@ class Trainer:
             "gen": self.gen.get_state(),
             "torch_rng": torch.get_rng_state(), "env_rng": self.env.env.rng.bit_generator.state,
             "env_streams": self._random_streams(),
-            "timing": self.timing,
+            "timing": self.budget.wall, "timing_cpu": self.budget.cpu, "run_queue_s": self.budget.run_queue_s,
         }, path)
         return path
 
@@ -470,7 +476,7 @@ class Trainer:
         (a run may be extended, as the sweep does until a plateau) unless the learning rate anneals
         over total_steps. Raises ValueError naming the keys that differ."""
         ck = torch.load(path, weights_only=False)
-        # through the dataclass: a key added since the checkpoint was written counts at its default
+        # through the dataclass: a key the checkpoint's config lacks counts at its default
         written = dataclasses.asdict(config_from_dict(ck["config"], str(path)))
         here = dataclasses.asdict(self.config)
         differ = config_differences(written, here)
@@ -498,17 +504,24 @@ class Trainer:
         for name, rng in self._random_streams(generators=True).items():
             if name in ck.get("env_streams", {}):
                 rng.bit_generator.state = ck["env_streams"][name]
-        self.timing = ck["timing"]
+        self.budget.restore(ck["timing"], ck.get("timing_cpu"), ck.get("run_queue_s", 0.0))
 
     def _random_streams(self, generators: bool = False) -> dict:
-        """The other random streams that exist (the environment's sensor noise and domain
-        randomization, the expert's sensor noise), by name: their states (for the checkpoint, its
+        """The other random streams that exist (the environment's sensor noise, domain
+        randomization and severity draws, the expert's sensor noise), by name: their states (for the checkpoint, its
         `env_streams`), or the generators themselves."""
         env = self.env.env
         streams = {"sensor": env.sensor_rng,
                    "randomize": env.randomization.rng if env.randomization is not None else None,
+                   "severity": env.randomization.severity_rng if env.randomization is not None else None,
                    "expert_sensor": self.expert_sensor_rng}
         return {k: (g if generators else g.bit_generator.state) for k, g in streams.items() if g is not None}
+
+    def timing_report(self) -> dict:
+        """The run's time budget (Budget.report) with its steps, updates and threads; settle first."""
+        c = self.config
+        return self.budget.report(self.global_step, self.update, nsim=self.env.nsim, mujoco_threads=c.env.nthread,
+                                  torch_threads=c.torch_threads, update_threads=c.update_threads)
 
     def export(self) -> Path:
         return export_policy(self.run_dir / "policy.pt", self.agent, self.normalizer, self.config.chunk_k,
@@ -560,10 +573,13 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
     from torch.utils.tensorboard import SummaryWriter
     from tqdm import tqdm
 
+    w_enter, c_enter = time.perf_counter(), time.process_time()  # the sitting's budget starts here: setup
     run_dir = Path(run_dir) if run_dir is not None else resources.output_path(config.out_dir) / config.name
     run_dir.mkdir(parents=True, exist_ok=True)
     ck_path = run_dir / "checkpoint.pt"
     trainer = Trainer(config, run_dir, bags)
+    budget = trainer.budget
+    budget.start_sitting(w_enter, c_enter)
     if resume:
         if not ck_path.exists():
             raise MissingInput(f"{ck_path}: nothing to resume; start the run without --resume")
@@ -583,6 +599,7 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
     stats: dict[str, float] = {}
     evals: dict[str, float] = {}
     t_start, steps_start = time.perf_counter(), trainer.global_step
+    budget.add("setup", t_start - w_enter, time.process_time() - c_enter)
     first_ratio = None  # the first evaluation with eval/dtw_ratio <= THESIS_RATIO in this sitting
     try:
         while trainer.update < total_updates:
@@ -599,25 +616,34 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
                                    "ratio": round(evals["eval/dtw_ratio"], 4), "resumed": resume}
                     if not (run_dir / "first_thesis_ratio.json").exists():
                         (run_dir / "first_thesis_ratio.json").write_text(json.dumps(first_ratio) + "\n")
-            for k, v in stats.items():
-                if np.isfinite(v):
-                    writer.add_scalar(k, v, trainer.global_step)
+            with budget.part("log"):
+                for k, v in stats.items():
+                    if np.isfinite(v):
+                        writer.add_scalar(k, v, trainer.global_step)
+                bar.update(steps_per_update)
+                bar.set_postfix(sps=f"{sps:.0f}", dtw=f"{evals.get('eval/dtw', float('nan')):.3f}",
+                                reward=f"{stats['reward/mean']:.3f}")
             if trainer.update % config.checkpoint_every == 0 or last:
-                trainer.checkpoint()
-                trainer.export()  # a stopped run always leaves the policy of its last checkpoint
-            bar.update(steps_per_update)
-            bar.set_postfix(sps=f"{sps:.0f}", dtw=f"{evals.get('eval/dtw', float('nan')):.3f}",
-                            reward=f"{stats['reward/mean']:.3f}")
+                with budget.part("checkpoint"):
+                    trainer.checkpoint()
+                    trainer.export()  # a stopped run always leaves the policy of its last checkpoint
+                budget.settle()
+                write_report(trainer.timing_report(), run_dir / "timing.json")
     finally:
-        bar.close()
-        writer.close()
-    policy = trainer.export()
+        with budget.part("log"):
+            bar.close()
+            writer.close()
+    with budget.part("checkpoint"):
+        policy = trainer.export()
     elapsed = time.perf_counter() - t_start
+    budget.settle()
+    report = trainer.timing_report()
+    write_report(report, run_dir / "timing.json")
     return {
         "run_dir": str(run_dir), "policy_file": str(policy), "updates": trainer.update,
         "steps": trainer.global_step,
         "steps_per_s": (trainer.global_step - steps_start) / elapsed if elapsed > 0 else float("nan"),
-        "timing_s": dict(trainer.timing), "last": stats,
+        "timing_s": dict(trainer.timing), "timing": report, "last": stats,
         "first_thesis_ratio": first_ratio,
     }
 
@@ -625,5 +651,6 @@ def train_config(config: TrainConfig, resume: bool = False, run_dir: str | Path 
 def train(config_path: str | Path, resume: bool = False, overrides: list[str] | tuple[str, ...] = ()) -> dict:
     """Train the variant of a YAML config (params/train/*.yaml) with `KEY=VALUE` overrides; resume
     continues its checkpoint. The effective config is saved as <run_dir>/config.yaml.
-    Returns a summary: run_dir, policy_file, updates, steps, steps_per_s, timing_s, last scalars."""
+    Returns a summary: run_dir, policy_file, updates, steps, steps_per_s, timing_s (wall s by part),
+    timing (the budget of timing.json), last scalars."""
     return train_config(load_config(config_path, overrides), resume=resume)

@@ -1,7 +1,7 @@
 """Vector RL environment over the batched simulator, and the action-chunking wrapper.
 
 `ExoEnv` is a batch of `nsim` reflex-controlled patients (any mix of conditions, each with its
-committed reflex set `reflex_file_for(condition)`), stepped together in the style of MuJoCo
+committed reflex set `reflex_set_for(condition)`), stepped together in the style of MuJoCo
 Playground / Brax: `reset()` and `step(action)` over the whole batch, arrays (nsim, ...).
 
 One `step` is one control period (10 ms): the exoskeleton action (nsim, 4) is held while the
@@ -13,7 +13,7 @@ compiled call, `Walker.advance`). Ended simulations restart at once (auto-reset)
 `EnvStep.final_obs` holds the observation they ended with, `EnvStep.obs` the first one of the new
 episode. No reward comes out: the reward is the discriminator's (irl/).
 
-Device realism (#31): `EnvConfig.actuator` puts a drive and sensors between the policy and the
+Device realism: `EnvConfig.actuator` puts a drive and sensors between the policy and the
 joints (exo_gait.control.actuator: latency, torque bandwidth, rate limit, friction, sensor noise).
 The period is the fused 10 ms `Walker.advance` either way: an ideal drive (the default) applies the
 command itself, any other computes each physics step's torque inside the compiled step
@@ -22,10 +22,12 @@ command itself, any other computes each physics step's torque inside the compile
 `EnvStep.disc_obs` is the noise-free observation of kind `EnvConfig.disc_observation` ("full"
 unless set) for the discriminator.
 
-Domain randomization (#31): `EnvConfig.randomize` (exo_gait.learning.randomization.RandomizeConfig)
+Domain randomization: `EnvConfig.randomize` (exo_gait.learning.randomization.RandomizeConfig)
 draws, per simulation and at each of its episode starts, the drive's latency, bandwidth, rate limit
 and friction and the sensors' noise scale around the actuator, and the muscles' F_max and l_opt
-around the condition's. Off by default (`RandomizeConfig()`): the environment without it, bit for bit.
+around the condition's, and the severity of a condition that is a severity family (its body and
+its reflex gains, `RandomizeConfig.severity`). Off by default (`RandomizeConfig()`): the environment
+without it, bit for bit.
 
 `ChunkedEnv` takes k future actions per step (nsim, 4k) and executes their temporal ensemble
 (ACT, Zhao et al. 2023): the action at time t averages the predictions for t of the last k
@@ -41,12 +43,12 @@ import numpy as np
 from exo_gait.control import actuator as drive
 from exo_gait.control.actuator import ActuatorConfig, load_actuator
 from exo_gait.control.observation import check_kind, from_full, observation_dim
-from exo_gait.control.reflex_params import load_params, reflex_file_for
-from exo_gait.control.walker import WalkConfig, Walker
+from exo_gait.control.reflex_params import reflex_params_for, severity_sets
 from exo_gait.learning.chunking import ACTION_DIM, TemporalEnsemble
 from exo_gait.learning.randomization import DomainRandomization, RandomizeConfig
 from exo_gait.physics.model import EXO_TORQUE_LIMIT
 from exo_gait.physics.sim import SimConfig
+from exo_gait.rollout.walker import WalkConfig, Walker
 
 OBS_DIM = 18
 
@@ -115,8 +117,9 @@ class ExoEnv:
         self.config = config
         self.nsim = int(config.nsim)
         self.conditions = [config.conditions[i % len(config.conditions)] for i in range(self.nsim)]
-        files = {c: reflex_file_for(c, config.reflex or None, config.physics or None) for c in set(self.conditions)}
-        params = np.stack([load_params(files[c]) for c in self.conditions])
+        reflex, physics = config.reflex or None, config.physics or None
+        own = {c: reflex_params_for(c, reflex, physics) for c in set(self.conditions)}
+        params = np.stack([own[c] for c in self.conditions])
         sim = SimConfig(dt=config.dt, nthread=config.nthread, physics=config.physics or None)
         self.walker = Walker(self.conditions, params, WalkConfig(config.fall_fraction, config.init_noise, sim))
         dt = sim.dt
@@ -136,7 +139,8 @@ class ExoEnv:
         self.sensor_rng = None if self.actuator.noiseless else np.random.default_rng([seed, 31])
         self.randomization = None  # draws of its own stream, [seed, 32]
         if config.randomize.enabled:
-            self.randomization = DomainRandomization(config.randomize, self.actuator, self.walker, dt, seed)
+            sets = {f: severity_sets(f, reflex, physics) for f in config.randomize.severity or {}}
+            self.randomization = DomainRandomization(config.randomize, self.actuator, self.walker, dt, seed, sets)
             if self.randomization.drive is not None:  # the drive with per-simulation parameters replaces it
                 self.drive = self.randomization.drive.state
 

@@ -103,7 +103,7 @@ def sphere_plane_force(center, radius, vel_lin, vel_rot, origin, p):
     vel_lin, vel_rot (3,): the body's velocity at `origin` (3,) (MuJoCo cvel: m/s at the root's
     subtree COM, rad/s). Returns (fx, fy, fz, px, py, pz): the force on the sphere (N, world) and
     the contact point (m); all zero without contact. Allocates nothing (it runs inside MuJoCo's
-    control callback, fused.py)."""
+    control callback: exo_gait.rollout.fused)."""
     depth = radius - center[2]
     if depth <= 0.0:
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0

@@ -8,6 +8,16 @@ joined by `+`:
     short_hamstring                      hamstrings l_opt × 0.8
     soleus.fmax=0.5                      both soleus at half strength
     hamstrings_r.lopt=0.85+weak_iliopsoas
+
+Severity: a training condition is also a family of bodies from the healthy wearer to the named
+condition, written `<family>@<s>` (alone or as a `+` term) with s the factor of the condition's one
+term, in the family's range (SEVERITY_FAMILIES):
+
+    short_hamstring@0.9                  hamstrings l_opt × 0.9 (s in [0.8, 1])
+    weak_hamstring@0.5                   hamstrings F_max × 0.5 (s in [0.2, 1])
+    weak_iliopsoas@0.75                  iliopsoas F_max × 0.75 (s in [0.5, 1])
+
+s = 1 is the healthy body, s at the range's end the named condition itself.
 """
 from __future__ import annotations
 
@@ -43,6 +53,9 @@ ZERO_SHOT_CONDITIONS = (
 )
 PATIENT_CONDITIONS = TRAINING_CONDITIONS + ZERO_SHOT_CONDITIONS
 
+SEVERITY_FAMILIES = TRAINING_CONDITIONS
+"""Conditions with a severity, `<family>@<s>`: the factor of their one term runs from it to 1."""
+
 _TERM = re.compile(r"^(?P<muscle>[a-z_]+)\.(?P<field>[a-z_]+)=(?P<factor>[^=+]+)$")
 
 
@@ -74,8 +87,45 @@ def _help() -> str:
     return (
         f"named conditions: {', '.join(CONDITIONS)}; or spec terms <muscle>.<field>=<factor> with "
         f"<muscle> one of {', '.join(MUSCLE_GROUPS)} (both sides) or {', '.join(MUSCLE_NAMES)}, "
-        f"<field> one of {', '.join(FIELDS)} and a positive factor, joined by '+'"
+        f"<field> one of {', '.join(FIELDS)} and a positive factor, or a severity {_families()}, joined by '+'"
     )
+
+
+def severity_range(family: str) -> tuple[float, float]:
+    """(end, 1.0): the severities of a family, its named condition's factor to the healthy 1."""
+    if family not in SEVERITY_FAMILIES:
+        raise ConditionError(f"{family!r} is not a severity family. Valid: {_families()}")
+    return float(_TERM.match(CONDITIONS[family])["factor"]), 1.0
+
+
+def _families() -> str:
+    return ", ".join(f"{f}@<s> with s in [{severity_range(f)[0]:g}, 1]" for f in SEVERITY_FAMILIES)
+
+
+def severity_term(family: str, s: float) -> str:
+    """The spec term of a family at severity s, e.g. ('short_hamstring', 0.9) -> 'hamstrings.lopt=0.9'."""
+    muscle_field = CONDITIONS[family].split("=")[0]
+    return f"{muscle_field}={float(s)!r}"
+
+
+def parse_severity(spec: str) -> tuple[str, float] | None:
+    """(family, s) of a `<family>@<s>` condition (see module doc), None for any other condition;
+    ConditionError, naming the valid families and ranges, for a bad family or s."""
+    spec = spec.strip()
+    if "@" not in spec:
+        return None
+    family, _, text = spec.partition("@")
+    family = family.strip()
+    if family not in SEVERITY_FAMILIES:
+        raise ConditionError(f"unknown severity family {family!r} in {spec!r}. Valid: {_families()}")
+    lo, hi = severity_range(family)
+    try:
+        s = float(text)
+    except ValueError:
+        raise ConditionError(f"severity {text.strip()!r} in {spec!r} is not a number. Valid: {_families()}") from None
+    if not lo <= s <= hi:  # NaN fails too
+        raise ConditionError(f"severity {s:g} in {spec!r} is outside [{lo:g}, {hi:g}]. Valid: {_families()}")
+    return family, s
 
 
 def _muscle_indices(muscle: str, spec: str) -> list[int]:
@@ -96,7 +146,10 @@ def parse_condition(spec: str) -> Impairment:
         terms = []
         for part in spec.split("+"):
             part = part.strip()
-            if part in CONDITIONS:
+            severity = parse_severity(part)
+            if severity is not None:
+                terms.append(severity_term(*severity))
+            elif part in CONDITIONS:
                 terms += [t for t in CONDITIONS[part].split("+") if t]
             else:
                 terms.append(part)

@@ -10,7 +10,7 @@ element (BE), in series with a compliant tendon (SE), at a fixed pennation angle
     F_se = (F_ce + F_pe − F_be)·cos φ,   l_mtu = l_se + l_ce·cos φ
     F_ce = A·F_max·f_l(l_ce)·f_v(v_ce)
 
-Conventions and choices (docs/gaits.md, "The previous physics"; M2012: docs/physics.md):
+Conventions and choices (docs/notebook/gaits.md, "The previous physics"; M2012: docs/physics.md):
 - v_ce > 0 is lengthening (SCONE's sign). Velocities are normalized by v_max = `vmax`·l_opt, with
   `vmax` = 12 l_opt/s (6 for soleus, as in Geyer & Herr 2010).
 - f_l(l) = exp(c·|(l − l_opt)/(w·l_opt)|³), w = 0.56, c = ln 0.05.
@@ -28,7 +28,7 @@ Conventions and choices (docs/gaits.md, "The previous physics"; M2012: docs/phys
 Integration scheme (part of the model, fixed here and tested): each physics step of `dt` is split
 into `nsub` explicit-Euler sub-steps of the CE length (default 4 × 0.25 ms under 1 ms physics), the
 MTU length moving linearly with the MTU velocity over the step; the force applied during the step is
-the mean of the sub-step tendon forces. Plain explicit Euler at 1 ms chatters (docs/gaits.md).
+the mean of the sub-step tendon forces. Plain explicit Euler at 1 ms chatters (docs/notebook/gaits.md).
 """
 from __future__ import annotations
 

@@ -68,15 +68,29 @@ class SimConfig:
 
 
 @nb.njit(cache=True)
-def prepare_row(
-    ten_length, ten_velocity, excitation, exo_torque,
+def physics_row(
+    excitation_in, exo_in, push_force, ten_length, ten_velocity,
     lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub, law,
     force, force_norm, lce_norm, vce_norm,
-    ctrl, qpos, qvel, limits, limit_law, qfrc,
+    excitation, exo_torque, ctrl, qpos, qvel, limits, limit_law, qfrc, push_dof,
 ):
     """The work before MuJoCo's step of one simulation (rows of the BatchSim arrays) after its
-    contact: muscles, exoskeleton torques (N·m, clipped to ±EXO_TORQUE_LIMIT) into ctrl, joint
-    limits into qfrc."""
+    contact. Its inputs, sanitized: a non-finite excitation (14,) or exoskeleton torque (4,) N·m
+    in `excitation_in` / `exo_in` makes minimal excitations and no torque, and returns False
+    (the simulation is then reported as diverged). The applied inputs go to `excitation` and
+    `exo_torque` (N·m, clipped to ±EXO_TORQUE_LIMIT; either may be the input row itself); then
+    muscles, the exoskeleton into ctrl, joint limits into qfrc and the horizontal pelvis push
+    `push_force` (N) at dof `push_dof`. Allocates nothing (the fused step calls it inside MuJoCo's
+    step)."""
+    finite = True
+    for j in range(excitation_in.shape[0]):
+        finite &= math.isfinite(excitation_in[j])
+    for j in range(exo_in.shape[0]):
+        finite &= math.isfinite(exo_in[j])
+    for j in range(excitation_in.shape[0]):
+        excitation[j] = excitation_in[j] if finite else MIN_ACTIVATION
+    for j in range(exo_in.shape[0]):
+        exo_torque[j] = min(max(exo_in[j], -EXO_TORQUE_LIMIT), EXO_TORQUE_LIMIT) if finite else 0.0
     muscle_row(
         ten_length, ten_velocity, excitation, lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub, law,
         force, force_norm, lce_norm, vce_norm,
@@ -85,25 +99,28 @@ def prepare_row(
     for j in range(nm):
         ctrl[j] = force[j]
     for j in range(exo_torque.shape[0]):
-        ctrl[nm + j] = min(max(exo_torque[j], -EXO_TORQUE_LIMIT), EXO_TORQUE_LIMIT)
+        ctrl[nm + j] = exo_torque[j]
     joint_limit_row(qpos, qvel, limits, limit_law, qfrc)
+    qfrc[push_dof] = push_force
+    return finite
 
 
 @nb.njit(cache=True)
-def _prepare_step(
-    ten_length, ten_velocity, excitation, exo_torque,
+def _physics_step(
+    ids, excitation_in, exo_in, push_force, ten_length, ten_velocity,
     lce, act, fmax, lopt, lslack, cos_p, vmax, dt, nsub, law,
     force, force_norm, lce_norm, vce_norm,
-    ctrl, qpos, qvel, limits, limit_law, qfrc,
+    excitation, exo_torque, ctrl, qpos, qvel, limits, limit_law, qfrc, push_dof, bad,
 ):
-    """prepare_row for every simulation."""
-    for i in range(lce.shape[0]):
-        prepare_row(
-            ten_length[i], ten_velocity[i], excitation[i], exo_torque[i],
+    """physics_row for simulations `ids`; bad[i] is set where its inputs were not finite."""
+    for i in ids:
+        if not physics_row(
+            excitation_in[i], exo_in[i], push_force[i], ten_length[i], ten_velocity[i],
             lce[i], act[i], fmax[i], lopt[i], lslack[i], cos_p[i], vmax[i], dt, nsub, law,
             force[i], force_norm[i], lce_norm[i], vce_norm[i],
-            ctrl[i], qpos[i], qvel[i], limits, limit_law, qfrc[i],
-        )
+            excitation[i], exo_torque[i], ctrl[i], qpos[i], qvel[i], limits, limit_law, qfrc[i], push_dof,
+        ):
+            bad[i] = True
 
 
 @nb.njit(cache=True)
@@ -111,21 +128,6 @@ def _contact_step(ids, geom_xpos, cvel, subtree_com, xipos, spheres, p, body_wei
     """contact_row for simulations `ids`."""
     for i in ids:
         contact_row(geom_xpos[i], cvel[i], subtree_com[i], xipos[i], spheres, p, body_weight, xfrc[i], grf[i], leg_load[i])
-
-
-@nb.njit(cache=True)
-def _sanitize_inputs(excitation, exo_torque, bad):
-    """Flag simulations with a non-finite input (bad[i] = True) and neutralize their inputs."""
-    for i in range(excitation.shape[0]):
-        ok = True
-        for j in range(excitation.shape[1]):
-            ok &= math.isfinite(excitation[i, j])
-        for j in range(exo_torque.shape[1]):
-            ok &= math.isfinite(exo_torque[i, j])
-        bad[i] = not ok
-        if not ok:
-            excitation[i, :] = MIN_ACTIVATION
-            exo_torque[i, :] = 0.0
 
 
 @nb.njit(cache=True)
@@ -394,39 +396,42 @@ class BatchSim:
             (what was applied is `self.exo_torque`). None: no exo torque.
         Returns the indices of simulations that diverged during this step (non-finite or runaway
         state, non-finite input, or reset by MuJoCo); their state is meaningless until reset().
-        Inactive simulations keep their physical state (their muscle state still advances).
+        Inactive simulations keep their whole state (muscles included).
         """
         self.load_inputs(excitation, exo_torque)
-        m, p = self.muscles, self.muscles.params
-        # the contact of the current state is in xfrc_applied already: every change of state ends
-        # with _update_contact (reset, set_dof_state, run_batch), as the fused step's callback does
-        _prepare_step(
-            self._ten_length, self._ten_velocity, self.excitation, self._torque_in,
-            m.state.lce, m.state.act, p.fmax, p.lopt, p.lslack, m.cos_pennation, p.vmax, m.dt, m.nsub,
-            m.law, m.force, m.force_norm, m.lce_norm, m.vce_norm,
-            self._ctrl, self._qpos, self._qvel, self._limits, self._limit_law, self._qfrc,
-        )
-        self.exo_torque[:] = self._ctrl[:, NMUSCLE:]
-        self._qfrc[:, self._push_dof] = self.pelvis_push
+        ids = self._ids_all if active is None else np.ascontiguousarray(active, dtype=np.int64)
+        self.prepare_step(ids)
         return self.run_batch(active, 1)
 
-    def load_inputs(self, excitation: np.ndarray | None, exo_torque: np.ndarray | None) -> np.ndarray:
-        """Take a step's inputs (shapes checked; excitation None: keep `self.excitation`) and flag,
-        in the returned (nsim,) bool array, the simulations with a non-finite one, whose inputs
-        are neutralized (minimal excitation, no torque)."""
+    def prepare_step(self, ids: np.ndarray) -> None:
+        """physics_row of simulations `ids` from the loaded inputs (`excitation`, the exo torque of
+        load_inputs) and `pelvis_push`: the inputs of their next MuJoCo step. The contact of the
+        current state is in xfrc_applied already: every change of state ends with _update_contact
+        (reset, set_dof_state, run_batch)."""
+        m, p = self.muscles, self.muscles.params
+        _physics_step(
+            ids, self.excitation, self._torque_in, self.pelvis_push, self._ten_length, self._ten_velocity,
+            m.state.lce, m.state.act, p.fmax, p.lopt, p.lslack, m.cos_pennation, p.vmax, m.dt, m.nsub, m.law,
+            m.force, m.force_norm, m.lce_norm, m.vce_norm,
+            self.excitation, self.exo_torque, self._ctrl, self._qpos, self._qvel, self._limits, self._limit_law,
+            self._qfrc, self._push_dof, self._bad,
+        )
+
+    def load_inputs(self, excitation: np.ndarray | None, exo_torque: np.ndarray | None) -> None:
+        """Take a step's inputs, shapes checked (excitation None: keep `self.excitation`;
+        exo_torque None: none), and clear the flags of bad inputs that the step sets."""
         if excitation is not None:
             self.excitation[:] = self._input("excitation", excitation, NMUSCLE)
         if exo_torque is None:
             self._torque_in[:] = 0.0
         else:
             self._torque_in[:] = self._input("exo_torque", exo_torque, NEXO)
-        _sanitize_inputs(self.excitation, self._torque_in, self._bad)
-        return self._bad
+        self._bad[:] = False
 
     def run_batch(self, active: np.ndarray | None, nstep: int) -> np.ndarray:
         """`nstep` MuJoCo steps of every (or every `active`) simulation, with the inputs already
-        in ctrl and qfrc_applied (or computed by a control callback, exo_gait.physics.fused); returns the
-        indices flagged in `load_inputs` or diverged (see `step`)."""
+        in ctrl and qfrc_applied (or computed by a control callback, the fused step); returns the
+        indices whose inputs were flagged non-finite since `load_inputs`, or that diverged (see `step`)."""
         bad = self._bad
         expected_time = self._time + nstep * self.config.dt
         if active is None:

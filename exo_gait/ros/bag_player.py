@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import time
 
-from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 
 import msg_adapters as ma
 from exo_gait.bags import BagReader
 from exo_gait.ros.common import StopFlag, declare, record_qos, run, wait_acknowledged, write_summary
+from exo_gait.ros.rclpy_compat import RCLError
 
 PARAMETERS = {
     "bag": "",  # bag directory
@@ -45,7 +45,7 @@ def publish_waiting(pub, msg, stop: StopFlag) -> bool:
         try:
             pub.publish(msg)
             return True
-        except _rclpy.RCLError as exc:  # the reader's queue is full: wait for it to drain
+        except RCLError as exc:  # the reader's queue is full: wait for it to drain
             if stop:
                 return False
             if time.perf_counter() - t0 > PUBLISH_PATIENCE:

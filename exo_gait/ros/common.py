@@ -13,11 +13,12 @@ from typing import Any, Callable
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
-from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
+
+from exo_gait.ros.rclpy_compat import RCLError, SubscriptionWaitSet, take
 
 
 def stream_qos(depth: int = 1000) -> QoSProfile:
@@ -48,38 +49,21 @@ class StopFlag:
         return self.requested or not rclpy.ok()
 
 
-# --- the two private rclpy calls of this package, each behind one function -------------------
-# rclpy (Jazzy) has no public API to take one message from a subscription without an executor, nor
-# a public wait set. The recorder taking messages straight from its subscriptions kept all of
-# 60,000 messages of a 60 s lock-step run at 4,730 msg/s under load; through an executor's
-# spin_once per message it managed 3,300 msg/s and lost 39 of 60,000 (first session's
-# `exo-gait bench graph`). The 1 kHz simulator ⇄ reflex_controller exchange uses the same path.
-def _take(sub):
-    """The next message waiting on subscription `sub` (rclpy message, or bytes when raw), or None."""
-    got = sub.handle.take_message(sub.msg_type, sub.raw)
-    return None if got is None else got[0]
-
-
-def _wait_set(context, subscriptions: int):
-    """A wait set for `subscriptions` subscriptions (no timers, clients, services, events)."""
-    return _rclpy.WaitSet(subscriptions, 0, 0, 0, 0, 0, context.handle)
-
-
 class Inbox:
-    """A subscription read directly (no executor): `take()` the next message without waiting,
-    `wait(timeout_s)` for one. Both pass every message through `handle(msg)` — the callback the
-    executor calls too — so spinning the node elsewhere loses nothing."""
+    """A subscription read directly (no executor; rclpy_compat says why): `take()` the next message
+    without waiting, `wait(timeout_s)` for one. Both pass every message through `handle(msg)` — the
+    callback the executor calls too — so spinning the node elsewhere loses nothing."""
 
     def __init__(self, node: Node, msg_type, topic: str, qos: QoSProfile, handle: Callable[[Any], None],
                  raw: bool = False):
         self.handle = handle
         self.sub = node.create_subscription(msg_type, topic, handle, qos, raw=raw)
         self.context = node.context
-        self._ws = _wait_set(self.context, 1)
+        self._ws = SubscriptionWaitSet(self.context, 1)
 
     def take(self) -> bool:
         """Handle one waiting message; False when none was waiting."""
-        msg = _take(self.sub)
+        msg = take(self.sub)
         if msg is None:
             return False
         self.handle(msg)
@@ -93,9 +77,7 @@ class Inbox:
             left = deadline - time.perf_counter()
             if left <= 0:
                 return self.take()
-            self._ws.clear_entities()
-            self._ws.add_subscription(self.sub.handle)
-            self._ws.wait(int(left * 1e9))
+            self._ws.wait((self.sub,), left)
             if self.take():
                 return True
 
@@ -113,19 +95,16 @@ def drain(inboxes: list[Inbox], timeout_s: float, waitset=None) -> int:
     if handled:
         return handled
     ws = waitset if waitset is not None else waitset_for(inboxes)
-    ws.clear_entities()
-    for inbox in inboxes:
-        ws.add_subscription(inbox.sub.handle)
-    ws.wait(int(timeout_s * 1e9))
+    ws.wait([inbox.sub for inbox in inboxes], timeout_s)
     for inbox in inboxes:
         while inbox.take():
             handled += 1
     return handled
 
 
-def waitset_for(inboxes: list[Inbox]):
+def waitset_for(inboxes: list[Inbox]) -> SubscriptionWaitSet:
     """A wait set able to hold every subscription of `inboxes`."""
-    return _wait_set(inboxes[0].context, len(inboxes))
+    return SubscriptionWaitSet(inboxes[0].context, len(inboxes))
 
 
 def known_subscriptions(node: Node, publisher) -> list:
@@ -189,7 +168,7 @@ def wait_acknowledged(node: Node, publishers, timeout_s: float = 2.0) -> list[st
         try:
             if not pub.wait_for_all_acked(Duration(seconds=timeout_s)):
                 left.append(f"{pub.topic_name} (not within {timeout_s} s)")
-        except _rclpy.RCLError as exc:  # the middleware refused the wait (e.g. context shut down)
+        except RCLError as exc:  # the middleware refused the wait (e.g. context shut down)
             left.append(f"{pub.topic_name} ({' '.join(str(exc).split())})")
     if left:
         node.get_logger().warn(f"stopping with messages not acknowledged by every subscriber on {', '.join(left)}; "

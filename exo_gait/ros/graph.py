@@ -278,8 +278,8 @@ def check_graph_inputs(condition: str, policy: str | None, reference_bag: str | 
     BagError), here, before any node starts: in a node it would only reach that node's log."""
     from exo_gait.bags import BagError, BagReader
     from exo_gait.control.actuator import load_actuator
-    from exo_gait.control.exo_policies import load_policy
     from exo_gait.control.reflex_params import reflex_file_for
+    from exo_gait.learning.policy_spec import load_policy
 
     reflex_file_for(condition, physics=physics or None)  # checks the condition (and the physics) too
     if policy:
@@ -291,7 +291,7 @@ def check_graph_inputs(condition: str, policy: str | None, reference_bag: str | 
         raise BagError(f"--record {record}: already exists; choose another directory or remove it")
 
 
-BUILTIN_POLICIES = ("zero", "pd")
+BUILTIN_POLICIES = resources.BUILTIN_POLICIES
 
 
 def resolve_graph_paths(policy: str | None, reference_bag: str | None, record: str | None) -> tuple:
@@ -299,39 +299,8 @@ def resolve_graph_paths(policy: str | None, reference_bag: str | None, record: s
     bag against the working directory, else the package's data (exo_gait.resources.input_path:
     `params/policies/<name>.pt`, `bags/healthy` work from anywhere); the recording always against
     the working directory. "zero", "pd" and None stay as they are."""
-    if policy and str(policy).strip() not in BUILTIN_POLICIES:
-        policy = str(resources.input_path(str(policy).strip()))
-    return (policy, str(resources.input_path(reference_bag)) if reference_bag else None,
+    return (resources.policy_input_path(policy), str(resources.input_path(reference_bag)) if reference_bag else None,
             str(resources.output_path(record)) if record else None)
-
-
-def physics_for_policy(policy: str | None, physics: str) -> str:
-    """The graph's physics: `physics` when given (a warning on stderr where a policy file was
-    trained on another), else the one the policy file was trained on (exo_gait.learning.policy_file
-    .trained_physics), else "" (params/physics.yaml's default). A policy on a physics it was not
-    trained on walks another body: the previous physics' shipped policy falls at 0.7 s on hyfydy."""
-    if not policy or policy in BUILTIN_POLICIES or not Path(policy).is_file():
-        return physics
-    from exo_gait.learning.policy_file import trained_physics
-
-    trained = trained_physics(policy)
-    if not physics:
-        return trained
-    if physics != trained:
-        print(f"warning: {Path(policy).name} was trained on physics {trained!r}; the graph runs {physics!r}",
-              file=sys.stderr)
-    return physics
-
-
-def actuator_for_policy(policy: str | None, actuator: str) -> str | dict:
-    """The graph's exoskeleton drive: `actuator` when given ("ideal": none), else the drive and
-    sensors the policy file was trained with (its `actuator` fields, a dict), else "" (ideal), as
-    `exo-gait robustness` and `evaluate` take a policy's device."""
-    if str(actuator or "").strip() or not policy or policy in BUILTIN_POLICIES or not Path(policy).is_file():
-        return actuator
-    from exo_gait.learning.policy_file import trained_actuator
-
-    return trained_actuator(policy) or ""
 
 
 def resolve_actuator(actuator: str | None) -> str:
@@ -365,21 +334,23 @@ def up(condition: str = "healthy", policy: str | None = "zero", mode: str = "loc
     of the simulator and the reflex controller, the 1 kHz loop, and POLICY_PRIORITY_BELOW under it
     of the assist policy (0: normal priority). physics: a name
     of params/physics.yaml or a .scone/.zml file for the simulator and the reflex controller ("":
-    the one a policy file was trained on, else the default: physics_for_policy). actuator: the exoskeleton's drive between the guarded command and the joints, a
+    the one a policy file was trained on, else the default: policy_file.policy_settings). actuator: the exoskeleton's drive between the guarded command and the joints, a
     name of params/actuator/ ("realistic"), a YAML file of exo_gait.control.actuator.ActuatorConfig
-    fields, or "ideal" ("": the one a policy file was trained with, else ideal: actuator_for_policy).
+    fields, or "ideal" ("": the one a policy file was trained with, else ideal: policy_file.policy_settings).
     """
     if mode not in ("lockstep", "realtime"):
         raise UserError(f"mode {mode!r}: expected 'lockstep' or 'realtime'")
     if on_fall not in ("stop", "reset", "continue"):
         raise UserError(f"on_fall {on_fall!r}: expected 'stop', 'reset' or 'continue'")
     policy, reference_bag, record = resolve_graph_paths(policy, reference_bag, record)
-    physics = physics_for_policy(policy, physics)
+    from exo_gait.learning.policy_file import policy_settings
+
+    settings = policy_settings(policy, physics, None, actuator)  # a policy file's own, where not given
+    physics, actuator = settings.physics or "", settings.actuator or ""
     if reference_bag is None:  # the evaluator compares with the physics' own healthy gait
         from exo_gait.evaluation.evaluate import default_reference
 
         reference_bag = str(resources.input_path(default_reference(physics or None)))
-    actuator = actuator_for_policy(policy, actuator)
     actuator = actuator if isinstance(actuator, dict) else resolve_actuator(actuator)
     check_graph_inputs(condition, policy, reference_bag, record, overwrite, physics, actuator)
     graph = Graph(domain_id, run_dir)

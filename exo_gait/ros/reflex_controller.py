@@ -15,9 +15,9 @@ from rclpy.node import Node
 import msg_adapters as ma
 from exo_gait.control.reflex import ReflexController, ReflexSensors
 from exo_gait.control.reflex_params import load_init_state, load_params, reflex_file_for
-from exo_gait.control.walker import control_every
 from exo_gait.physics.model import MUSCLE_NAMES, leg_length
 from exo_gait.physics.sim import SimConfig
+from exo_gait.rollout.walker import control_every
 from exo_gait.ros.common import (
     Inbox,
     StopFlag,

@@ -2,7 +2,7 @@
 
 Per physics step k (t = k·dt, dt the physics' step: params/physics.yaml): publish the muscle sensing (/muscle_sensing, a
 ReflexSensors sample); take the reflex controller's excitations (/muscle_excitation); apply them
-and the exo torques with `BatchSim.step` — the physics step `Walker.step` calls (BatchSim.step), with the reflex controller in its own node. Every control
+and the exo torques with `BatchSim.step` — physics_row, the physics half of the walker's step kernel — with the reflex controller in its own node. Every control
 period (10 ms) publish /joint_states (effort: the applied exo torque, N·m) and take /exo_effort_controller/commands (N·m, hip_r, knee_r,
 hip_l, knee_l; validated, clamped to ±torque_limit, zero when older than command_timeout s of sim
 time). /clock carries the sim time every clock_period s. With `actuator` (a params/actuator/ name
@@ -40,10 +40,10 @@ import msg_adapters as ma
 from exo_gait.control import actuator as drive
 from exo_gait.control.reflex_params import load_params, reflex_file_for
 from exo_gait.control.safety import DEFAULT_TIMEOUT, CommandGuard, reject
-from exo_gait.control.walker import WalkConfig, Walker, reflex_sensors
 from exo_gait.physics.model import MUSCLE_NAMES
 from exo_gait.physics.muscles import MIN_ACTIVATION
 from exo_gait.physics.sim import NEXO, SimConfig
+from exo_gait.rollout.walker import WalkConfig, Walker, reflex_sensors
 from exo_gait.ros.common import (
     Inbox,
     StopFlag,

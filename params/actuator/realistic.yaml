@@ -1,4 +1,4 @@
-# A realistic powered hip-knee exoskeleton between the policy and the joints (issue #31):
+# A realistic powered hip-knee exoskeleton between the policy and the joints :
 # exo_gait.control.actuator.ActuatorConfig fields, loaded by load_actuator("realistic") or by path
 # (EnvConfig.actuator, the simulator node's `actuator` parameter, exo-gait walk/evaluate --actuator).
 # The ideal device (the thesis's) is ActuatorConfig() / "": every field below at its default.
@@ -15,11 +15,11 @@
 #        23.9 N·m peak, < 2.68 N·m backdrive torque during walking.
 # [IMU]  Yi et al., "Sensor-movement-robust angle estimation for 3-DoF lower limb joints" (arXiv
 #        1910.07240): IMU joint-angle RMS error below 2 deg in level walking.
-# [ROS]  this project's graph, issue #31: on a busy host the exoskeleton command path's step lateness was
+# [ROS]  this project's graph: on a busy host the exoskeleton command path's step lateness was
 #        p50 2.4 ms, p99 44 ms; the policy acts every 10 ms and the driver holds it (zero-order hold).
 
 # 20 ms: one 10 ms control period of hold plus transport and the driver's cycle; the middle of the
-# 10/20/30 ms ladder #31 tests and of the 5-20 ms typical of a PC-to-driver link [ROS]. An assumption
+# 10/20/30 ms ladder the robustness suite tests and of the 5-20 ms typical of a PC-to-driver link [ROS]. An assumption
 # of the link, not a published device figure.
 latency_s: 0.02
 # 15 Hz: a geared / series-elastic drive, well below a quasi-direct drive's 62.4 Hz [QDD] (SEAs

@@ -1,4 +1,4 @@
-# The thesis's experiment matrix in the thesis's setting (issue #30), run by
+# The thesis's experiment matrix in the thesis's setting, run by
 #   exo-gait sweep --matrix params/experiments/thesis_hyfydy.yaml          # records into docs/results/matrix_hyfydy.json
 #   exo-gait sweep --matrix params/experiments/thesis_hyfydy.yaml --status # where each run stands
 # The default physics (params/physics.yaml `default`: Hyfydy's, SCONE's H0914 benchmark) and every

@@ -1,4 +1,4 @@
-# The thesis's result tables as data, for `exo-gait report --matrix` (exo_gait.experiments.matrix_report):
+# The thesis's result tables as data, for `exo-gait report --matrix` (exo_gait.experiments.matrix_tables):
 # Zhang, "Active Assistance for Pathological Gait using Inverse Reinforcement Learning" (TUM, 2025),
 # text in ../shared/reference/000_29ee481f9e5d6615.txt (line numbers below are of that file).
 # Each value is the thesis's "mean ± std" over 10 rollouts as printed: losses of the gait against the

@@ -1,4 +1,4 @@
-# The wearable policy's trade-off (issue #31 item 4): correction against the torque it costs. 3 x 3 cells
+# The wearable policy's trade-off: correction against the torque it costs. 3 x 3 cells
 # of (ppo.smooth_coef, ppo.torque_coef) of params/train/wearable.yaml (GAIL+GP with the realistic
 # device, the device observation and domain randomization) on short_hamstring, seed 0, 6e6 steps each:
 #   exo-gait sweep --matrix params/experiments/wearable.yaml            # records into docs/results/wearable.json
@@ -8,11 +8,11 @@
 # mean |Δτ| per 10 ms, one point per cell, the non-dominated front marked (exo_gait/experiments/pareto.py).
 # Each cell trains on short_hamstring and is evaluated on it and on the healthy model (its zero-shot
 # record): the patient's record is the figure's point, the healthy model's says how far the policy
-# gets out of the way of a gait that needs no help (#31: <= 3 N·m RMS), the figure's third panel.
+# gets out of the way of a gait that needs no help (the target: <= 3 N·m RMS), the figure's third panel.
 # Every cell is evaluated through the realistic device (evaluation.actuator: the drive and sensors it
 # was trained with, no randomization), 10 rollouts x 10 s, the same seeds for both gaits.
 #
-# The values. smooth_coef: {0, 1, 4}. 0 is no penalty; 1 is the one value tried (docs/training_speed.md,
+# The values. smooth_coef: {0, 1, 4}. 0 is no penalty; 1 is the one value tried (docs/notebook/training_speed.md,
 # lever_smooth_coef_1 and its seed 1: better on both counts, the ratio 0.45 -> 0.41 sooner and the hip's
 # torque change 5.1 -> 2.2 N·m per 10 ms, the knee's 5.7 -> 1.4). Its cost side lies beyond 1: a 26 N·m
 # RMS hip torque shaped over a 1.1 s stride slews about 2π/1.1 x 26·√2 ≈ 200 N·m/s, 2 N·m per 10 ms,
@@ -46,11 +46,11 @@ runs:
   # steps), so its 6e6 point may say more about where the run stopped than about what the penalties cost
   - {experiment: single, algorithm: wearable_smooth1_torque0.1_10M, config: params/train/wearable.yaml, trained_on: [short_hamstring], zero_shot: [healthy], steps: 10000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.1"]}
   # the healthy model trained beside the patient (every other simulation), the default cell otherwise:
-  # a policy that saw a gait needing no help, to learn to stay out of its way (#31: <= 3 N·m RMS there)
+  # a policy that saw a gait needing no help, to learn to stay out of its way (the target: <= 3 N·m RMS there)
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01"]}
   # the same with a recurrent policy (the thesis's LSTM encoder): a memoryless policy gives a corrected
   # patient and a healthy wearer in the same state the same torque; over a stride an LSTM can tell
-  # them apart by how the body answers its torque (params/policies/README.md, the wearable policy)
+  # them apart by how the body answers its torque (docs/notebook/policies.md, the wearable policy)
   - {experiment: single, algorithm: wearable_smooth1_torque0.01_lstm_with_healthy, config: params/train/wearable.yaml, trained_on: [short_hamstring, healthy], steps: 6000000, seed: 0, set: ["ppo.smooth_coef=1.0", "ppo.torque_coef=0.01", "lstm=true"]}
   # the same with a memory a device can afford (learning/history.py): the MLP also sees how its observation
   # changed over the last 3 control periods (30 ms, the command latency's span), the joints' accelerations.

@@ -14,5 +14,5 @@ lstm: false
 chunk_k: 1
 env: {conditions: [short_hamstring], nsim: 128, nthread: 2, episode_seconds: 10.0, init_noise: 0.01}
 disc: {spectral_norm: false, grad_penalty: 1.0, kappa: 0.0}
-# the PPO update in bfloat16 matmuls (AMX/AVX-512 bf16): 2.5x cheaper, same learning in a 3e6-step comparison (docs/training_speed.md)
+# the PPO update in bfloat16 matmuls (AMX/AVX-512 bf16): 2.5x cheaper, same learning in a 3e6-step comparison (docs/notebook/training_speed.md)
 ppo: {bf16: true}

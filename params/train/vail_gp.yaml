@@ -16,5 +16,5 @@ chunk_m: 0.01
 env: {conditions: [short_hamstring, weak_hamstring, weak_iliopsoas], nsim: 129, nthread: 2, episode_seconds: 10.0, init_noise: 0.01}
 disc: {spectral_norm: false, grad_penalty: 1.0, kappa: 0.0}
 vail: {latent: 8, info_constraint: 0.1, beta_init: 0.0, beta_step: 1.0e-5}
-# the PPO update in bfloat16 matmuls (AMX/AVX-512 bf16): 2.5x cheaper, same learning in a 3e6-step comparison (docs/training_speed.md)
+# the PPO update in bfloat16 matmuls (AMX/AVX-512 bf16): 2.5x cheaper, same learning in a 3e6-step comparison (docs/notebook/training_speed.md)
 ppo: {bf16: true}

@@ -1,4 +1,4 @@
-# Wearable (issue #31): GAIL + gradient penalty as params/train/gail_gp.yaml, trained for a device
+# Wearable: GAIL + gradient penalty as params/train/gail_gp.yaml, trained for a device
 # one could strap on. Against gail_gp.yaml it changes four things (docs/learning.md, "Wearable"):
 # - the drive and sensors between policy and joints: env.actuator realistic (params/actuator/realistic.yaml:
 #   20 ms latency, 15 Hz torque bandwidth, 1000 N·m/s rate limit, drive friction, encoder/IMU noise);
@@ -9,7 +9,7 @@
 #   at every episode start: the device around realistic.yaml, the patient's F_max and l_opt +-10 %
 #   around the condition's, one factor per muscle group (both sides alike);
 # - two regularizers of the policy's loss (not the reward), in units of the 50 N·m limit:
-#   ppo.smooth_coef 1 (CAPS's temporal smoothness; the one value tried, docs/training_speed.md: the
+#   ppo.smooth_coef 1 (CAPS's temporal smoothness; the one value tried, docs/notebook/training_speed.md: the
 #   same correction sooner, with half the hip's torque change) and ppo.torque_coef 0.01 (the mean
 #   squared torque Σ_j (τ_j/50)²: ≈ 0.67 at the smooth_coef-1 policy's RMS torques, hip 26 and knee
 #   13 N·m, so 0.01 weighs ~0.007 in the loss, the order of its smoothness term, Σ_j (Δτ_j/50)² ≈ 0.005
@@ -37,7 +37,7 @@ env:
   actuator: realistic
   observation: device
   randomize:
-    # the command path of #31's ladder, 10/20/30 ms (realistic: 20 ms)
+    # the robustness suite's command-path ladder, 10/20/30 ms (realistic: 20 ms)
     latency_s: [0.01, 0.03]
     # the 10-30 Hz of hip and knee exoskeleton torque loops (realistic: 15 Hz; a quasi-direct drive 62 Hz)
     bandwidth_hz: [10.0, 30.0]

@@ -7,7 +7,9 @@ shipped params/train/gail_gp.yaml (GAIL+GP, 2×512 actor and critic, 2×64 discr
 simulations × 64 steps per update) unless told otherwise, with `--set` overrides as `exo-gait
 train` takes them; the expert is bags/healthy when it exists, else a 10 s healthy walk recorded
 into a temporary bag. The figure is taken over `updates` updates after one warm-up update (JIT,
-allocations); `env_ratio` = end to end / env-only.
+allocations); `env_ratio` = end to end / env-only. `--as-run` times a real run's loop instead, with
+its evaluations, checkpoints and logging (`run(as_run=True)`). The budget beside it is the run's
+own (learning/timing.py), with the env-only seconds of the same steps beside the rollout's env.
 """
 from __future__ import annotations
 
@@ -26,7 +28,7 @@ def _expert_bag(tmp: Path) -> Path:
     bag = resources.data_path("bags", "healthy", must_exist=False)
     if (bag / "metadata.yaml").exists():
         return bag
-    from exo_gait.experiments.walks import record_bag, walk_conditions
+    from exo_gait.evaluation.walks import record_bag, walk_conditions
 
     return record_bag(walk_conditions(["healthy"], duration=10.0), 0, tmp / "healthy")
 
@@ -44,48 +46,72 @@ def env_only(trainer: Trainer, steps: int, seed: int = 0) -> float:
     return steps * env.nsim / (time.perf_counter() - t0)
 
 
-def run(config: str = "params/train/gail_gp.yaml", updates: int = 20, overrides: tuple[str, ...] = ()) -> dict:
-    """Time `updates` training updates after one warm-up update, and the env alone; returns
-    steps/s, shares and seconds."""
+def run(config: str = "params/train/gail_gp.yaml", updates: int = 20, overrides: tuple[str, ...] = (),
+        as_run: bool = False) -> dict:
+    """Time `updates` training updates after a warm-up, and the env alone; returns steps/s, the time
+    budget (learning/timing.py: wall and CPU seconds by part) and the same steps' env-only seconds.
+
+    as_run False: the updates alone (Trainer.train_update: rollout, discriminator, PPO), after one
+    warm-up update. as_run True: a real run's loop (`train_config`: evaluation every eval_every
+    updates, checkpoint + export every checkpoint_every, TensorBoard logging, the last update
+    evaluated and checkpointed), a sitting of `updates` after a one-update warm-up sitting; 50
+    updates of the shipped config are its cadence exactly (5 evaluations, 2 checkpoints). Its steps/s
+    leave out the sitting's setup (once per sitting)."""
     if updates < 1:
         raise ValueError(f"updates must be >= 1, got {updates}")
     cfg = load_config(config, overrides)
     with tempfile.TemporaryDirectory() as tmp:
-        cfg = dataclasses.replace(cfg, expert_bag=str(_expert_bag(Path(tmp))), checkpoint_every=10**9)
-        trainer = Trainer(cfg, Path(tmp))
-        trainer.train_update()  # warm-up (JIT, allocations)
-        for k in trainer.timing:
-            trainer.timing[k] = 0.0
-        t0 = time.perf_counter()
-        for _ in range(updates):
-            trainer.train_update()
-        elapsed = time.perf_counter() - t0
+        cfg = dataclasses.replace(cfg, expert_bag=str(_expert_bag(Path(tmp))))
+        if as_run:
+            from exo_gait.learning.train import train_config
+
+            cfg = dataclasses.replace(cfg, total_steps=10**15)  # the sitting's end is max_updates
+            train_config(cfg, run_dir=Path(tmp) / "warm", max_updates=1, progress=False)  # JIT, allocations
+            report = train_config(cfg, run_dir=Path(tmp) / "run", max_updates=updates, progress=False)["timing"]
+            trainer = Trainer(cfg, Path(tmp) / "env")
+        else:
+            cfg = dataclasses.replace(cfg, checkpoint_every=10**9)
+            trainer = Trainer(cfg, Path(tmp))
+            trainer.train_update()  # warm-up (JIT, allocations)
+            trainer.budget.reset()
+            for _ in range(updates):
+                trainer.train_update()
+            trainer.budget.settle()
+            report = trainer.budget.report(updates * cfg.rollout_steps * cfg.env.nsim, updates)  # the timed ones
         env_rate = env_only(trainer, 4 * cfg.rollout_steps)
     steps = updates * cfg.rollout_steps * cfg.env.nsim
-    parts = {k: v for k, v in trainer.timing.items() if k != "eval"}
-    other = max(0.0, elapsed - sum(parts.values()))
+    seconds = {k: p["wall_s"] for k, p in report["parts"].items()}
+    elapsed = report["wall_s"] - seconds["setup"]
     rate = steps / elapsed
     return {
-        "config": config, "overrides": list(overrides), "nsim": cfg.env.nsim, "mujoco_threads": cfg.env.nthread,
-        "torch_threads": cfg.torch_threads, "update_threads": cfg.update_threads,
+        "config": config, "overrides": list(overrides), "as_run": as_run, "nsim": cfg.env.nsim,
+        "mujoco_threads": cfg.env.nthread, "torch_threads": cfg.torch_threads, "update_threads": cfg.update_threads,
         "bf16": trainer.config.ppo.bf16,  # effective: False where the CPU has no native bfloat16
+        "eval_every": cfg.eval_every if as_run else None, "checkpoint_every": cfg.checkpoint_every if as_run else None,
         "rollout_steps": cfg.rollout_steps, "updates": updates, "policy_steps": steps,
         "policy_steps_per_s": round(rate, 1),
         "env_only_steps_per_s": round(env_rate, 1),
         "env_ratio": round(rate / env_rate, 3),
         "us_per_policy_step": round(1e6 * elapsed / steps, 2),
-        "share": {k: round(v / elapsed, 3) for k, v in {**parts, "other": other}.items()},
-        "seconds": {k: round(v, 3) for k, v in {**parts, "other": other}.items()},
+        "share": {k: round(v / elapsed, 3) for k, v in seconds.items() if k != "setup" and v},
+        "seconds": {k: round(v, 3) for k, v in seconds.items() if v},
+        "env_only_seconds": round(steps / env_rate, 3),  # the same policy steps stepped alone (the rollout_env beside)
+        "timing": report,
     }
 
 
 def summary(r: dict) -> str:
-    lines = [f"{r['policy_steps_per_s']:.0f} policy steps/s end to end over {r['updates']} updates "
+    from exo_gait.learning.timing import format_report
+
+    mode = (f"as a run (eval every {r['eval_every']}, checkpoint every {r['checkpoint_every']} updates)"
+            if r.get("as_run") else "updates only (no evaluation, checkpoint or logging)")
+    lines = [f"{r['policy_steps_per_s']:.0f} policy steps/s end to end over {r['updates']} updates, {mode} "
              f"(nsim {r['nsim']}, MuJoCo threads {r['mujoco_threads']}, torch threads {r['torch_threads']} rollout / "
              f"{r['update_threads']} update, bf16 {r['bf16']})",
              f"{r['env_only_steps_per_s']:.0f} policy steps/s env only (random actions); end to end / env only = "
              f"{r['env_ratio']:.2f}"]
-    lines += [f"  {k:>15}: {100 * v:5.1f} %  ({r['seconds'][k]:.2f} s)" for k, v in r["share"].items()]
+    lines.append(format_report(r["timing"], beside={"_label": "env only s", "rollout_env": r["env_only_seconds"]},
+                               title="time budget:"))
     return "\n".join(lines)
 
 

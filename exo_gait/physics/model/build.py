@@ -2,7 +2,7 @@
 
     python -m exo_gait.physics.model.build third_party/scone-h0914/H0914.hfd exo_gait/physics/model/h0914.xml
 
-Conventions (docs/gaits.md, "The previous physics"):
+Conventions (docs/notebook/gaits.md, "The previous physics"):
 - hfd frames are x forward, y up, z right; MuJoCo is z up: (x, y, z)_hfd -> (x, -z, y)_mj, so the
   hfd's z rotations become hinges about `0 -1 0` (positive = hip flexion, knee extension,
   ankle dorsiflexion, pelvis tilt nose-up... as in SCONE).

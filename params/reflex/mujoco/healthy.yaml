@@ -1,7 +1,7 @@
 # exo_gait reflex parameters for condition 'healthy': the robust healthy gait (gait issue).
 # CMA-ES distribution mean of robust stage r4 after generation 41; each candidate of stages r1-r4
 # was scored on 9-12 perturbed walks at once (initial-state noise 0.03-0.035 rad, ±2 ms delay
-# jitter, ±10 N·s pelvis pushes) by their 75th percentile. The chain (docs/gaits.md, files in
+# jitter, ±10 N·s pelvis pushes) by their 75th percentile. The chain (docs/notebook/gaits.md, files in
 # docs/optimization/robust/):
 #   r1: exo-gait optimize-reflex --condition healthy --init docs/optimization/robust/healthy_stage8.yaml --generations 30 --popsize 16 --seed 21 --duration 10 --variants 9 --init-noise 0.03 --delay-jitter 0.002 --push 10 --aggregate q75 --rel-std 0.05 --out runs/reflex/robust/r1.yaml
 #   r2: ... --init docs/optimization/robust/healthy_r1.yaml --generations 40 --popsize 16 --seed 22 --duration 8 --variants 12 --init-noise 0.035 --delay-jitter 0.002 --push 10 --aggregate q75 --resample --rel-std 0.03 --out runs/reflex/robust/r2.yaml  (stopped after 25; its mean: healthy_r2_mean.yaml)

@@ -21,6 +21,16 @@ With `proximity` > 0 the score adds proximity × mean over the optimized paramet
 ((p − p_ref) / max(|p_ref|, 0.05))², p_ref from `proximity_to` (default the start point): a
 patient's gains stay close to the healthy ones, so its gait keeps the impairment's shape. Search runs in normalized coordinates
 p = p0 + std·x with std = max(rel_std·|p0|, min_std), candidates clipped to SCONE's bounds.
+With `models` (e.g. the training patients) every candidate also walks each of those bodies, under
+the same variants, scored by the `model_objective` preset (patient: walk at all, no healthy-shape
+terms) and added with weight `model_weight`: one shared set for the healthy model and its patients.
+With `perturb_walks` = K > 0 every candidate also walks K bodies around `condition` with random
+muscles, a generic robustness term: each of them F_max × U(1 − perturb_fmax, 1 + perturb_fmax) and
+l_opt × U(1 − perturb_lopt, 1 + perturb_lopt) per muscle group (both sides alike; `perturb_draw`
+"muscle": per muscle), drawn anew each generation, the same K bodies for every candidate of the
+generation; scored like the `models` (model_objective, model_weight) and reported as `perturbed`
+(their summed score) and `perturbed.fell` (how many of the K fell). A set found on the nominal
+bodies alone walks those bodies and rarely the ones between them.
 A checkpoint is written atomically after every generation; rerunning the same command resumes it.
 """
 from __future__ import annotations
@@ -31,7 +41,7 @@ import pickle
 import shlex
 import sys
 import time
-from dataclasses import MISSING, asdict, dataclass, fields
+from dataclasses import MISSING, asdict, dataclass, fields, replace
 from pathlib import Path
 
 import cma
@@ -39,17 +49,25 @@ import numpy as np
 from tqdm import tqdm
 
 from exo_gait.control.reflex_params import GH2010, load_params, write_gains_yaml
-from exo_gait.control.walker import WalkConfig, Walker, state_noise, walk
 from exo_gait.errors import UserError
 from exo_gait.evaluation.gait_stats import OBJECTIVES, ObjectiveWeights, gait_stats, objective
+from exo_gait.learning.randomization import MUSCLE_DRAWS, muscle_factors
 from exo_gait.physics.sim import SimConfig
+from exo_gait.rollout.walker import WalkConfig, Walker, state_noise, walk
 
 
 @dataclass
 class OptimizeConfig:
     """Settings of one reflex optimization."""
 
-    condition: str = "healthy"  # named condition or spec string
+    condition: str = "healthy"  # named condition or spec string: the body whose gait `objective` shapes
+    models: tuple[str, ...] = ()  # further bodies every candidate walks (e.g. the training patients), scored by `model_objective`
+    model_objective: str = "patient"  # weights preset of the `models`' walks (patient: walk at all)
+    model_weight: float = 1.0  # × each model's aggregated score, added to the condition's
+    perturb_walks: int = 0  # bodies around `condition` with random muscles every candidate walks (0: none)
+    perturb_fmax: float = 0.0  # relative half-width of their F_max factors, in [0, 1)
+    perturb_lopt: float = 0.0  # relative half-width of their l_opt factors, in [0, 1)
+    perturb_draw: str = "group"  # "group": a factor per muscle group, both sides alike | "muscle": per muscle
     init: str = "params/reflex/gh2010_scone_hyfydy.yaml"  # start point (.yaml or .par)
     out: str = "params/reflex/healthy.yaml"  # best parameters, written every generation
     generations: int = 100
@@ -77,6 +95,9 @@ class OptimizeConfig:
 
     def __post_init__(self):
         self.optimize_also = tuple(self.optimize_also)
+        self.models = tuple(self.models)
+        if self.model_objective not in OBJECTIVES:
+            raise UserError(f"model_objective must be one of {sorted(OBJECTIVES)}, got {self.model_objective!r}")
         unknown = [n for n in self.optimize_also if n not in GH2010.names]
         if unknown:
             raise UserError(f"optimize_also: unknown parameter(s) {unknown}; valid names are: {', '.join(GH2010.names)}")
@@ -91,6 +112,15 @@ class OptimizeConfig:
             raise UserError(f"aggregate must be one of {sorted(AGGREGATES)}, got {self.aggregate!r}")
         if self.judge not in JUDGES:
             raise UserError(f"judge must be one of {JUDGES}, got {self.judge!r}")
+        if self.perturb_walks < 0:
+            raise UserError(f"perturb_walks must be >= 0, got {self.perturb_walks}")
+        for name in ("perturb_fmax", "perturb_lopt"):
+            if not 0.0 <= getattr(self, name) < 1.0:
+                raise UserError(f"{name} must be a relative half-width in [0, 1), got {getattr(self, name)}")
+        if self.perturb_walks and not (self.perturb_fmax or self.perturb_lopt):
+            raise UserError("perturb_walks needs perturb_fmax or perturb_lopt > 0 (else they are the nominal walk)")
+        if self.perturb_draw not in MUSCLE_DRAWS:
+            raise UserError(f"perturb_draw must be one of {list(MUSCLE_DRAWS)}, got {self.perturb_draw!r}")
 
 
 AGGREGATES = {
@@ -110,28 +140,60 @@ def optimized_names(also: tuple[str, ...] = ()) -> list[str]:
     return names + [n for n in also if n not in names]
 
 
+PERTURBED = "perturbed"  # the parts key of the perturb_walks bodies
+
+
 class Evaluator:
-    """Scores a population (P, nparam) as one batch of P × variants simulations."""
+    """Scores a population (P, nparam) as one batch of P × bodies × variants simulations: every
+    candidate walks `condition`, each of `models` and the `perturb_walks` bodies around `condition`,
+    each under the same `variants`."""
 
     def __init__(self, cfg: OptimizeConfig):
         self.cfg = cfg
-        self.nsim = cfg.popsize * cfg.variants
+        self.perturbed = [f"{PERTURBED}{k}" for k in range(cfg.perturb_walks)]
+        self.bodies = (cfg.condition, *cfg.models, *([cfg.condition] * cfg.perturb_walks))
+        self.names = (cfg.condition, *cfg.models, *self.perturbed)
+        self.weights = [cfg.weights] + [OBJECTIVES[cfg.model_objective]] * (len(self.bodies) - 1)
+        self.walks = len(self.bodies) * cfg.variants  # walks per candidate, body-major
+        self.nsim = cfg.popsize * self.walks
         walk_cfg = WalkConfig(init_noise=cfg.init_noise, delay_jitter=cfg.delay_jitter, sim=SimConfig(nthread=cfg.nthread, physics=cfg.physics))
-        self.walker = Walker([cfg.condition] * self.nsim, GH2010.defaults(), walk_cfg)
-        self.variant = np.tile(np.arange(cfg.variants), cfg.popsize)
+        conditions = [b for b in self.bodies for _ in range(cfg.variants)] * cfg.popsize
+        self.walker = Walker(conditions, GH2010.defaults(), walk_cfg)
+        self.variant = np.tile(np.arange(cfg.variants), cfg.popsize * len(self.bodies))
         self.walker.set_jitter_groups(self.variant)
+        body = np.tile(np.repeat(np.arange(len(self.bodies)), cfg.variants), cfg.popsize)
+        self.perturbed_body = np.where(body > len(cfg.models), body - len(cfg.models) - 1, -1)  # k, or -1
+        params = self.walker.sim.muscles.params
+        self.nominal = params.select(np.arange(self.nsim))  # a copy: the bodies' own muscles
+
+    def perturb(self, generation: int) -> None:
+        """Give the perturb_walks bodies this generation's random muscles (the same K bodies for
+        every candidate), drawn from (seed, generation); the walker's reset then equilibrates them."""
+        cfg = self.cfg
+        if not cfg.perturb_walks:
+            return
+        rng = np.random.default_rng((cfg.seed, generation, 7))
+        fmax = muscle_factors(rng, cfg.perturb_walks, cfg.perturb_fmax, cfg.perturb_draw)
+        lopt = muscle_factors(rng, cfg.perturb_walks, cfg.perturb_lopt, cfg.perturb_draw)
+        ids = np.flatnonzero(self.perturbed_body >= 0)
+        k = self.perturbed_body[ids]
+        rows = self.nominal.select(ids)
+        rows = replace(rows, fmax=rows.fmax * fmax[k], lopt=rows.lopt * lopt[k])
+        self.walker.sim.muscles.set_params(rows, ids)
 
     def __call__(self, population: np.ndarray, generation: int = 0) -> tuple[np.ndarray, list[dict]]:
-        """Scores (P,) and, per candidate, the objective components of its scoring walk (the
-        worst or the one at the quantile; the mean of the components for `mean`)."""
+        """Scores (P,) and, per candidate, the objective components of its scoring walk of
+        `condition` (the worst or the one at the quantile; the mean of the components for `mean`),
+        with `<model>` (its aggregated score) and `<model>.fell` for each of `models`."""
         cfg = self.cfg
         pop = population.shape[0]
-        rows = np.repeat(population, cfg.variants, axis=0)  # candidate-major: c0v0, c0v1, ...
+        rows = np.repeat(population, self.walks, axis=0)  # candidate-major: c0 b0 v0, c0 b0 v1, ..., c0 b1 v0, ...
         nsim = rows.shape[0]
         w = self.walker
         w.set_params(rows[:nsim], np.arange(nsim))
         variant = self.variant[:nsim]
         w.reseed_jitter(cfg.seed * 100_000 + generation)
+        self.perturb(generation)
         w.reset(np.flatnonzero(variant == 0))
         for v in range(1, cfg.variants):  # every candidate meets the same perturbation in variant v
             ids = np.flatnonzero(variant == v)
@@ -141,8 +203,29 @@ class Evaluator:
             if cfg.push > 0 and v % 3 != 0:
                 w.push(ids, cfg.push_time + 0.13 * v, cfg.push if v % 3 == 1 else -cfg.push)
         trace = walk(w, cfg.duration, period=0.002)
-        parts = [objective(s, cfg.weights) for s in gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]), cfg.weights.grf_max,
-                                                                effort_measures=False)]
+        stats = gait_stats(trace, cfg.t_start, w.sim.muscles.params.select([0]), cfg.weights.grf_max, effort_measures=False)
+        walks = np.arange(nsim).reshape(pop, len(self.bodies), cfg.variants)
+        totals, per_candidate = self._score([objective(stats[i], self.weights[0]) for i in walks[:, 0].ravel()], pop)
+        if self.perturbed:
+            for part in per_candidate:
+                part[PERTURBED], part[f"{PERTURBED}.fell"] = 0.0, 0.0
+        for b, (name, weights) in enumerate(zip(self.names[1:], self.weights[1:]), start=1):
+            body_totals, body_parts = self._score([objective(stats[i], weights) for i in walks[:, b].ravel()], pop)
+            totals = totals + cfg.model_weight * body_totals
+            for part, body_total, body_part in zip(per_candidate, body_totals, body_parts):
+                if name in self.perturbed:  # the K perturbed bodies report as one
+                    part[PERTURBED] += float(body_total)
+                    part[f"{PERTURBED}.fell"] += float(body_part["fell"])
+                else:
+                    part[name] = float(body_total)
+                    part[f"{name}.fell"] = float(body_part["fell"])
+                part["total"] += cfg.model_weight * float(body_total)
+        return totals, per_candidate
+
+    def _score(self, parts: list[dict], pop: int) -> tuple[np.ndarray, list[dict]]:
+        """Aggregated scores (P,) of one body's walks `parts` (candidate-major, `variants` each) and
+        the components of each candidate's scoring walk, with `fell` (how many of its walks fell)."""
+        cfg = self.cfg
         per_walk = np.array([p["total"] for p in parts]).reshape(pop, cfg.variants)
         fall = np.array([p["fall"] for p in parts]).reshape(pop, cfg.variants)
         fell = (fall > 0).sum(axis=1).astype(float)
@@ -157,7 +240,7 @@ class Evaluator:
             if cfg.judge == "nominal":  # the nominal walk's terms with the aggregated fall term
                 per_candidate.append(dict(group[0], fall=float(falls[c]), total=float(totals[c]), fell=fell[c]))
             elif cfg.aggregate == "mean":
-                per_candidate.append({k: float(np.mean([g[k] for g in group])) for k in group[0]})
+                per_candidate.append({**{k: float(np.mean([g[k] for g in group])) for k in group[0]}, "fell": fell[c]})
             else:  # the walk whose score is nearest the aggregate, and how many of the walks fell
                 nearest = group[int(np.argmin(np.abs(per_walk[c] - totals[c])))]
                 per_candidate.append(dict(nearest, fell=fell[c]))

@@ -114,13 +114,14 @@ def realtime(runs: int = 10, duration: float = 15.0, condition: str = "healthy",
     `duration`, the real-time factor, the wall clock's slip (s the host could not keep up: the
     body waits for its own excitations, so a busy host slows the walk and never fells it), step
     lateness (each step's start against its wall-clock slot, µs, p50/p99 per run), steps that
-    held stale excitations (0 by construction since #31), and (with `record`) messages lost by
+    held stale excitations (0 by construction), and (with `record`) messages lost by
     the recorder. The exoskeleton's device is the policy's own (`exo-gait up`'s default), named in
     `actuator` ("ideal", else its fields)."""
     from exo_gait.control.actuator import describe, load_actuator
-    from exo_gait.ros.graph import actuator_for_policy, resolve_graph_paths, up
+    from exo_gait.learning.policy_file import policy_settings
+    from exo_gait.ros.graph import resolve_graph_paths, up
 
-    device = describe(load_actuator(actuator_for_policy(resolve_graph_paths(policy, None, None)[0], "") or None))
+    device = describe(load_actuator(policy_settings(resolve_graph_paths(policy, None, None)[0]).actuator))
     per_run = []
     for i in range(runs):
         run_dir = Path(tempfile.mkdtemp(prefix="exo_gait_bench_rt_"))

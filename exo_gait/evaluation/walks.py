@@ -1,5 +1,7 @@
-"""Walking a condition under its committed reflex set (`reflex_file_for`): `exo-gait walk`, gait
-bags, the demo; the batches of `exo-gait robustness` (exo_gait.experiments.robustness)."""
+"""Walking a condition under its committed reflex set (`reflex_set_for`): `exo-gait walk`, gait
+bags, the demo, the rollouts of `exo-gait evaluate`; the batches of `exo-gait robustness`
+(exo_gait.experiments.robustness). With them the helpers both sides name a walk's physics and
+files by: resolve_physics, physics_label, repo_relative, parse_seeds."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -8,14 +10,14 @@ from pathlib import Path
 import numpy as np
 
 from exo_gait.bags import write_gait_bag
-from exo_gait.control.reflex_params import PARAMS_DIR, load_params, reflex_file_for
-from exo_gait.control.walker import WalkConfig, Walker, WalkTrace, walk
+from exo_gait.control.reflex_params import PARAMS_DIR, ReflexSet, reflex_set_for
 from exo_gait.errors import UserError
 from exo_gait.evaluation.gait_stats import GaitStats, gait_stats
 from exo_gait.physics.hyfydy import PhysicsConfig
 from exo_gait.physics.sim import SimConfig
+from exo_gait.rollout.walker import WalkConfig, Walker, WalkTrace, walk
 
-SPEED_WINDOW_START = 5.0  # s: mean speed is measured from here to the end (gait issue)
+SPEED_WINDOW_START = 5.0  # s: mean speed is measured from here to the end
 
 
 @dataclass
@@ -24,7 +26,12 @@ class Walked:
 
     trace: WalkTrace
     stats: list[GaitStats]
-    reflex_file: Path
+    reflex: ReflexSet  # the first simulation's (exo_gait.control.reflex_params.reflex_set_for)
+
+    @property
+    def reflex_record(self) -> str:
+        """The first simulation's reflex set as shown to people: its file, or the interpolation."""
+        return self.reflex.describe(repo_relative)
 
 
 @dataclass(frozen=True)
@@ -70,8 +77,8 @@ def walk_conditions(
     sensors (exo_gait.control.actuator.load_actuator spec; None: ideal) and the seed of its sensor
     noise, see `walk`."""
     physics = PhysicsConfig.named(physics)
-    files = [reflex_file_for(c, reflex, physics) for c in conditions]
-    params = np.stack([load_params(f) for f in files])
+    sets = [reflex_set_for(c, reflex, physics) for c in conditions]
+    params = np.stack([r.params() for r in sets])
     seeds = seeds if seeds is not None else [None] * len(conditions)
     walker = Walker(list(conditions), params, WalkConfig(init_noise=noise, delay_jitter=delay_jitter,
                                                          jitter_seed=jitter_seed, sim=SimConfig(physics=physics)))
@@ -82,7 +89,7 @@ def walk_conditions(
             walker.push([i], push.time, push.impulse)
     trace = walk(walker, duration, period=period, exo_policy=exo_policy, actuator=actuator,
                  sensor_seed=sensor_seed)
-    return Walked(trace, gait_stats(trace, t_start=min(SPEED_WINDOW_START, duration / 2)), files[0])
+    return Walked(trace, gait_stats(trace, t_start=min(SPEED_WINDOW_START, duration / 2)), sets[0])
 
 
 def record_bag(walked: Walked, index: int, path: str | Path, overwrite: bool = True) -> Path:
@@ -126,13 +133,6 @@ def parse_seeds(text: str) -> list[int]:
     return seeds
 
 
-def robustness_command(*args, **kwargs) -> dict:
-    """`exo-gait robustness`: exo_gait.experiments.robustness.robustness_command (kept here for its callers)."""
-    from exo_gait.experiments.robustness import robustness_command
-
-    return robustness_command(*args, **kwargs)
-
-
 def repo_relative(path: Path) -> str:
     """A path as shown to people: relative to the repository when inside it."""
     try:
@@ -160,7 +160,7 @@ def walk_command(
     s = walked.stats[0]
     result = {
         "condition": condition,
-        "reflex": repo_relative(walked.reflex_file),
+        "reflex": walked.reflex_record,
         "physics": physics_label(physics_config),
         "duration": duration,
         "fell": s.fell,

@@ -51,16 +51,18 @@ def select_gl_backend(backends=GL_BACKENDS) -> str | None:
 def walk_gaits(condition: str, policy: str | None, duration: float) -> dict[str, np.ndarray]:
     """label -> q (T, 9) at 10 ms: healthy, the condition's pathological gait and (with a policy
     file) its corrected gait, each from the exact initial state; a fallen walk holds its last pose."""
-    from exo_gait.experiments.walks import walk_conditions
+    from exo_gait.evaluation.walks import walk_conditions
+    from exo_gait.learning.policy_file import PolicySettings, load_policy_file, policy_settings
 
     gaits = {"healthy": ("healthy", None), "pathological": (condition, None)}
-    if policy:
-        from exo_gait.learning.policy_file import load_policy_file
-
+    settings = PolicySettings(None, None, None)
+    if policy:  # every gait on the body the policy was trained on; the corrected one through its device
+        settings = policy_settings(policy)
         gaits["corrected"] = (condition, load_policy_file(policy).torque)
     out = {}
     for label, (cond, exo) in gaits.items():
-        out[label] = walk_conditions([cond], duration=duration, exo_policy=exo).trace.q[0]
+        out[label] = walk_conditions([cond], settings.reflex, duration=duration, exo_policy=exo, physics=settings.physics,
+                                     actuator=settings.actuator if exo is not None else None).trace.q[0]
     return out
 
 

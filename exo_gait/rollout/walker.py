@@ -1,10 +1,11 @@
 """Reflex-controlled walking: BatchSim + ReflexController over a batch of patients and gain sets.
 
-Per physics step (1 ms): the controller reads the sensors of the current state and returns the
-excitations; the simulator advances with them (and with the exoskeleton torques in N·m, held
-over each control period by whoever calls). The RL environment, the optimizer, evaluation and
-`exo-gait walk` run this step; the simulator node runs its physics half (BatchSim.step) with the
-reflex controller in a node of its own.
+Per physics step (dt of the physics): the controller reads the sensors of the current state and
+returns the excitations; the simulator advances with them (and with the exoskeleton torques in
+N·m, held over each control period by whoever calls). That step is rollout.kernel.walker_row,
+fused into MuJoCo's step or run before it (Walker.advance). The RL environment, the optimizer,
+evaluation and `exo-gait walk` run it; the simulator node runs its physics half (BatchSim.step,
+physics_row) with the reflex controller in a node of its own.
 """
 from __future__ import annotations
 
@@ -14,11 +15,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from exo_gait.control.actuator import EXO_DOF, check_lags, step_rows
 from exo_gait.control.reflex import ReflexController, ReflexSensors, ReflexState
 from exo_gait.control.reflex_params import GH2010, InitialState, load_init_state
 from exo_gait.physics.impairments import impaired_params
-from exo_gait.physics.model import DOF_NAMES, MUSCLE_NAMES, leg_length
-from exo_gait.physics.sim import BatchSim, SimConfig
+from exo_gait.physics.model import DOF_NAMES, EXO_TORQUE_LIMIT, MUSCLE_NAMES, leg_length
+from exo_gait.physics.sim import NEXO, BatchSim, SimConfig
+from exo_gait.rollout.kernel import StepScratch, step_context, walker_rows
 
 PELVIS_TY = DOF_NAMES.index("pelvis_ty")
 PELVIS_TX = DOF_NAMES.index("pelvis_tx")
@@ -63,6 +66,7 @@ class WalkConfig:
     sim: SimConfig = field(default_factory=SimConfig)
     delay_jitter: float = 0.0  # s: timing noise of a real-time loop, drawn anew every physics step (see Walker)
     jitter_seed: int = 0  # seed of the delay jitter
+    fused: bool = True  # run the step kernel inside MuJoCo's step where it can (False: always the stepped path)
 
 
 PUSH_DURATION = 0.1  # s: a push of J N·s is a horizontal force of J / PUSH_DURATION N on the pelvis
@@ -96,7 +100,7 @@ class Walker:
         self.config = config
         self.sim = BatchSim(self.nsim, impaired_params(self.conditions), config.sim)
         params = np.atleast_2d(np.asarray(reflex_params, dtype=np.float64))
-        self.params = np.ascontiguousarray(np.broadcast_to(params, (self.nsim, params.shape[1])))
+        self.params = np.array(np.broadcast_to(params, (self.nsim, params.shape[1])))  # its own, writable
         self.initial_state = initial_state if initial_state is not None else load_init_state()
         self.sim.reset(qpos=self.initial_state.positions)
         self.jitter_steps = int(round(config.delay_jitter / config.sim.dt))
@@ -109,17 +113,16 @@ class Walker:
             dt=config.sim.dt * self.control_every, max_jitter=self.jitter_steps
         )
         self._jitter_rng = np.random.default_rng(config.jitter_seed)
-        self._rows = np.arange(self.nsim)
-        self.set_jitter_groups(self._rows)
+        self.set_jitter_groups(np.arange(self.nsim))
         # excitations of the last jitter_steps + 1 updates, ring (j + 1, nsim, 14)
         self._recent = np.zeros((self.jitter_steps + 1, self.nsim, len(MUSCLE_NAMES)))
-        self._updates = 0
         self._push = np.full((self.nsim, 2), np.nan)  # start time s, force N
         self.initial_height = np.zeros(self.nsim)
         self.state: ReflexState | None = None
         self.fallen = np.zeros(self.nsim, dtype=bool)
         self.fall_time = np.full(self.nsim, np.nan)
-        self._fused = None  # exo_gait.physics.fused.FusedStep, made on the first advance(); False: not available
+        self._fused = None  # rollout.fused.FusedStep, made on the first advance(); False: not available
+        self._scratch = StepScratch(self)
 
     def set_params(self, reflex_params: np.ndarray, ids=None) -> None:
         """New parameter rows for simulations `ids` (all when None): the reflex gains act from the
@@ -190,42 +193,96 @@ class Walker:
         self._push[ids, 0] = time
         self._push[ids, 1] = np.asarray(impulse, dtype=np.float64) / PUSH_DURATION
 
-    def _excitation(self) -> np.ndarray:
-        """This step's excitations from the controller, with the delay jitter when configured."""
-        j = self.jitter_steps
-        if self.control_every > 1:  # the controller runs at its own period; excitations held between
-            k = np.rint(self.sim.time / self.sim.config.dt).astype(np.int64)
-            due = np.flatnonzero(k % self.control_every == 0)
-            if due.size:
-                self.controller.update(self.state, reflex_sensors(self.sim), due)
-            return self.state.excitation
-        if j == 0:
-            return self.controller.step(self.state, reflex_sensors(self.sim))
-        rng, groups = self._jitter_rng, self._jitter_groups
-        sensing = rng.integers(-j, j + 1, size=self._ngroup)[groups]
-        late = rng.integers(0, j + 1, size=self._ngroup)[groups]
-        fresh = self.controller.step(self.state, reflex_sensors(self.sim), sensing)
-        self._updates += 1
-        ring = self._recent
-        ring[self._updates % (j + 1)] = fresh
-        return ring[(self._updates - late) % (j + 1), self._rows]
-
     @property
     def leg_state(self) -> np.ndarray:
         """Gait state per leg (r, l), (nsim, 2) int, STATE_NAMES index."""
         return self.state.leg_state
 
     def step(self, exo_torque: np.ndarray | None = None, active: np.ndarray | None = None) -> np.ndarray:
-        """One physics step of every (or every `active`) simulation: excitations from the
-        controller, then physics with the exoskeleton torques `exo_torque` (nsim, 4) N·m (None: none). Marks falls (pelvis below fall_fraction of its start height,
-        or a diverged state); returns the indices of simulations that fell in this step."""
-        excitation = self._excitation()
-        if np.isfinite(self._push[:, 0]).any():
-            t = self.sim.time
-            on = (t >= self._push[:, 0]) & (t < self._push[:, 0] + PUSH_DURATION)
-            self.sim.pelvis_push[:] = np.where(on, self._push[:, 1], 0.0)
-        diverged = self.sim.step(excitation, exo_torque, active)
-        return self._mark_falls(self.below_fall_height(), diverged, active, self.sim.time)
+        """One physics step of every (or every `active`) simulation with the exoskeleton torques
+        `exo_torque` (nsim, 4) N·m (None: none): `advance(exo_torque, 1, active)`."""
+        return self.advance(exo_torque, 1, active)
+
+    def advance(self, exo_torque: np.ndarray | None, nstep: int, active: np.ndarray | None = None,
+                drive=None) -> np.ndarray:
+        """`nstep` physics steps of every (or every `active`) simulation with the exoskeleton
+        torques `exo_torque` (nsim, 4) N·m held: one control period. Each physics step is
+        rollout.kernel.walker_row: sensing, the reflex update on its schedule (with the delay
+        jitter), sanitized inputs, the push, the drive, muscles and limits, the fall test. It runs
+        inside MuJoCo's step as one compiled call where it can (rollout.fused), else before each
+        one-step batch call (a non-persistent batch, an unvalidated MuJoCo, another control callback
+        installed): the same kernel, bit-identical. A simulation that falls mid-period goes on to
+        the period's end; its fall time is still the exact physics step.
+
+        drive: an exo_gait.control.actuator.ActuatorState between the held command and the joints
+        (None or ideal: none): the kernel computes each physics step's torque through it
+        (actuator.drive_row). Returns the indices of simulations that fell (or diverged)."""
+        if drive is not None and drive.ideal:
+            drive = None
+        sim = self.sim
+        if drive is None:
+            sim.load_inputs(None, exo_torque)
+        else:  # the drive's torque is the kernel's; the command is what it holds
+            command = self._scratch.rows["drive_command"]
+            command[:] = 0.0 if exo_torque is None else sim._input("exo_torque", exo_torque, NEXO)
+            check_lags(drive)
+            sim.load_inputs(None, None)
+        sensing, late = self._draw_jitter(nstep)
+        context = step_context(self, self._scratch, PUSH_DURATION, drive, sensing, late)
+        fused = self._fused_step()
+        diverged = fused(context, active, nstep) if fused else None
+        if diverged is None:
+            ids = sim._ids_all if active is None else np.ascontiguousarray(active, dtype=np.int64)
+            b = sim
+            for _ in range(nstep):
+                walker_rows(context.array, ids, b._time, b._qpos, b._qvel, b._ctrl, b._qfrc, b._ten_length,
+                            b._ten_velocity, b._xipos, b._sensordata, b._geom_xpos, b._cvel, b._subtree_com, b._xfrc)
+                diverged = sim.run_batch(active, 1)
+        if active is not None:  # the simulations that did not step hold their inputs
+            idle = np.ones(self.nsim, dtype=bool)
+            idle[active] = False
+            idle = np.flatnonzero(idle)
+            if idle.size:
+                if drive is not None:
+                    step_rows(drive, command, sim.qd[:, EXO_DOF], idle, nstep)
+                    held = drive.last[idle]
+                else:
+                    held = sim._torque_in[idle]
+                held = np.where(np.isfinite(held).all(axis=1, keepdims=True), held, 0.0)
+                sim.exo_torque[idle] = np.clip(held, -EXO_TORQUE_LIMIT, EXO_TORQUE_LIMIT)
+        fall_at = self._scratch.fall_at  # the first step below the fall height within the call
+        below = np.isfinite(fall_at) | self.below_fall_height()
+        return self._mark_falls(below, diverged, active, np.where(np.isfinite(fall_at), fall_at, sim.time))
+
+    def _fused_step(self):
+        """The FusedStep of this walker (made on first use), or False where it cannot run."""
+        if self._fused is None:
+            if not (self.sim.config.persistent and self.config.fused):
+                self._fused = False
+                return self._fused
+            from exo_gait.rollout.fused import FusedStep
+
+            try:
+                self._fused = FusedStep(self)
+            except RuntimeError as exc:  # another MuJoCo's mjData layout: the stepped path still works
+                warnings.warn(f"{exc}; walking on the stepped path instead", stacklevel=3)
+                self._fused = False
+        return self._fused
+
+    def _draw_jitter(self, nstep: int) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """The delay jitter of the next `nstep` physics steps, (nstep, nsim) int64 each: sensor-delay
+        offsets in [−j, j] and excitation lateness in [0, j] steps, drawn per jitter group and step
+        in that order (None without jitter)."""
+        j = self.jitter_steps
+        if j == 0:
+            return None, None
+        sensing = np.empty((nstep, self.nsim), dtype=np.int64)
+        late = np.empty((nstep, self.nsim), dtype=np.int64)
+        rng, groups = self._jitter_rng, self._jitter_groups
+        for k in range(nstep):
+            sensing[k] = rng.integers(-j, j + 1, size=self._ngroup)[groups]
+            late[k] = rng.integers(0, j + 1, size=self._ngroup)[groups]
+        return sensing, late
 
     def _mark_falls(self, below: np.ndarray, diverged: np.ndarray, active: np.ndarray | None,
                     time: np.ndarray) -> np.ndarray:
@@ -241,47 +298,6 @@ class Walker:
         self.fallen[new] = True
         self.fall_time[new] = time[new]
         return new
-
-    def advance(self, exo_torque: np.ndarray | None, nstep: int, active: np.ndarray | None = None,
-                drive=None) -> np.ndarray:
-        """`nstep` physics steps of every (or every `active`) simulation with the exoskeleton
-        torques `exo_torque` (nsim, 4) N·m held: one control period. Runs them as one compiled
-        call (exo_gait.physics.fused) where it applies, bit-identical to `nstep` calls of `step`, except
-        that a simulation that falls mid-period goes on to its end (its fall time is still the
-        exact step); with delay jitter or a non-persistent batch it calls `step`.
-
-        drive: an exo_gait.control.actuator.ActuatorState between the held command and the joints
-        (None or ideal: none): the compiled call computes each physics step's torque through it
-        (actuator.drive_row), bit-identical to `actuator.advance_by_steps`, which it runs where the
-        compiled call does not apply. Returns the indices of simulations that fell."""
-        if drive is not None and drive.ideal:
-            drive = None
-        if self._fused is None and not (self.jitter_steps or not self.sim.config.persistent):
-            from exo_gait.physics.fused import FusedStep
-
-            try:
-                self._fused = FusedStep(self, PUSH_DURATION)
-            except RuntimeError as exc:  # another MuJoCo's mjData layout: the step path still works
-                warnings.warn(f"{exc}; walking with Walker.step instead", stacklevel=2)
-                self._fused = False
-        if not self._fused:
-            if drive is not None:
-                from exo_gait.control.actuator import advance_by_steps
-
-                return advance_by_steps(self, drive, exo_torque, nstep, active)
-            fell = []
-            for _ in range(nstep):
-                new = self.step(exo_torque, active)
-                fell.append(new)
-                if new.size:
-                    active = np.flatnonzero(~self.fallen)
-                    if active.size == 0:
-                        break
-            return np.concatenate(fell) if fell else np.zeros(0, dtype=np.int64)
-        diverged = self._fused(exo_torque, nstep, active, drive)
-        fall_at = self._fused.fall_at  # the first step below the fall height within the period
-        below = np.isfinite(fall_at) | self.below_fall_height()
-        return self._mark_falls(below, diverged, active, np.where(np.isfinite(fall_at), fall_at, self.sim.time))
 
     def below_fall_height(self) -> np.ndarray:
         """(nsim,) bool: the pelvis is below `fall_fraction` of its initial height (a fall)."""
