@@ -291,7 +291,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         optimize_also=tuple(args.optimize_also), physics=args.physics,
         models=tuple(args.model), model_objective=args.model_objective, model_weight=args.model_weight,
         perturb_walks=args.perturb_walks, perturb_fmax=args.perturb_fmax, perturb_lopt=args.perturb_lopt,
-        perturb_draw=args.perturb_draw,
+        perturb_draw=args.perturb_draw, perturb_around=args.perturb_around,
     )
     result = run_optimization(cfg, command=command_line())
     _print(result, args.json)
@@ -489,6 +489,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="their l_opt x U(1 - W, 1 + W) per muscle group (default 0)")
     p.add_argument("--perturb-draw", choices=["group", "muscle"], default="group",
                    help="one factor per muscle group, both sides alike (default), or per muscle")
+    p.add_argument("--perturb-around", choices=["condition", "all"], default="condition",
+                   help="the --perturb-walks bodies scatter around --condition (default), or around it and each "
+                        "--model in turn")
     p.add_argument("--generations", type=int, default=100, help="CMA-ES generations (default 100)")
     p.add_argument("--popsize", type=int, default=32, help="population size (default 32)")
     p.add_argument("--seed", type=int, default=1, help="CMA-ES seed")

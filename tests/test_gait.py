@@ -344,3 +344,28 @@ def test_a_perturbed_walk_is_the_body_its_drawn_muscles_name_and_each_generation
     np.testing.assert_array_equal(muscles.fmax[own], perturbed.nominal.fmax[own])
     with pytest.raises(ValueError, match="perturb_fmax or perturb_lopt"):
         OptimizeConfig(out="unused.yaml", perturb_walks=2)
+
+
+def test_perturbed_bodies_around_all_scatter_around_the_condition_and_each_model_in_turn():
+    """--perturb-around all: with one model and two perturbed walks, the first scatters around the
+    condition (healthy) and the second around the model (short_hamstring: its own hamstring l_opt
+    × 0.8, times its drawn factors)."""
+    from exo_gait.learning.randomization import muscle_factors
+    from exo_gait.physics.impairments import impaired_params
+
+    common = dict(out="unused.yaml", popsize=1, duration=0.2, t_start=0.0, nthread=1, variants=1,
+                  init="params/reflex/healthy.yaml", seed=4, perturb_walks=2, perturb_lopt=0.1)
+    ev = Evaluator(OptimizeConfig(models=("short_hamstring",), perturb_around="all", **common))
+    assert ev.bodies == ("healthy", "short_hamstring", "healthy", "short_hamstring")
+    ev(load_params("params/reflex/healthy.yaml")[None], generation=0)
+    lopt = ev.walker.sim.muscles.params.lopt
+    healthy, short = impaired_params(["healthy", "short_hamstring"]).lopt
+    np.testing.assert_allclose(ev.nominal.lopt[[2, 3]], [healthy, short])
+    rng = np.random.default_rng((4, 0, 7))
+    muscle_factors(rng, 2, 0.0)  # the F_max factors, drawn first
+    factors = muscle_factors(rng, 2, 0.1)
+    np.testing.assert_allclose(lopt[2:], [healthy * factors[0], short * factors[1]])
+    assert not np.allclose(factors[1], 1.0)
+    assert Evaluator(OptimizeConfig(models=("short_hamstring",), **common)).bodies[2:] == ("healthy", "healthy")
+    with pytest.raises(ValueError, match="perturb_around"):
+        OptimizeConfig(out="unused.yaml", perturb_around="patients")

@@ -29,7 +29,9 @@ muscles, a generic robustness term: each of them F_max × U(1 − perturb_fmax, 
 l_opt × U(1 − perturb_lopt, 1 + perturb_lopt) per muscle group (both sides alike; `perturb_draw`
 "muscle": per muscle), drawn anew each generation, the same K bodies for every candidate of the
 generation; scored like the `models` (model_objective, model_weight) and reported as `perturbed`
-(their summed score) and `perturbed.fell` (how many of the K fell). A set found on the nominal
+(their summed score) and `perturbed.fell` (how many of the K fell). With `perturb_around` "all" the
+K bodies scatter around `condition` and each of `models` in turn (body k around the (k mod (1 +
+len(models)))-th), each drawn factor multiplying that body's own muscles. A set found on the nominal
 bodies alone walks those bodies and rarely the ones between them.
 A checkpoint is written atomically after every generation; rerunning the same command resumes it.
 """
@@ -68,6 +70,7 @@ class OptimizeConfig:
     perturb_fmax: float = 0.0  # relative half-width of their F_max factors, in [0, 1)
     perturb_lopt: float = 0.0  # relative half-width of their l_opt factors, in [0, 1)
     perturb_draw: str = "group"  # "group": a factor per muscle group, both sides alike | "muscle": per muscle
+    perturb_around: str = "condition"  # the perturbed bodies scatter around `condition` | "all": condition and models in turn
     init: str = "params/reflex/gh2010_scone_hyfydy.yaml"  # start point (.yaml or .par)
     out: str = "params/reflex/healthy.yaml"  # best parameters, written every generation
     generations: int = 100
@@ -119,6 +122,8 @@ class OptimizeConfig:
                 raise UserError(f"{name} must be a relative half-width in [0, 1), got {getattr(self, name)}")
         if self.perturb_walks and not (self.perturb_fmax or self.perturb_lopt):
             raise UserError("perturb_walks needs perturb_fmax or perturb_lopt > 0 (else they are the nominal walk)")
+        if self.perturb_around not in PERTURB_AROUND:
+            raise UserError(f"perturb_around must be one of {list(PERTURB_AROUND)}, got {self.perturb_around!r}")
         if self.perturb_draw not in MUSCLE_DRAWS:
             raise UserError(f"perturb_draw must be one of {list(MUSCLE_DRAWS)}, got {self.perturb_draw!r}")
 
@@ -132,6 +137,7 @@ AGGREGATES = {
 
 
 JUDGES = ("aggregate", "nominal")
+PERTURB_AROUND = ("condition", "all")
 
 
 def optimized_names(also: tuple[str, ...] = ()) -> list[str]:
@@ -151,7 +157,8 @@ class Evaluator:
     def __init__(self, cfg: OptimizeConfig):
         self.cfg = cfg
         self.perturbed = [f"{PERTURBED}{k}" for k in range(cfg.perturb_walks)]
-        self.bodies = (cfg.condition, *cfg.models, *([cfg.condition] * cfg.perturb_walks))
+        centres = (cfg.condition, *cfg.models) if cfg.perturb_around == "all" else (cfg.condition,)
+        self.bodies = (cfg.condition, *cfg.models, *(centres[k % len(centres)] for k in range(cfg.perturb_walks)))
         self.names = (cfg.condition, *cfg.models, *self.perturbed)
         self.weights = [cfg.weights] + [OBJECTIVES[cfg.model_objective]] * (len(self.bodies) - 1)
         self.walks = len(self.bodies) * cfg.variants  # walks per candidate, body-major
