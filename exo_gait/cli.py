@@ -393,6 +393,21 @@ def cmd_patients(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_check_reflex(args: argparse.Namespace) -> int:
+    from exo_gait import resources
+    from exo_gait.experiments import reflex_check
+
+    result = _record(args, lambda: reflex_check.check_reflex(
+        str(resources.input_path(args.reflex)), args.seeds, args.noise, args.duration, args.healthy_seeds,
+        args.healthy_duration, tuple(args.patients) if args.patients else reflex_check.TRAINING_PATIENTS + reflex_check.ZERO_SHOT,
+        args.physics), reflex_check)
+    if args.json:
+        _print(result, True)
+    else:
+        print(reflex_check.render_markdown(result))
+    return 0
+
+
 def cmd_healthy_gait(args: argparse.Namespace) -> int:
     from exo_gait.experiments import healthy_gait
 
@@ -563,6 +578,21 @@ def build_parser() -> argparse.ArgumentParser:
     record_args(p, "docs/results/patients.json")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_patients)
+
+    p = sub.add_parser("check-reflex", help="one reflex set against the thesis setting's targets: the healthy model's "
+                                            "noisy walks and gait-lab figures, every patient's falls, one batch")
+    p.add_argument("--reflex", required=True, help="the reflex set (.yaml or .par)")
+    p.add_argument("--seeds", default="1-10", help="each patient's seeds of initial-state noise (default 1-10)")
+    p.add_argument("--noise", type=float, default=0.01, help="initial-state noise std, rad (default 0.01, SCONE's)")
+    p.add_argument("--duration", type=float, default=10.0, help="s a patient must walk (default 10)")
+    p.add_argument("--healthy-seeds", default="1-20", help="the healthy model's seeds (default 1-20)")
+    p.add_argument("--healthy-duration", type=float, default=30.0, help="s the healthy model must walk (default 30)")
+    p.add_argument("--patients", nargs="*", default=None, metavar="CONDITION",
+                   help="the patients (default: the three training patients, then the four zero-shot ones)")
+    physics_arg(p)
+    record_args(p, "params/reflex/thesis/<set>.check.json", "params/reflex/thesis/README.md")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_check_reflex)
 
     p = sub.add_parser("scone-results", help="SCONE's three H0914 results under SCONE's configs: the test of the port")
     p.add_argument("--seeds", type=int, default=20, help="noisy starts per target (SCONE's 0.01 offsets; default 20)")

@@ -1,0 +1,84 @@
+"""One reflex set against issue 41's targets (`exo-gait check-reflex`): every condition walks on it
+unaided, in one batch.
+
+- the healthy model: `healthy_seeds` walks of `healthy_duration` s from SCONE's initial-state
+  offsets (std `noise`; SCONE's robustness test: 20 × 30 s at 0.01), and its exact-start walk of
+  `healthy_duration` s with the gait-lab figures (exo_gait.evaluation.gait_lab) beside their
+  normative bands;
+- each patient (the three training patients, then the four zero-shot ones): `seeds` walks of
+  `duration` s at the same noise (the evaluation's 10 × 10 s), how many fall and their mean speed.
+
+Every walk is one simulation of one Walker batch; a walk with seed k starts as `exo-gait robustness
+--seeds k` does, so each row is that command's count.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from exo_gait.evaluation.gait_lab import NORMATIVE, gait_lab, within
+from exo_gait.evaluation.walks import parse_seeds, physics_label, repo_relative, resolve_physics, walk_conditions
+from exo_gait.experiments.matrix_compare import TRAINING_PATIENTS
+
+ZERO_SHOT = ("short_hamstring_0.9", "weak_hamstring_0.4", "weak_hamstring_0.8+short_hamstring_0.9", "short_iliopsoas_0.7")
+
+
+def check_reflex(
+    reflex: str, seeds: str = "1-10", noise: float = 0.01, duration: float = 10.0, healthy_seeds: str = "1-20",
+    healthy_duration: float = 30.0, patients: tuple[str, ...] = TRAINING_PATIENTS + ZERO_SHOT, physics: str | None = None,
+) -> dict:
+    """JSON-ready: per condition the falls of its noisy walks (and their mean speed), and the healthy
+    exact-start walk's figures. All walks run `healthy_duration` s; a patient's count reads its
+    first `duration` s (a walk that falls later counts as walking)."""
+    physics_config = resolve_physics(physics)
+    patient_seeds, h_seeds = parse_seeds(seeds), parse_seeds(healthy_seeds)
+    rows = [("healthy", None)] + [("healthy", s) for s in h_seeds] + [(p, s) for p in patients for s in patient_seeds]
+    walked = walk_conditions([c for c, _ in rows], reflex, max(duration, healthy_duration), [s for _, s in rows],
+                             noise, physics=physics_config)
+    fall_time, stats = walked.trace.fall_time, walked.stats
+    nominal = stats[0]
+    lab = gait_lab(walked.trace, 0, t_start=2.0)
+    figures = {"mean_speed": nominal.mean_speed, "peak_vertical_grf_bw": nominal.peak_vertical_grf_bw,
+               "grf_measure": nominal.grf_measure, "stance_fraction": nominal.stance_fraction, "strike_knee_deg": nominal.strike_knee_flexion_deg, **lab}
+    out = {
+        "reflex": repo_relative(reflex), "physics": physics_label(physics_config), "noise": noise,
+        "healthy": {
+            "fell_nominal": bool(nominal.fell),
+            "walks": len(h_seeds), "duration": healthy_duration,
+            "falls": int(np.isfinite(fall_time[1 : 1 + len(h_seeds)]).sum()),
+            "figures": {k: round(float(v), 4) for k, v in figures.items()},
+            "within_norm": {k: within(k, v) for k, v in figures.items() if k in NORMATIVE},
+        },
+        "patients": {},
+    }
+    for p in patients:
+        ids = [i for i, (c, _) in enumerate(rows) if c == p]
+        fell = np.isfinite(fall_time[ids]) & (fall_time[ids] < duration)
+        speeds = [stats[i].mean_speed for i, f in zip(ids, fell) if not f]
+        out["patients"][p] = {
+            "training": p in TRAINING_PATIENTS, "walks": len(ids), "duration": duration, "falls": int(fell.sum()),
+            "mean_fall_time": round(float(fall_time[ids][fell].mean()), 2) if fell.any() else None,
+            "mean_speed": round(float(np.mean(speeds)), 3) if speeds else None,
+        }
+    return out
+
+
+def render_markdown(record: dict) -> str:
+    """The check as two tables: the healthy gait against its norms, the patients' falls."""
+    h = record["healthy"]
+    lines = [f"Reflex set `{record['reflex']}` ({record['physics']} physics), noise {record['noise']} rad.", "",
+             f"Healthy: {h['falls']} falls of {h['walks']} × {h['duration']:g} s"
+             + (" (the exact start falls)" if h["fell_nominal"] else ""), "",
+             "| healthy figure | value | normative band | within |", "|---|---|---|---|"]
+    for key, value in h["figures"].items():
+        band = NORMATIVE.get(key)
+        shown = "—" if band is None else f"{'' if band[0] is None else band[0]}..{'' if band[1] is None else band[1]}"
+        ok = h["within_norm"].get(key)
+        lines.append(f"| {key} | {value:.3f} | {shown} | {'—' if ok is None else ('yes' if ok else 'no')} |")
+    lines += ["", "| patient | falls | of | mean fall time (s) | speed of the walkers (m/s) |", "|---|---|---|---|---|"]
+    for p, r in record["patients"].items():
+        label = p if r["training"] else f"{p} (zero-shot)"
+        lines.append(f"| {label} | {r['falls']} | {r['walks']} × {r['duration']:g} s | "
+                     f"{'—' if r['mean_fall_time'] is None else r['mean_fall_time']} | "
+                     f"{'—' if r['mean_speed'] is None else r['mean_speed']} |")
+    return "\n".join(lines) + "\n"
+DOC_TAG = "check-reflex"  # a section of params/reflex/thesis/README.md (experiments/doc_tables.py)
