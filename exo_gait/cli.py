@@ -292,6 +292,7 @@ def cmd_optimize_reflex(args: argparse.Namespace) -> int:
         models=tuple(args.model), model_objective=args.model_objective, model_weight=args.model_weight,
         perturb_walks=args.perturb_walks, perturb_fmax=args.perturb_fmax, perturb_lopt=args.perturb_lopt,
         perturb_draw=args.perturb_draw, perturb_around=args.perturb_around,
+        perturb_severity=args.perturb_severity,
     )
     result = run_optimization(cfg, command=command_line())
     _print(result, args.json)
@@ -507,6 +508,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--perturb-around", choices=["condition", "all"], default="condition",
                    help="the --perturb-walks bodies scatter around --condition (default), or around it and each "
                         "--model in turn")
+    p.add_argument("--perturb-severity", action="store_true",
+                   help="the --perturb-walks bodies are random severities <family>@<s> of the three training patients' "
+                        "families in turn (s uniform from the patient to healthy), drawn anew each generation, before "
+                        "any --perturb-fmax/--perturb-lopt factors")
     p.add_argument("--generations", type=int, default=100, help="CMA-ES generations (default 100)")
     p.add_argument("--popsize", type=int, default=32, help="population size (default 32)")
     p.add_argument("--seed", type=int, default=1, help="CMA-ES seed")

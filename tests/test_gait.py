@@ -342,7 +342,7 @@ def test_a_perturbed_walk_is_the_body_its_drawn_muscles_name_and_each_generation
     assert not np.array_equal(muscles.fmax[ids], first)
     own = np.flatnonzero(perturbed.perturbed_body < 0)
     np.testing.assert_array_equal(muscles.fmax[own], perturbed.nominal.fmax[own])
-    with pytest.raises(ValueError, match="perturb_fmax or perturb_lopt"):
+    with pytest.raises(ValueError, match="perturb_lopt > 0 or perturb_severity"):
         OptimizeConfig(out="unused.yaml", perturb_walks=2)
 
 
@@ -369,3 +369,29 @@ def test_perturbed_bodies_around_all_scatter_around_the_condition_and_each_model
     assert Evaluator(OptimizeConfig(models=("short_hamstring",), **common)).bodies[2:] == ("healthy", "healthy")
     with pytest.raises(ValueError, match="perturb_around"):
         OptimizeConfig(out="unused.yaml", perturb_around="patients")
+
+
+def test_severity_perturbations_walk_the_drawn_severities_of_each_family_in_turn():
+    """--perturb-severity: the K bodies are `<family>@<s>` of short_hamstring, weak_hamstring,
+    weak_iliopsoas in turn, s within each family's range, scored as those conditions are as
+    --models; the next generation draws other severities."""
+    from exo_gait.physics.impairments import impaired_params, parse_severity, severity_range
+
+    common = dict(out="unused.yaml", popsize=1, duration=1.0, t_start=0.2, nthread=1, variants=1,
+                  init="params/reflex/healthy.yaml", seed=3)
+    ev = Evaluator(OptimizeConfig(perturb_walks=3, perturb_severity=True, **common))
+    pop = load_params("params/reflex/healthy.yaml")[None]
+    totals, parts = ev(pop, generation=0)
+    drawn = ev.severities(0)
+    assert [parse_severity(c)[0] for c in drawn] == ["short_hamstring", "weak_hamstring", "weak_iliopsoas"]
+    for c in drawn:
+        family, s = parse_severity(c)
+        lo, hi = severity_range(family)
+        assert lo < s < hi
+    ids = np.flatnonzero(ev.perturbed_body >= 0)
+    np.testing.assert_allclose(ev.walker.sim.muscles.params.fmax[ids], impaired_params(drawn).fmax)
+    np.testing.assert_allclose(ev.walker.sim.muscles.params.lopt[ids], impaired_params(drawn).lopt)
+    explicit_totals, explicit_parts = Evaluator(OptimizeConfig(models=tuple(drawn), **common))(pop, generation=0)
+    np.testing.assert_allclose(totals, explicit_totals)
+    assert parts[0]["perturbed"] == pytest.approx(sum(explicit_parts[0][c] for c in drawn))
+    assert ev.severities(1) != drawn

@@ -31,7 +31,10 @@ l_opt × U(1 − perturb_lopt, 1 + perturb_lopt) per muscle group (both sides al
 generation; scored like the `models` (model_objective, model_weight) and reported as `perturbed`
 (their summed score) and `perturbed.fell` (how many of the K fell). With `perturb_around` "all" the
 K bodies scatter around `condition` and each of `models` in turn (body k around the (k mod (1 +
-len(models)))-th), each drawn factor multiplying that body's own muscles. A set found on the nominal
+len(models)))-th), each drawn factor multiplying that body's own muscles. With `perturb_severity` each
+of them is, before those factors, a random severity of a family (`<family>@<s>`, s uniform over its
+range from the training patient to healthy; the families in turn): the continuum between the healthy
+body and each training patient, drawn anew each generation. A set found on the nominal
 bodies alone walks those bodies and rarely the ones between them.
 A checkpoint is written atomically after every generation; rerunning the same command resumes it.
 """
@@ -54,6 +57,7 @@ from exo_gait.control.reflex_params import GH2010, load_params, write_gains_yaml
 from exo_gait.errors import UserError
 from exo_gait.evaluation.gait_stats import OBJECTIVES, ObjectiveWeights, gait_stats, objective
 from exo_gait.learning.randomization import MUSCLE_DRAWS, muscle_factors
+from exo_gait.physics.impairments import SEVERITY_FAMILIES, parse_condition, severity_range
 from exo_gait.physics.sim import SimConfig
 from exo_gait.rollout.walker import WalkConfig, Walker, state_noise, walk
 
@@ -71,6 +75,7 @@ class OptimizeConfig:
     perturb_lopt: float = 0.0  # relative half-width of their l_opt factors, in [0, 1)
     perturb_draw: str = "group"  # "group": a factor per muscle group, both sides alike | "muscle": per muscle
     perturb_around: str = "condition"  # the perturbed bodies scatter around `condition` | "all": condition and models in turn
+    perturb_severity: bool = False  # the perturbed bodies are `<family>@<s>` with s ~ U(family's range), families in turn
     init: str = "params/reflex/gh2010_scone_hyfydy.yaml"  # start point (.yaml or .par)
     out: str = "params/reflex/healthy.yaml"  # best parameters, written every generation
     generations: int = 100
@@ -120,8 +125,8 @@ class OptimizeConfig:
         for name in ("perturb_fmax", "perturb_lopt"):
             if not 0.0 <= getattr(self, name) < 1.0:
                 raise UserError(f"{name} must be a relative half-width in [0, 1), got {getattr(self, name)}")
-        if self.perturb_walks and not (self.perturb_fmax or self.perturb_lopt):
-            raise UserError("perturb_walks needs perturb_fmax or perturb_lopt > 0 (else they are the nominal walk)")
+        if self.perturb_walks and not (self.perturb_fmax or self.perturb_lopt or self.perturb_severity):
+            raise UserError("perturb_walks needs perturb_fmax, perturb_lopt > 0 or perturb_severity (else they are the nominal walk)")
         if self.perturb_around not in PERTURB_AROUND:
             raise UserError(f"perturb_around must be one of {list(PERTURB_AROUND)}, got {self.perturb_around!r}")
         if self.perturb_draw not in MUSCLE_DRAWS:
@@ -184,9 +189,21 @@ class Evaluator:
         lopt = muscle_factors(rng, cfg.perturb_walks, cfg.perturb_lopt, cfg.perturb_draw)
         ids = np.flatnonzero(self.perturbed_body >= 0)
         k = self.perturbed_body[ids]
+        if cfg.perturb_severity:
+            severe = [parse_condition(c) for c in self.severities(generation)]
+            fmax = fmax * np.stack([c.fmax_scale for c in severe])
+            lopt = lopt * np.stack([c.lopt_scale for c in severe])
         rows = self.nominal.select(ids)
         rows = replace(rows, fmax=rows.fmax * fmax[k], lopt=rows.lopt * lopt[k])
         self.walker.sim.muscles.set_params(rows, ids)
+
+    def severities(self, generation: int) -> list[str]:
+        """The `perturb_severity` bodies of a generation: body k is `<family>@<s>` of the k mod 3-th
+        severity family (short_hamstring, weak_hamstring, weak_iliopsoas), s ~ U(its range), drawn
+        from (seed, generation)."""
+        rng = np.random.default_rng((self.cfg.seed, generation, 8))
+        families = [SEVERITY_FAMILIES[k % len(SEVERITY_FAMILIES)] for k in range(self.cfg.perturb_walks)]
+        return [f"{f}@{rng.uniform(*severity_range(f))!r}" for f in families]
 
     def __call__(self, population: np.ndarray, generation: int = 0) -> tuple[np.ndarray, list[dict]]:
         """Scores (P,) and, per candidate, the objective components of its scoring walk of
