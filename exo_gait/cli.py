@@ -394,6 +394,22 @@ def cmd_patients(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_dose_response(args: argparse.Namespace) -> int:
+    from exo_gait.evaluation.walks import repo_relative
+    from exo_gait.experiments import dose_response
+    from exo_gait.learning.policy_file import policy_settings
+
+    path = _policy_path(args.policy)
+    settings = policy_settings(path, args.physics, args.reflex, args.actuator)
+    result = _record(args, lambda: dose_response.dose_response(
+        _exo_policy(path), repo_relative(path), tuple(args.families), args.severities, args.rollouts, args.duration,
+        args.noise, settings.physics, settings.reflex, settings.actuator), dose_response)
+    if args.figure:
+        print(f"figure: {dose_response.plot_dose_response(result, args.figure)}")
+    print(dose_response.render_markdown(result))
+    return 0
+
+
 def cmd_check_reflex(args: argparse.Namespace) -> int:
     from exo_gait import resources
     from exo_gait.experiments import reflex_check
@@ -583,6 +599,23 @@ def build_parser() -> argparse.ArgumentParser:
     record_args(p, "docs/results/patients.json")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_patients)
+
+    p = sub.add_parser("dose-response", help="a policy's torque, correction and falls against the wearer's severity, "
+                                             "beside each impairment's moment deficit: a table and a figure")
+    p.add_argument("--policy", required=True, help="policy file (.pt); walked on its own physics, reflex sets and device")
+    p.add_argument("--families", nargs="+", default=["short_hamstring", "weak_hamstring", "weak_iliopsoas"],
+                   help="severity families (default: all three)")
+    p.add_argument("--severities", type=int, default=5,
+                   help="severities per family, evenly from the training patient to the healthy wearer (default 5)")
+    p.add_argument("--rollouts", type=int, default=10, help="rollouts per severity (default 10)")
+    p.add_argument("--duration", type=float, default=10.0, help="simulated seconds per rollout (default 10)")
+    p.add_argument("--noise", type=float, default=0.01, help="initial-state noise std, rad (default 0.01)")
+    p.add_argument("--reflex", default=None, help="reflex set (default: the policy file's, else each condition's)")
+    p.add_argument("--actuator", default=None, help="device (default: the one the policy file was trained with)")
+    p.add_argument("--figure", default=None, metavar="PNG", help="write the figure here (e.g. docs/results/assist_as_needed.png)")
+    physics_arg(p)
+    record_args(p, "docs/results/assist_as_needed.json", "docs/results.md")
+    p.set_defaults(func=cmd_dose_response)
 
     p = sub.add_parser("check-reflex", help="one reflex set against the thesis setting's targets: the healthy model's "
                                             "noisy walks and gait-lab figures, every patient's falls, one batch")

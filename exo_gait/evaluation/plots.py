@@ -396,3 +396,41 @@ def plot_pareto(points: Sequence[Mapping], costs: Mapping[str, str], path: str |
     fig.suptitle(title + (f"\n({note})" if note else ""), fontsize=10)
     fig.tight_layout(rect=(0, 0.06, 1, 1))  # room below the panels for the legend
     return _save(fig, path)
+
+
+def dose_response_figure(record: Mapping, path: str | Path) -> Path:
+    """A dose–response record (experiments/dose_response) as one column per severity family: above,
+    the policy's hip and knee RMS torque (solid) and the impairment's moment deficit (dashed), N·m,
+    against the severity s (the healthy wearer at s = 1, on the right); below, the corrected/
+    pathological DTW ratio and the assisted walks' falls (of the rollouts, right axis)."""
+    families = list(record["families"])
+    fig, axes = plt.subplots(2, len(families), figsize=(4.9 * len(families), 6.0), squeeze=False, sharex="col")
+    for col, family in enumerate(families):
+        rows = record["families"][family]
+        s = [r["severity"] for r in rows]
+        top, bottom = axes[0][col], axes[1][col]
+        for key, deficit, color, label in (("hip_rms_nm", "hip_deficit_rms_nm", "tab:red", "hips"),
+                                           ("knee_rms_nm", "knee_deficit_rms_nm", "tab:blue", "knees")):
+            top.plot(s, [r[key] for r in rows], "o-", color=color, label=f"{label}: policy")
+            top.plot(s, [r[deficit] for r in rows], "--", color=color, alpha=0.7, label=f"{label}: deficit")
+        top.set_title(family, fontsize=10)
+        top.set_ylabel("RMS torque (N·m)")
+        top.grid(alpha=0.3)
+        ratio = [np.nan if r["ratio"] is None else r["ratio"] for r in rows]
+        bottom.plot(s, ratio, "o-", color="tab:green", label="corrected / pathological DTW")
+        bottom.axhline(1.0, color="tab:gray", lw=0.8, ls=":")
+        bottom.set_ylabel("DTW ratio")
+        bottom.set_xlabel("severity s (1 = healthy wearer)")
+        bottom.grid(alpha=0.3)
+        falls = bottom.twinx()
+        falls.bar(s, [r["corrected_falls"] for r in rows], width=0.02 * (max(s) - min(s) or 1.0), color="tab:red",
+                  alpha=0.35, label="assisted falls")
+        falls.set_ylim(0, record["rollouts"])
+        falls.set_ylabel("assisted falls")
+    axes[0][0].legend(fontsize=7)
+    handles = axes[1][0].get_legend_handles_labels()[0] + [plt.Rectangle((0, 0), 1, 1, color="tab:red", alpha=0.35)]
+    axes[1][0].legend(handles, ["corrected / pathological DTW", "assisted falls"], fontsize=7)
+    fig.suptitle(f"{record['policy']}: assistance against severity ({record['rollouts']} rollouts × "
+                 f"{record['duration']:g} s each)", fontsize=10)
+    fig.tight_layout()
+    return _save(fig, path)
