@@ -414,6 +414,17 @@ def cmd_check_reflex(args: argparse.Namespace) -> int:
     from exo_gait import resources
     from exo_gait.experiments import reflex_check
 
+    if args.summary:  # the committed checks as one table, walking nothing
+        from exo_gait.experiments.doc_tables import write_section
+
+        table = reflex_check.render_summary([json.loads(resources.input_path(f).read_text()) for f in args.summary])
+        if args.doc:
+            write_section(resources.output_path(args.doc), reflex_check.SUMMARY_TAG, table)
+        print(table)
+        return 0
+    if not args.reflex:
+        raise UserError("--reflex is missing: the reflex set to check (or --summary CHECK.json ... to tabulate checks)")
+
     result = _record(args, lambda: reflex_check.check_reflex(
         str(resources.input_path(args.reflex)), args.seeds, args.noise, args.duration, args.healthy_seeds,
         args.healthy_duration, tuple(args.patients) if args.patients else reflex_check.TRAINING_PATIENTS + reflex_check.ZERO_SHOT,
@@ -619,7 +630,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("check-reflex", help="one reflex set against the thesis setting's targets: the healthy model's "
                                             "noisy walks and gait-lab figures, every patient's falls, one batch")
-    p.add_argument("--reflex", required=True, help="the reflex set (.yaml or .par)")
+    p.add_argument("--reflex", default=None, help="the reflex set (.yaml or .par)")
+    p.add_argument("--summary", nargs="+", default=None, metavar="CHECK_JSON",
+                   help="instead of walking: one table of these check records (--out files), into --doc's "
+                        "'reflex-sets' section")
     p.add_argument("--seeds", default="1-10", help="each patient's seeds of initial-state noise (default 1-10)")
     p.add_argument("--noise", type=float, default=0.01, help="initial-state noise std, rad (default 0.01, SCONE's)")
     p.add_argument("--duration", type=float, default=10.0, help="s a patient must walk (default 10)")

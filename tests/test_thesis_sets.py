@@ -1,12 +1,19 @@
 """The shared-set search's committed products (params/reflex/thesis/README.md) do what the README
 says: on stageB1_g110 the healthy model and the three training patients walk 10 s from the exact
 initial state, with the healthy gait's figures the README gives; weak_hamstring walks on its own
-set. The 0.01 rad noise counts of the README's table run in the benchmarks."""
+set; the README's table of checked sets is the rendering of the committed check records. The
+checks themselves (0.01 rad noise counts) are re-walked in the benchmarks."""
 from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
 
 import pytest
 
 from exo_gait.evaluation.walks import walk_conditions
+from exo_gait.experiments.doc_tables import section
+from exo_gait.experiments.reflex_check import SUMMARY_TAG, check_reflex, render_summary
 
 SHARED = "params/reflex/thesis/stageB1_g110.yaml"
 OWN_WEAK_HAMSTRING = "params/reflex/thesis/own/weak_hamstring.yaml"
@@ -28,11 +35,27 @@ def test_weak_hamstring_walks_on_its_own_set():
     assert not walked.stats[0].fell
 
 
+README = Path("params/reflex/thesis/README.md")
+
+
+def _checked_records() -> list[Path]:
+    """The check records the README's marker names, in its order."""
+    marker = re.search(r"<!-- " + SUMMARY_TAG + r":begin ([^>]*)-->", README.read_text())
+    return [Path(p) for p in re.findall(r"\S+\.check\.json", marker.group(1))]
+
+
+def test_the_readme_table_of_checked_sets_is_the_rendering_of_the_committed_checks():
+    records = _checked_records()
+    assert records and all(p.is_file() for p in records)
+    table = render_summary([json.loads(p.read_text()) for p in records])
+    assert section(README.read_text(), SUMMARY_TAG).strip() == table.strip()
+
+
 @pytest.mark.benchmark
-@pytest.mark.parametrize("condition, falls", [("healthy", 0), ("short_hamstring", 10), ("weak_hamstring", 0),
-                                              ("weak_iliopsoas", 0), ("weak_hamstring_0.4", 0),
-                                              ("short_hamstring_0.9", 10)])
-def test_the_noise_counts_of_the_readme(condition, falls):
-    # exo-gait robustness --condition C --reflex SHARED --seeds 1-10 --noise 0.01 --duration 10
-    walked = walk_conditions([condition] * 10, reflex=SHARED, duration=10.0, seeds=list(range(1, 11)), noise=0.01)
-    assert sum(s.fell for s in walked.stats) == falls
+@pytest.mark.parametrize("record", _checked_records(), ids=lambda p: p.name)
+def test_each_committed_check_is_what_its_set_walks(record):
+    """exo-gait check-reflex --reflex <set>.yaml, re-walked: the same counts and figures."""
+    committed = json.loads(record.read_text())
+    again = check_reflex(committed["reflex"], noise=committed["noise"])
+    assert again["patients"] == committed["patients"]
+    assert again["healthy"] == committed["healthy"]

@@ -13,6 +13,8 @@ Every walk is one simulation of one Walker batch; a walk with seed k starts as `
 """
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from exo_gait.evaluation.gait_lab import NORMATIVE, gait_lab, within
@@ -82,3 +84,22 @@ def render_markdown(record: dict) -> str:
                      f"{'—' if r['mean_speed'] is None else r['mean_speed']} |")
     return "\n".join(lines) + "\n"
 DOC_TAG = "check-reflex"  # a section of params/reflex/thesis/README.md (experiments/doc_tables.py)
+
+SUMMARY_TAG = "reflex-sets"  # params/reflex/thesis/README.md's table of every checked set
+
+
+def render_summary(records: list[dict]) -> str:
+    """One row per checked set (a check_reflex record): the healthy model's noisy falls and main
+    figures, then each patient's falls (zero-shot patients marked *)."""
+    patients = list(records[0]["patients"]) if records else []
+    head = ["set", "healthy falls", "speed (m/s)", "peak vGRF (BW)", "stance", "stride (s)", "push-off (°)"]
+    head += [p if records[0]["patients"][p]["training"] else f"{p}*" for p in patients]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in records:
+        h, f = r["healthy"], r["healthy"]["figures"]
+        cells = [f"`{Path(r['reflex']).name}`", f"{h['falls']}/{h['walks']}", f"{f['mean_speed']:.2f}",
+                 f"{f['peak_vertical_grf_bw']:.2f}", f"{f['stance_fraction']:.3f}", f"{f['stride_time_s']:.2f}",
+                 f"{f['push_off_deg']:.0f}"]
+        cells += [f"{r['patients'][p]['falls']}/{r['patients'][p]['walks']}" if p in r["patients"] else "—" for p in patients]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
