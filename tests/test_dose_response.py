@@ -57,3 +57,23 @@ def test_the_command_walks_a_policy_file_on_its_own_settings_and_draws_the_figur
         assert image.size[0] > 400
     assert "| weak_iliopsoas | 0.5 |" in capsys.readouterr().out
     assert main(["dose-response", "--policy", policy, "--severities", "1"]) == 2  # refused, saying so
+
+
+@pytest.mark.parametrize("name", ["wearable_short_hamstring_s0", "vail_gp_unified_s0"])
+def test_the_committed_dose_responses_are_full_and_docs_results_shows_them(name):
+    """docs/results/dose_response/<policy>.json: 5 severities of each family, 10 rollouts of 10 s,
+    on the policy's own physics; docs/results.md's section is its rendering, the figure beside it."""
+    from pathlib import Path
+
+    from exo_gait.experiments.doc_tables import section
+    from exo_gait.learning.policy_file import trained_physics
+
+    record_path = Path(f"docs/results/dose_response/{name}.json")
+    record = json.loads(record_path.read_text())
+    assert record["policy"] == f"params/policies/{name}.pt" and record["physics"] == trained_physics(record["policy"])
+    assert record["rollouts"] == 10 and record["duration"] == 10.0 and record["noise"] == 0.01
+    assert {f: [r["severity"] for r in rows] for f, rows in record["families"].items()} == {
+        f: severity_grid(f, 5) for f in ("short_hamstring", "weak_hamstring", "weak_iliopsoas")}
+    doc = section(Path("docs/results.md").read_text(), "dose-response", str(record_path))
+    assert doc == render_markdown(record).strip("\n")
+    assert record_path.with_suffix(".png").stat().st_size > 10_000
