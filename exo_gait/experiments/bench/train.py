@@ -80,8 +80,12 @@ def run(config: str = "params/train/gail_gp.yaml", updates: int = 20, overrides:
             report = trainer.budget.report(updates * cfg.rollout_steps * cfg.env.nsim, updates)  # the timed ones
         env_rate = env_only(trainer, 4 * cfg.rollout_steps)
     steps = updates * cfg.rollout_steps * cfg.env.nsim
-    seconds = {k: p["wall_s"] for k, p in report["parts"].items()}
-    elapsed = report["wall_s"] - seconds["setup"]
+    # the parts this mode times (updates only: no evaluation, checkpoint or log), each kept even where
+    # it rounds to 0 ms; their sum, not wall_s − setup, is the elapsed time: both are sums of
+    # 3-decimal roundings, whose residue is a percent of a short benchmark's wall
+    untimed = {"setup"} if as_run else {"setup", "eval", "checkpoint", "log"}
+    seconds = {k: p["wall_s"] for k, p in report["parts"].items() if k not in untimed}
+    elapsed = sum(seconds.values())
     rate = steps / elapsed
     return {
         "config": config, "overrides": list(overrides), "as_run": as_run, "nsim": cfg.env.nsim,
@@ -93,8 +97,8 @@ def run(config: str = "params/train/gail_gp.yaml", updates: int = 20, overrides:
         "env_only_steps_per_s": round(env_rate, 1),
         "env_ratio": round(rate / env_rate, 3),
         "us_per_policy_step": round(1e6 * elapsed / steps, 2),
-        "share": {k: round(v / elapsed, 3) for k, v in seconds.items() if k != "setup" and v},
-        "seconds": {k: round(v, 3) for k, v in seconds.items() if v},
+        "share": {k: round(v / elapsed, 3) for k, v in seconds.items()},
+        "seconds": {k: round(v, 3) for k, v in seconds.items()},
         "env_only_seconds": round(steps / env_rate, 3),  # the same policy steps stepped alone (the rollout_env beside)
         "timing": report,
     }
