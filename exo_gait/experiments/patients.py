@@ -52,35 +52,40 @@ def ramped_walk(patients: list[str], reflex, physics, ramp_start: float, ramp: f
     return walker
 
 
-def thesis_pathological_dtw() -> dict[str, float]:
-    """condition -> the thesis's pathological DTW (its first table giving the condition;
-    params/experiments/thesis_numbers.yaml)."""
+METRICS = ("mse", "mae", "dtw")  # exo-gait evaluate's, joint positions
+
+
+def thesis_pathological() -> dict[str, dict[str, float]]:
+    """condition -> the thesis's pathological MSE, MAE and DTW means (its first table giving the
+    condition; params/experiments/thesis_numbers.yaml)."""
     import yaml
 
     from exo_gait.resources import data_path
 
-    out: dict[str, float] = {}
+    out: dict[str, dict[str, float]] = {}
     for table in yaml.safe_load(data_path("params", "experiments", "thesis_numbers.yaml").read_text())["tables"]:
         for row in table.get("rows", []):
-            out.setdefault(row["condition"], float(row["pathological"]["dtw"]["mean"]))
+            out.setdefault(row["condition"], {m: float(row["pathological"][m]["mean"]) for m in METRICS})
     return out
 
 
 def pathological_baseline(condition: str, physics, reflex, rollouts: int = 10, duration: float = 10.0) -> dict:
     """The unassisted patient as `exo-gait evaluate` sees it (10 rollouts of 10 s, seeds 0-9 of 0.01
-    rad noise): falls, mean time walked and the DTW (joint positions) over the walked span."""
+    rad noise): falls, mean time walked and the MSE, MAE and DTW (joint positions) over the walked span."""
     from exo_gait.evaluation.evaluate import evaluate
 
     r = evaluate(condition, rollouts=rollouts, duration=duration, reflex=reflex, physics=physics)["pathological"]
-    return {"falls": r["falls"], "mean_walked_time": round(float(r["mean_walked_time"]), 3),
-            "dtw": round(float(r["dtw"]["mean"]), 4), "dtw_std": round(float(r["dtw"]["std"]), 4)}
+    out = {"falls": r["falls"], "mean_walked_time": round(float(r["mean_walked_time"]), 3)}
+    for m in METRICS:
+        out[m], out[f"{m}_std"] = round(float(r[m]["mean"]), 4), round(float(r[m]["std"]), 4)
+    return out
 
 
 def patients_on_healthy_set(physics: str | None = None, reflex: str | None = None, ramp_start: float = 4.0,
                             ramp: float = 1.0, duration: float = 15.0, patients=PATIENTS) -> dict:
     """JSON-ready: per patient, the fall time (None: walked `duration`) from SCONE's start and with
     the impairment ramped in, the pathological baseline of `exo-gait evaluate` and the thesis's
-    pathological DTW."""
+    pathological MSE, MAE and DTW."""
     physics_config = resolve_physics(physics)
     patients = list(patients)
     start = _walker(patients, reflex, physics_config)
@@ -88,12 +93,12 @@ def patients_on_healthy_set(physics: str | None = None, reflex: str | None = Non
     walk(start, duration)
     ramped = ramped_walk(patients, reflex, physics_config, ramp_start, ramp, duration)
     falls = lambda w, i: round(float(w.fall_time[i]), 3) if w.fallen[i] else None  # noqa: E731
-    thesis = thesis_pathological_dtw()
+    thesis = thesis_pathological()
     return {
         "physics": physics_label(physics_config), "reflex": repo_relative(reflex_file_for("healthy", reflex, physics_config)),
         "duration": duration, "ramp_start": ramp_start, "ramp": ramp,
         "patients": {p: {"from_scone_start": falls(start, i), "impairment_ramped_in": falls(ramped, i),
-                         "evaluate": pathological_baseline(p, physics_config, reflex), "thesis_dtw": thesis.get(p)}
+                         "evaluate": pathological_baseline(p, physics_config, reflex), "thesis": thesis.get(p)}
                      for i, p in enumerate(patients)},
     }
 
@@ -106,10 +111,10 @@ def render_markdown(record: dict) -> str:
     walks = lambda v: f"walks {record['duration']:g} s" if v is None else f"falls at {v:g} s"  # noqa: E731
     lines = [f"| patient | from SCONE's start | impairment ramped in ({record['ramp_start']:g}–"
              f"{record['ramp_start'] + record['ramp']:g} s) | falls of 10 (exo-gait evaluate) | mean time walked (s) "
-             "| DTW over the walked span | thesis's pathological DTW (walks) |", "|---|---|---|---|---|---|---|"]
+             "| MSE / thesis | MAE / thesis | DTW / thesis |", "|---|---|---|---|---|---|---|---|"]
     for name, row in record["patients"].items():
-        ev = row["evaluate"]
-        thesis = "–" if row["thesis_dtw"] is None else f"{row['thesis_dtw']:.3f}"
+        ev, thesis = row["evaluate"], row["thesis"] or {}
+        ours = [f"{ev[m]:.3f} / {thesis[m]:.3f}" if m in thesis else f"{ev[m]:.3f} / –" for m in METRICS]
         lines.append(f"| {name} | {walks(row['from_scone_start'])} | {walks(row['impairment_ramped_in'])} | "
-                     f"{ev['falls']} | {ev['mean_walked_time']:.2f} | {ev['dtw']:.3f} ± {ev['dtw_std']:.3f} | {thesis} |")
+                     f"{ev['falls']} | {ev['mean_walked_time']:.2f} | " + " | ".join(ours) + " |")
     return "\n".join(lines) + "\n"
