@@ -417,7 +417,11 @@ def cmd_check_reflex(args: argparse.Namespace) -> int:
     if args.summary:  # the committed checks as one table, walking nothing
         from exo_gait.experiments.doc_tables import write_section
 
-        table = reflex_check.render_summary([json.loads(resources.input_path(f).read_text()) for f in args.summary])
+        records = [json.loads(resources.input_path(f).read_text()) for f in args.summary]
+        table = reflex_check.render_summary(records)
+        if args.figure:
+            labels = [Path(f).name.removesuffix(".check.json") for f in args.summary]
+            print(f"figure: {reflex_check.plot_summary(records, labels, resources.output_path(args.figure))}")
         if args.doc:
             write_section(resources.output_path(args.doc), reflex_check.SUMMARY_TAG, table)
         print(table)
@@ -634,6 +638,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--summary", nargs="+", default=None, metavar="CHECK_JSON",
                    help="instead of walking: one table of these check records (--out files), into --doc's "
                         "'reflex-sets' section")
+    p.add_argument("--figure", default=None, metavar="PNG", help="with --summary: the sets' trade-off figure")
     p.add_argument("--seeds", default="1-10", help="each patient's seeds of initial-state noise (default 1-10)")
     p.add_argument("--noise", type=float, default=0.01, help="initial-state noise std, rad (default 0.01, SCONE's)")
     p.add_argument("--duration", type=float, default=10.0, help="s a patient must walk (default 10)")

@@ -395,3 +395,11 @@ def test_severity_perturbations_walk_the_drawn_severities_of_each_family_in_turn
     np.testing.assert_allclose(totals, explicit_totals)
     assert parts[0]["perturbed"] == pytest.approx(sum(explicit_parts[0][c] for c in drawn))
     assert ev.severities(1) != drawn
+    rng = np.random.default_rng((3, 0, 8))  # one body per family: uniform over the whole range
+    assert [parse_severity(c)[1] for c in drawn] == [rng.uniform(*severity_range(parse_severity(c)[0])) for c in drawn]
+    six = Evaluator(OptimizeConfig(perturb_walks=6, perturb_severity=True, **common)).severities(0)
+    assert [parse_severity(c)[0] for c in six] == 2 * [parse_severity(c)[0] for c in drawn]
+    for family_draws in (six[0::3], six[1::3], six[2::3]):  # stratified: one in each half of the range
+        (family, first), (_, second) = (parse_severity(c) for c in family_draws)
+        lo, hi = severity_range(family)
+        assert lo <= first <= (lo + hi) / 2 <= second <= hi

@@ -434,3 +434,38 @@ def dose_response_figure(record: Mapping, path: str | Path) -> Path:
                  f"{record['duration']:g} s each)", fontsize=10)
     fig.tight_layout()
     return _save(fig, path)
+
+
+def reflex_sets_figure(points: Sequence[Mapping], path: str | Path, title: str = "") -> Path:
+    """Checked reflex sets (experiments/reflex_check) as the trade-off between the healthy gait and
+    the patients: the healthy model's speed (m/s, x) against its peak vertical ground force (BW, y),
+    one labelled point per set, filled green where every training patient walks all its walks,
+    orange where some fall (the label says how many of their walks), a red cross where the healthy
+    model falls; the target (1.2 ± 0.05 m/s, ≤ 1.5 BW) shaded.
+
+    points: dicts with "label", "speed", "grf", "healthy_falls", "patient_falls", "patient_walks"."""
+    fig, ax = plt.subplots(figsize=(7.0, 4.8))
+    ax.axvspan(1.15, 1.25, ymax=1.0, color="tab:green", alpha=0.06, zorder=0)
+    ax.axhline(1.5, color="tab:green", ls="--", lw=0.9, zorder=1)
+    placed = []
+    for p in points:
+        x, y = p["speed"], p["grf"]
+        if p["healthy_falls"]:
+            ax.scatter([x], [y], marker="x", color="tab:red", zorder=3)
+        elif p["patient_falls"]:
+            ax.scatter([x], [y], s=40, color="tab:orange", edgecolors="black", zorder=3)
+        else:
+            ax.scatter([x], [y], s=48, color="tab:green", edgecolors="black", zorder=4)
+        placed.append((x, y, f"{p['label']} ({p['patient_falls']}/{p['patient_walks']})"))
+    _annotate_apart(ax, placed)
+    ax.scatter([], [], s=48, color="tab:green", edgecolors="black", label="every training patient walks")
+    ax.scatter([], [], s=40, color="tab:orange", edgecolors="black", label="training patients' walks fall (n/of)")
+    ax.scatter([], [], marker="x", color="tab:red", label="the healthy model falls")
+    ax.plot([], [], color="tab:green", ls="--", lw=0.9, label="targets: 1.2 ± 0.05 m/s, ≤ 1.5 BW")
+    ax.set_xlabel("healthy speed (m/s)")
+    ax.set_ylabel("healthy peak vertical GRF (BW)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left")
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    return _save(fig, path)

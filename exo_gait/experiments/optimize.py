@@ -33,8 +33,8 @@ generation; scored like the `models` (model_objective, model_weight) and reporte
 K bodies scatter around `condition` and each of `models` in turn (body k around the (k mod (1 +
 len(models)))-th), each drawn factor multiplying that body's own muscles. With `perturb_severity` each
 of them is, before those factors, a random severity of a family (`<family>@<s>`, s uniform over its
-range from the training patient to healthy; the families in turn): the continuum between the healthy
-body and each training patient, drawn anew each generation. A set found on the nominal
+range from the training patient to healthy, stratified where a family has several; the families in
+turn): the continuum between the healthy body and each training patient, drawn anew each generation. A set found on the nominal
 bodies alone walks those bodies and rarely the ones between them.
 A checkpoint is written atomically after every generation; rerunning the same command resumes it.
 """
@@ -199,11 +199,19 @@ class Evaluator:
 
     def severities(self, generation: int) -> list[str]:
         """The `perturb_severity` bodies of a generation: body k is `<family>@<s>` of the k mod 3-th
-        severity family (short_hamstring, weak_hamstring, weak_iliopsoas), s ~ U(its range), drawn
-        from (seed, generation)."""
+        severity family (short_hamstring, weak_hamstring, weak_iliopsoas), drawn from (seed,
+        generation) and stratified: a family's j-th of n bodies has s uniform in the j-th of n equal
+        parts of its range (n = 1: the whole range), so every part of the range is walked every
+        generation."""
         rng = np.random.default_rng((self.cfg.seed, generation, 8))
-        families = [SEVERITY_FAMILIES[k % len(SEVERITY_FAMILIES)] for k in range(self.cfg.perturb_walks)]
-        return [f"{f}@{rng.uniform(*severity_range(f))!r}" for f in families]
+        nfam = len(SEVERITY_FAMILIES)
+        out = []
+        for k in range(self.cfg.perturb_walks):
+            family, j = SEVERITY_FAMILIES[k % nfam], k // nfam
+            n = len(range(k % nfam, self.cfg.perturb_walks, nfam))
+            lo, hi = severity_range(family)
+            out.append(f"{family}@{rng.uniform(lo + (hi - lo) * j / n, lo + (hi - lo) * (j + 1) / n)!r}")
+        return out
 
     def __call__(self, population: np.ndarray, generation: int = 0) -> tuple[np.ndarray, list[dict]]:
         """Scores (P,) and, per candidate, the objective components of its scoring walk of

@@ -103,3 +103,18 @@ def render_summary(records: list[dict]) -> str:
         cells += [f"{r['patients'][p]['falls']}/{r['patients'][p]['walks']}" if p in r["patients"] else "—" for p in patients]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def plot_summary(records: list[dict], labels: list[str], path: str | Path) -> Path:
+    """The checked sets as the trade-off figure (evaluation.plots.reflex_sets_figure), one point per
+    record, named by `labels`."""
+    from exo_gait.evaluation.plots import reflex_sets_figure
+
+    points = []
+    for r, label in zip(records, labels):
+        training = [v for v in r["patients"].values() if v["training"]]
+        points.append({"label": label, "speed": r["healthy"]["figures"]["mean_speed"],
+                       "grf": r["healthy"]["figures"]["peak_vertical_grf_bw"],
+                       "healthy_falls": r["healthy"]["falls"] + int(r["healthy"]["fell_nominal"]),
+                       "patient_falls": sum(v["falls"] for v in training), "patient_walks": sum(v["walks"] for v in training)})
+    return reflex_sets_figure(points, path, "healthy gait against the training patients, per checked reflex set")
