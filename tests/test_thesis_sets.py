@@ -59,3 +59,18 @@ def test_each_committed_check_is_what_its_set_walks(record):
     again = check_reflex(committed["reflex"], noise=committed["noise"])
     assert again["patients"] == committed["patients"]
     assert again["healthy"] == committed["healthy"]
+
+
+def test_the_committed_trade_off_figure_draws_every_checked_set(tmp_path, capsys):
+    """The README's marker command redraws params/reflex/thesis/sets.png from the same records."""
+    from PIL import Image
+
+    from exo_gait.cli import main
+
+    records = [str(p) for p in _checked_records()]
+    figure = tmp_path / "sets.png"
+    assert main(["check-reflex", "--summary", *records, "--figure", str(figure)]) == 0
+    assert "| `stageC.mean.yaml` | 0/20 |" in capsys.readouterr().out
+    with Image.open(figure) as fresh, Image.open("params/reflex/thesis/sets.png") as committed:
+        assert fresh.size == committed.size and fresh.size[0] > 600
+    assert main(["check-reflex"]) == 2  # neither a set nor records: refused, saying so
