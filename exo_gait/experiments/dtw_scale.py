@@ -8,7 +8,7 @@ This walks the three training patients' pathological gaits (10 rollouts × 10 s,
 algorithms' rows), our MSE/MAE and the open-end symmetric2 DTW on joint positions with three local
 costs: squared Euclidean (ours, the thesis's text), Euclidean (dtw-python's default) and city block.
 
-Usage: python -m exo_gait.experiments.dtw_scale [--out docs/results/dtw_scale.md]
+Usage: python -m exo_gait.experiments.dtw_scale [--reflex FILE --reference BAG] [--out docs/results/dtw_scale.md]
 """
 from __future__ import annotations
 
@@ -32,12 +32,13 @@ def thesis_pathological(condition: str) -> dict:
     return {m: float(np.mean([r["pathological"][m]["mean"] for r in rows])) for m in ("mse", "mae", "dtw")}
 
 
-def ours(condition: str) -> dict:
-    """Our pathological gait of `condition`: metric -> (mean, std) over 10 rollouts."""
-    ref = load_reference()
+def ours(condition: str, reflex: str | None = None, reference: str | None = None) -> dict:
+    """Our pathological gait of `condition` (on `reflex`, default the committed set) against the
+    healthy `reference` bag (default the committed one): metric -> (mean, std) over 10 rollouts."""
+    ref = load_reference(reference) if reference else load_reference()
     cols = FEATURES["positions"]
     values: dict[str, list[float]] = {}
-    for gait in walk_rollouts(condition, None, rollouts=10, seed=0, duration=10.0):
+    for gait in walk_rollouts(condition, None, rollouts=10, seed=0, duration=10.0, reflex=reflex):
         ours_ = compare(gait, ref, "positions")
         for m in ("mse", "mae", "dtw"):
             values.setdefault(m, []).append(ours_[m])
@@ -48,11 +49,11 @@ def ours(condition: str) -> dict:
     return {k: (float(np.mean(v)), float(np.std(v))) for k, v in values.items()}
 
 
-def table() -> str:
+def table(reflex: str | None = None, reference: str | None = None) -> str:
     lines = ["| condition | thesis MSE | ours MSE | thesis MAE | ours MAE | thesis DTW | ours DTW, squared (thesis text) "
              "| ours DTW, euclidean | ours DTW, city block |", "|---|---|---|---|---|---|---|---|---|"]
     for c in CONDITIONS:
-        t, o = thesis_pathological(c), ours(c)
+        t, o = thesis_pathological(c), ours(c, reflex, reference)
         f = lambda k: f"{o[k][0]:.3f} ± {o[k][1]:.3f}"  # noqa: E731
         lines.append(f"| {c} | {t['mse']:.3f} | {f('mse')} | {t['mae']:.3f} | {f('mae')} | {t['dtw']:.3f} | "
                      f"{f('dtw')} ({t['dtw'] / o['dtw'][0]:.1f}× smaller) | {f('euclidean')} | {f('city block')} |")
@@ -82,8 +83,11 @@ corrected/pathological ratio, which does not depend on the scale.
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--out", help="also write the table, with its explanation, to this Markdown file")
+    p.add_argument("--reflex", default=None, help="the patients' reflex set (default: the committed one for each)")
+    p.add_argument("--reference", default=None, help="the healthy reference bag (default: the committed one); "
+                                                       "with --reflex, that set's healthy walk (exo-gait walk --record)")
     args = p.parse_args()
-    text = table()
+    text = table(args.reflex, args.reference)
     print(text)
     if args.out:
         Path(args.out).write_text(HEADER + text + "\n" + FOOTER)
