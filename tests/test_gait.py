@@ -403,3 +403,23 @@ def test_severity_perturbations_walk_the_drawn_severities_of_each_family_in_turn
         (family, first), (_, second) = (parse_severity(c) for c in family_draws)
         lo, hi = severity_range(family)
         assert lo <= first <= (lo + hi) / 2 <= second <= hi
+
+
+def test_the_stride_term_scores_the_stride_time_outside_its_band_only_when_weighted():
+    s = gait_stats(_synthetic_trace(stride=1.36, shift_l=0.68), t_start=2.0)[0]
+    assert s.step_time_r + s.step_time_l == pytest.approx(1.36, abs=0.02)
+    assert objective(s, ObjectiveWeights())["stride"] == 0.0  # off by default: old scores are unchanged
+    assert objective(s, ObjectiveWeights(stride=100.0))["stride"] == pytest.approx(100 * (s.step_time_r + s.step_time_l - 1.2))
+    inside = gait_stats(_synthetic_trace(stride=1.1, shift_l=0.55), t_start=2.0)[0]
+    assert objective(inside, ObjectiveWeights(stride=100.0))["stride"] == 0.0
+
+
+def test_a_checkpoint_written_before_a_weight_existed_still_resumes():
+    from dataclasses import asdict
+
+    from exo_gait.experiments.optimize import _resumable
+
+    cfg = asdict(OptimizeConfig(out="unused.yaml"))
+    older = dict(cfg, weights={k: v for k, v in cfg["weights"].items() if k not in ("stride", "stride_time_s")})
+    assert _resumable(older) == _resumable(cfg)
+    assert _resumable(dict(cfg, weights=dict(cfg["weights"], stride=5.0))) != _resumable(cfg)

@@ -238,6 +238,9 @@ class ObjectiveWeights:
     strike_sink_max: float = 0.25  # m/s
     strike_knee: float = 0.0  # per degree of knee flexion at heel strike beyond strike_knee_max_deg
     strike_knee_max_deg: float = 10.0  # a human's ≈ 5°
+    # the stride's duration (right + left step), off unless weighted: a gait lab's 1.0–1.2 s at 1.2 m/s
+    stride: float = 0.0  # per second of stride time outside stride_time_s
+    stride_time_s: tuple[float, float] = (1.0, 1.2)
 
 
 OBJECTIVES = {
@@ -277,6 +280,9 @@ def objective(stats: GaitStats, w: ObjectiveWeights = ObjectiveWeights()) -> dic
         # no strikes (a fall before the window): the fall term pays
         "strike": w.strike_sink * max(np.nan_to_num(stats.strike_sink_speed) - w.strike_sink_max, 0.0)
         + w.strike_knee * max(np.nan_to_num(stats.strike_knee_flexion_deg) - w.strike_knee_max_deg, 0.0),
+        # no strides to time (a fall before the window): the fall term pays
+        "stride": w.stride * (_outside(stats.step_time_r + stats.step_time_l, w.stride_time_s)
+                              if np.isfinite(stats.step_time_r + stats.step_time_l) else 0.0),
     }
     parts["total"] = float(sum(parts.values()))
     return parts

@@ -284,7 +284,10 @@ def _resumable(config: dict) -> dict:
     and so is another thread count (the batch's walks do not depend on it); a setting added since the
     checkpoint was written counts as its default."""
     defaults = {f.name: f.default for f in fields(OptimizeConfig) if f.default is not MISSING}
-    return {k: v for k, v in {**defaults, **config}.items() if k not in ("generations", "nthread")}
+    out = {k: v for k, v in {**defaults, **config}.items() if k not in ("generations", "nthread")}
+    if isinstance(out.get("weights"), dict):  # a weight added since: its default (0 where it is a new term)
+        out["weights"] = {**{f.name: f.default for f in fields(ObjectiveWeights)}, **out["weights"]}
+    return out
 
 
 def _atomic_write(path: Path, data: bytes) -> None:
