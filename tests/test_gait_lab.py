@@ -44,3 +44,11 @@ def test_check_reflex_counts_each_patients_falls_as_exo_gait_robustness_does():
     assert record["healthy"]["falls"] == 0 and not record["healthy"]["fell_nominal"]
     assert record["healthy"]["figures"]["mean_speed"] > 1.0
     assert "| short_hamstring | 2 | 2 × 5 s |" in render_markdown(record)
+    # the severities between, one exact-start walk each, as walk_conditions walks them alone
+    from exo_gait.evaluation.walks import walk_conditions
+
+    scan = record["severities"]["short_hamstring"]
+    assert list(scan) == ["0.82", "0.84", "0.86", "0.88", "0.9", "0.92", "0.94", "0.96", "0.98"]
+    alone = walk_conditions(["short_hamstring@0.82"], reflex, duration=5.0).trace.fall_time[0]
+    assert scan["0.82"] == pytest.approx(alone, abs=0.01) and scan["0.82"] < 5.0
+    assert set(record["severities"]) == {"short_hamstring", "weak_hamstring", "weak_iliopsoas"}

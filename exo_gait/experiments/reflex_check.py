@@ -6,7 +6,9 @@ unaided, in one batch.
   `healthy_duration` s with the gait-lab figures (exo_gait.evaluation.gait_lab) beside their
   normative bands;
 - each patient (the three training patients, then the four zero-shot ones): `seeds` walks of
-  `duration` s at the same noise (the evaluation's 10 × 10 s), how many fall and their mean speed.
+  `duration` s at the same noise (the evaluation's 10 × 10 s), how many fall and their mean speed;
+- the severities between (`scan` per family, evenly inside the range from the training patient to
+  healthy, `<family>@<s>`): one exact-start walk of `duration` s each, and when it falls.
 
 Every walk is one simulation of one Walker batch; a walk with seed k starts as `exo-gait robustness
 --seeds k` does, so each row is that command's count.
@@ -20,6 +22,7 @@ import numpy as np
 from exo_gait.evaluation.gait_lab import NORMATIVE, gait_lab, within
 from exo_gait.evaluation.walks import parse_seeds, physics_label, repo_relative, resolve_physics, walk_conditions
 from exo_gait.experiments.matrix_compare import TRAINING_PATIENTS
+from exo_gait.physics.impairments import SEVERITY_FAMILIES, severity_range
 
 ZERO_SHOT = ("short_hamstring_0.9", "weak_hamstring_0.4", "weak_hamstring_0.8+short_hamstring_0.9", "short_iliopsoas_0.7")
 
@@ -27,13 +30,16 @@ ZERO_SHOT = ("short_hamstring_0.9", "weak_hamstring_0.4", "weak_hamstring_0.8+sh
 def check_reflex(
     reflex: str, seeds: str = "1-10", noise: float = 0.01, duration: float = 10.0, healthy_seeds: str = "1-20",
     healthy_duration: float = 30.0, patients: tuple[str, ...] = TRAINING_PATIENTS + ZERO_SHOT, physics: str | None = None,
+    scan: int = 9,
 ) -> dict:
     """JSON-ready: per condition the falls of its noisy walks (and their mean speed), and the healthy
     exact-start walk's figures. All walks run `healthy_duration` s; a patient's count reads its
     first `duration` s (a walk that falls later counts as walking)."""
     physics_config = resolve_physics(physics)
     patient_seeds, h_seeds = parse_seeds(seeds), parse_seeds(healthy_seeds)
+    between = {f: [round(float(s), 4) for s in np.linspace(*severity_range(f), scan + 2)[1:-1]] for f in SEVERITY_FAMILIES}
     rows = [("healthy", None)] + [("healthy", s) for s in h_seeds] + [(p, s) for p in patients for s in patient_seeds]
+    rows += [(f"{f}@{s:g}", None) for f in SEVERITY_FAMILIES for s in between[f]]
     walked = walk_conditions([c for c, _ in rows], reflex, max(duration, healthy_duration), [s for _, s in rows],
                              noise, physics=physics_config)
     fall_time, stats = walked.trace.fall_time, walked.stats
@@ -51,6 +57,8 @@ def check_reflex(
             "within_norm": {k: within(k, v) for k, v in figures.items() if k in NORMATIVE},
         },
         "patients": {},
+        "severities": {f: {f"{s:g}": _fall(fall_time[rows.index((f"{f}@{s:g}", None))], duration) for s in between[f]}
+                       for f in SEVERITY_FAMILIES},
     }
     for p in patients:
         ids = [i for i, (c, _) in enumerate(rows) if c == p]
@@ -62,6 +70,11 @@ def check_reflex(
             "mean_speed": round(float(np.mean(speeds)), 3) if speeds else None,
         }
     return out
+
+
+def _fall(t: float, duration: float) -> float | None:
+    """A walk's fall time (s) within `duration`, None where it walked."""
+    return round(float(t), 2) if np.isfinite(t) and t < duration else None
 
 
 def render_markdown(record: dict) -> str:
@@ -82,7 +95,20 @@ def render_markdown(record: dict) -> str:
         lines.append(f"| {label} | {r['falls']} | {r['walks']} × {r['duration']:g} s | "
                      f"{'—' if r['mean_fall_time'] is None else r['mean_fall_time']} | "
                      f"{'—' if r['mean_speed'] is None else r['mean_speed']} |")
+    if record.get("severities"):
+        lines += ["", "Between the training patient and healthy, one exact-start walk each:"]
+        lines += [f"- {family}: " + ", ".join(f"{s} {'walks' if t is None else f'falls at {t:g} s'}" for s, t in falls.items())
+                  for family, falls in record["severities"].items()]
     return "\n".join(lines) + "\n"
+
+
+def _severities_walking(record: dict) -> str:
+    """'7/9, 9/9, 9/9': per family the severities between that walk (— for a record without them)."""
+    if "severities" not in record:
+        return "—"
+    return ", ".join(f"{sum(t is None for t in falls.values())}/{len(falls)}" for falls in record["severities"].values())
+
+
 DOC_TAG = "check-reflex"  # a section of params/reflex/thesis/README.md (experiments/doc_tables.py)
 
 SUMMARY_TAG = "reflex-sets"  # params/reflex/thesis/README.md's table of every checked set
@@ -94,6 +120,7 @@ def render_summary(records: list[dict]) -> str:
     patients = list(records[0]["patients"]) if records else []
     head = ["set", "healthy falls", "speed (m/s)", "peak vGRF (BW)", "stance", "stride (s)", "push-off (°)"]
     head += [p if records[0]["patients"][p]["training"] else f"{p}*" for p in patients]
+    head.append("severities between walking (" + ", ".join(SEVERITY_FAMILIES) + ")")
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in records:
         h, f = r["healthy"], r["healthy"]["figures"]
@@ -101,6 +128,7 @@ def render_summary(records: list[dict]) -> str:
                  f"{f['peak_vertical_grf_bw']:.2f}", f"{f['stance_fraction']:.3f}", f"{f['stride_time_s']:.2f}",
                  f"{f['push_off_deg']:.0f}"]
         cells += [f"{r['patients'][p]['falls']}/{r['patients'][p]['walks']}" if p in r["patients"] else "—" for p in patients]
+        cells.append(_severities_walking(r))
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
