@@ -431,7 +431,7 @@ def cmd_check_reflex(args: argparse.Namespace) -> int:
 
     result = _record(args, lambda: reflex_check.check_reflex(
         str(resources.input_path(args.reflex)), args.seeds, args.noise, args.duration, args.healthy_seeds,
-        args.healthy_duration, tuple(args.patients) if args.patients else reflex_check.TRAINING_PATIENTS + reflex_check.ZERO_SHOT,
+        args.healthy_duration, tuple(args.patients) if args.patients else reflex_check.PATIENT_CONDITIONS,
         args.physics), reflex_check)
     if args.json:
         _print(result, True)

@@ -15,8 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from exo_gait.control.reflex_params import EARLY_STANCE
-from exo_gait.evaluation.gait_stats import ANKLE, KNEE
+from exo_gait.evaluation.gait_stats import ANKLE, KNEE, strike_indices
 from exo_gait.rollout.walker import WalkTrace
 
 LOADING_WINDOW = 0.15  # s after heel strike: the loading response (≈ 0–10 % of a 1.1 s stride, and past it)
@@ -33,11 +32,6 @@ NORMATIVE = {  # issue 41 item 2: the normative band each figure is held to (lo,
 }
 
 
-def _strike_indices(leg_state: np.ndarray, lo: int, hi: int) -> np.ndarray:
-    s = leg_state[lo:hi]
-    return np.flatnonzero((s[1:] == EARLY_STANCE) & (s[:-1] != EARLY_STANCE)) + 1 + lo
-
-
 def gait_lab(trace: WalkTrace, index: int, t_start: float = 2.0) -> dict[str, float]:
     """The figures above for simulation `index` (NaN where the window holds no full stride)."""
     t = trace.t
@@ -47,7 +41,7 @@ def gait_lab(trace: WalkTrace, index: int, t_start: float = 2.0) -> dict[str, fl
     q = np.degrees(trace.q[index])
     strides, push_off, loading, terminal = [], [], [], []
     for leg in range(2):
-        strikes = _strike_indices(trace.leg_state[index, :, leg], lo, hi)
+        strikes = strike_indices(trace.leg_state[index, :, leg], lo, hi)
         knee_flexion, ankle = -q[:, KNEE[leg]], q[:, ANKLE[leg]]
         for a, b in zip(strikes[:-1], strikes[1:]):
             strides.append(t[b] - t[a])

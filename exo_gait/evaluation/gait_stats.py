@@ -66,11 +66,15 @@ class GaitStats:
         return {k: (round(v, 4) if isinstance(v, float) else v) for k, v in asdict(self).items()}
 
 
+def strike_indices(leg_state: np.ndarray, lo: int, hi: int) -> np.ndarray:
+    """Sample indices of one leg's heel strikes (entries into EarlyStance) within samples [lo, hi)."""
+    s = leg_state[lo:hi]
+    return np.flatnonzero((s[1:] == EARLY_STANCE) & (s[:-1] != EARLY_STANCE)) + 1 + lo
+
+
 def _strikes(leg_state: np.ndarray, t: np.ndarray, lo: int, hi: int) -> np.ndarray:
     """Times of entries into EarlyStance within samples [lo, hi)."""
-    s = leg_state[lo:hi]
-    entries = np.flatnonzero((s[1:] == EARLY_STANCE) & (s[:-1] != EARLY_STANCE)) + 1
-    return t[lo:hi][entries]
+    return t[strike_indices(leg_state, lo, hi)]
 
 
 def _step_times(own: np.ndarray, other: np.ndarray) -> np.ndarray:

@@ -28,7 +28,7 @@ from exo_gait.errors import UserError
 from exo_gait.evaluation.evaluate import default_reference, evaluate
 from exo_gait.evaluation.impairment_moments import impairment_moments
 from exo_gait.evaluation.walks import repo_relative, resolve_physics
-from exo_gait.physics.impairments import HEALTHY, SEVERITY_FAMILIES, severity_range
+from exo_gait.physics.impairments import HEALTHY, SEVERITY_FAMILIES, severity_condition, severity_range
 from exo_gait.physics.model import EXO_HIPS, EXO_JOINTS
 
 DOC_TAG = "dose-response"
@@ -45,7 +45,7 @@ def severity_grid(family: str, n: int) -> list[float]:
 
 def condition_at(family: str, s: float) -> str:
     """`<family>@<s>`, the healthy wearer at s = 1."""
-    return HEALTHY if s >= severity_range(family)[1] else f"{family}@{s:g}"
+    return HEALTHY if s >= severity_range(family)[1] else severity_condition(family, s)
 
 
 def _pooled(per_joint: dict, joints: Sequence[str], key: str) -> float:

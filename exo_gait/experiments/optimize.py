@@ -57,7 +57,7 @@ from exo_gait.control.reflex_params import GH2010, load_params, write_gains_yaml
 from exo_gait.errors import UserError
 from exo_gait.evaluation.gait_stats import OBJECTIVES, ObjectiveWeights, gait_stats, objective
 from exo_gait.learning.randomization import MUSCLE_DRAWS, muscle_factors
-from exo_gait.physics.impairments import SEVERITY_FAMILIES, parse_condition, severity_range
+from exo_gait.physics.impairments import SEVERITY_FAMILIES, parse_condition, severity_condition, severity_range
 from exo_gait.physics.sim import SimConfig
 from exo_gait.rollout.walker import WalkConfig, Walker, state_noise, walk
 
@@ -210,7 +210,7 @@ class Evaluator:
             family, j = SEVERITY_FAMILIES[k % nfam], k // nfam
             n = len(range(k % nfam, self.cfg.perturb_walks, nfam))
             lo, hi = severity_range(family)
-            out.append(f"{family}@{rng.uniform(lo + (hi - lo) * j / n, lo + (hi - lo) * (j + 1) / n)!r}")
+            out.append(severity_condition(family, rng.uniform(lo + (hi - lo) * j / n, lo + (hi - lo) * (j + 1) / n)))
         return out
 
     def __call__(self, population: np.ndarray, generation: int = 0) -> tuple[np.ndarray, list[dict]]:

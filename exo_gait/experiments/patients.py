@@ -58,13 +58,11 @@ METRICS = ("mse", "mae", "dtw")  # exo-gait evaluate's, joint positions
 def thesis_pathological() -> dict[str, dict[str, float]]:
     """condition -> the thesis's pathological MSE, MAE and DTW means (its first table giving the
     condition; params/experiments/thesis_numbers.yaml)."""
-    import yaml
-
-    from exo_gait.resources import data_path
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers
 
     out: dict[str, dict[str, float]] = {}
-    for table in yaml.safe_load(data_path("params", "experiments", "thesis_numbers.yaml").read_text())["tables"]:
-        for row in table.get("rows", []):
+    for table in load_thesis_numbers():
+        for row in table["rows"]:
             out.setdefault(row["condition"], {m: float(row["pathological"][m]["mean"]) for m in METRICS})
     return out
 

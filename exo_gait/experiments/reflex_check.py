@@ -21,15 +21,18 @@ import numpy as np
 
 from exo_gait.evaluation.gait_lab import NORMATIVE, gait_lab, within
 from exo_gait.evaluation.walks import parse_seeds, physics_label, repo_relative, resolve_physics, walk_conditions
-from exo_gait.experiments.matrix_compare import TRAINING_PATIENTS
-from exo_gait.physics.impairments import SEVERITY_FAMILIES, severity_range
-
-ZERO_SHOT = ("short_hamstring_0.9", "weak_hamstring_0.4", "weak_hamstring_0.8+short_hamstring_0.9", "short_iliopsoas_0.7")
+from exo_gait.physics.impairments import (
+    PATIENT_CONDITIONS,
+    SEVERITY_FAMILIES,
+    TRAINING_CONDITIONS,
+    severity_condition,
+    severity_range,
+)
 
 
 def check_reflex(
     reflex: str, seeds: str = "1-10", noise: float = 0.01, duration: float = 10.0, healthy_seeds: str = "1-20",
-    healthy_duration: float = 30.0, patients: tuple[str, ...] = TRAINING_PATIENTS + ZERO_SHOT, physics: str | None = None,
+    healthy_duration: float = 30.0, patients: tuple[str, ...] = PATIENT_CONDITIONS, physics: str | None = None,
     scan: int = 9,
 ) -> dict:
     """JSON-ready: per condition the falls of its noisy walks (and their mean speed), and the healthy
@@ -39,7 +42,7 @@ def check_reflex(
     patient_seeds, h_seeds = parse_seeds(seeds), parse_seeds(healthy_seeds)
     between = {f: [round(float(s), 4) for s in np.linspace(*severity_range(f), scan + 2)[1:-1]] for f in SEVERITY_FAMILIES}
     rows = [("healthy", None)] + [("healthy", s) for s in h_seeds] + [(p, s) for p in patients for s in patient_seeds]
-    rows += [(f"{f}@{s:g}", None) for f in SEVERITY_FAMILIES for s in between[f]]
+    rows += [(severity_condition(f, s), None) for f in SEVERITY_FAMILIES for s in between[f]]
     walked = walk_conditions([c for c, _ in rows], reflex, max(duration, healthy_duration), [s for _, s in rows],
                              noise, physics=physics_config)
     fall_time, stats = walked.trace.fall_time, walked.stats
@@ -57,7 +60,7 @@ def check_reflex(
             "within_norm": {k: within(k, v) for k, v in figures.items() if k in NORMATIVE},
         },
         "patients": {},
-        "severities": {f: {f"{s:g}": _fall(fall_time[rows.index((f"{f}@{s:g}", None))], duration) for s in between[f]}
+        "severities": {f: {f"{s:g}": _fall(fall_time[rows.index((severity_condition(f, s), None))], duration) for s in between[f]}
                        for f in SEVERITY_FAMILIES},
     }
     for p in patients:
@@ -65,7 +68,7 @@ def check_reflex(
         fell = np.isfinite(fall_time[ids]) & (fall_time[ids] < duration)
         speeds = [stats[i].mean_speed for i, f in zip(ids, fell) if not f]
         out["patients"][p] = {
-            "training": p in TRAINING_PATIENTS, "walks": len(ids), "duration": duration, "falls": int(fell.sum()),
+            "training": p in TRAINING_CONDITIONS, "walks": len(ids), "duration": duration, "falls": int(fell.sum()),
             "mean_fall_time": round(float(fall_time[ids][fell].mean()), 2) if fell.any() else None,
             "mean_speed": round(float(np.mean(speeds)), 3) if speeds else None,
         }

@@ -108,6 +108,11 @@ def severity_term(family: str, s: float) -> str:
     return f"{muscle_field}={float(s)!r}"
 
 
+def severity_condition(family: str, s: float) -> str:
+    """The condition `<family>@<s>` (parse_severity's inverse), e.g. ('short_hamstring', 0.9) -> 'short_hamstring@0.9'."""
+    return f"{family}@{float(s)!r}"
+
+
 def parse_severity(spec: str) -> tuple[str, float] | None:
     """(family, s) of a `<family>@<s>` condition (see module doc), None for any other condition;
     ConditionError, naming the valid families and ranges, for a bad family or s."""
