@@ -37,6 +37,20 @@ def test_a_restored_budget_keeps_the_earlier_sittings_and_this_ones_setup():
     assert set(old.wall) == set(PARTS) and sum(old.wall.values()) == 5.0 and sum(old.cpu.values()) == 0.0
 
 
+def test_the_run_queue_figure_carries_over_exactly_and_never_shrinks(monkeypatch):
+    from exo_gait.learning import timing
+
+    # schedstat's total at the sitting's start, then unchanged, then lower (a waiting thread ended)
+    readings = iter([12.345678901, 12.345678901, 11.0])
+    monkeypatch.setattr(timing, "run_queue_seconds", lambda: next(readings))
+    budget = Budget()
+    budget.restore({"ppo": 1.0}, run_queue_s=3.0)
+    budget.settle()
+    assert budget.run_queue_s == 3.0
+    budget.settle()
+    assert budget.run_queue_s == 3.0
+
+
 def test_importing_exo_gait_shortens_the_openmp_spin_unless_the_user_set_it():
     import os
     import subprocess

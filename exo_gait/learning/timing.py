@@ -103,7 +103,9 @@ class Budget:
             acc["other"] = base.get("other", 0.0) + elapsed - measured
         rq = run_queue_seconds()
         if rq is not None and self._rq0 is not None:
-            self.run_queue_s = self._base_rq + rq - self._rq0
+            # the sitting's own wait first (a thread that ended takes its waits along: never below 0),
+            # then added, so that an unchanged count leaves the restored figure exact
+            self.run_queue_s = self._base_rq + max(0.0, rq - self._rq0)
 
     def reset(self) -> None:
         """Zero every figure and start a new sitting now (a benchmark after its warm-up)."""
