@@ -41,7 +41,7 @@ def test_the_run_queue_figure_carries_over_exactly_and_never_shrinks(monkeypatch
     from exo_gait.learning import timing
 
     # schedstat's total at the sitting's start, then unchanged, then lower (a waiting thread ended)
-    readings = iter([12.345678901, 12.345678901, 11.0])
+    readings = iter([13.1, 13.1, 11.0])  # 3.0 + 13.1 - 13.1 == 3.0000000000000018
     monkeypatch.setattr(timing, "run_queue_seconds", lambda: next(readings))
     budget = Budget()
     budget.restore({"ppo": 1.0}, run_queue_s=3.0)
