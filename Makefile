@@ -48,9 +48,13 @@ colcon: test-venv
 	rm -rf /tmp/exo_gait_ws && mkdir -p /tmp/exo_gait_ws/src && ln -s $(CURDIR) /tmp/exo_gait_ws/src/exo_gait
 	cd /tmp/exo_gait_ws && $(CURDIR)/$(BIN)/colcon build --symlink-install
 
-# The committed gait bags: each condition walking 30 s under its committed reflex set.
+# The committed gait bags of a physics (default: params/physics.yaml's default; `make bags PHYSICS=hyfydy`):
+# each condition walking 30 s under that physics' reflex set, into its `bags:` folder, replacing what is there.
+PHYSICS ?= $(shell $(BIN)/python -c "from exo_gait.physics.hyfydy import physics_table; print(physics_table()['default'])")
 bags: venv
-	for c in $(CONDITIONS); do $(BIN)/exo-gait walk --condition $$c --duration 30 --record bags/$$c --json > bags/$$c.json || exit 1; done
+	d=$$($(BIN)/python -c "from exo_gait.physics.hyfydy import physics_products; print(physics_products('$(PHYSICS)').bags)") && \
+	mkdir -p $$d && for c in $(CONDITIONS); do rm -rf $$d/$$c && \
+	$(BIN)/exo-gait walk --physics $(PHYSICS) --condition $$c --duration 30 --record $$d/$$c --json > $$d/$$c.json || exit 1; done
 
 clean:
 	rm -rf $(VENV) build install log *.egg-info

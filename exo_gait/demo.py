@@ -1,13 +1,14 @@
 """`make demo`: the main job on embedded defaults.
 
 1. Walks the healthy model and the short-hamstring patient under the reflex controller alone (one
-   batch, the healthy reflex set, the default physics), prints their gait statistics and the DTW
-   between them over the patient's walked span (it falls on the healthy set), and writes a
-   joint-trajectory plot.
+   batch, the default physics and its healthy reflex set: the thesis's setting, on which the patient
+   walks its pathological gait), prints their gait statistics and the DTW between them over the
+   patient's first 5 s (or its walked span, where it falls), and writes a joint-trajectory plot.
 2. When a trained policy is committed (DEMO_POLICY), runs the ROS 2 node graph — simulator, reflex
    controller, assist policy and DTW evaluator as separate processes, lock-step — on the
    short-hamstring patient without and with the policy, on the physics that policy was trained on
-   (the file says: policy_file.trained_physics), and prints the evaluator's DTW, MSE and MAE of the pathological and the corrected
+   (the file says: policy_file.trained_physics; the shipped one: SCONE's D30 body, `hyfydy`, on
+   which the patient falls unaided), and prints the evaluator's DTW, MSE and MAE of the pathological and the corrected
    gait side by side.
 """
 from __future__ import annotations

@@ -54,7 +54,7 @@ assist_policy:
 dtw_evaluator:
   ros__parameters:
     use_sim_time: true
-    reference_bag: bags/healthy # healthy reference gait bag
+    reference_bag: ""           # healthy reference gait bag; "": the default physics' (bags/thesis/healthy)
     window: 5.0                 # s of joint states evaluated
     features: positions         # positions (rad, pelvis_tx zeroed: exo-gait evaluate's) | observation (18-d)
     period: 1.0                 # s between evaluations

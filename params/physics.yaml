@@ -6,9 +6,9 @@
 # with unless told (a file, or a directory of per-condition sets), `bags` the folder of the gait bags
 # recorded on that physics. exo_gait/physics/hyfydy.py reads this file; docs/physics.md says what each law is and
 # what was measured.
-default: hyfydy
+default: thesis
 physics:
-  hyfydy:
+  hyfydy: &hyfydy
     # SCONE's benchmark configuration of H0914 (Benchmark_230119...D30.config.scone: Hunt-Crossley
     # contact with Simbody's friction, M2012 muscles equilibrated with pennation, pnld joint limits,
     # Hyfydy's activation), with the reflex controller updated every physics step instead of the
@@ -17,8 +17,15 @@ physics:
     control_step: 0.0
     dt: 0.0005            # s: Hunt-Crossley contact converges at 0.5 ms (at 1 ms every SCONE result falls)
     muscle_substeps: 1    # M2012's damped fibre at 0.5 ms: the walks of 2 sub-steps within 0.01 m/s, 40 % cheaper
-    reflex: params/reflex/healthy.yaml   # every condition walks with the healthy set (the thesis's setting)
+    reflex: params/reflex/healthy.yaml   # SCONE's D30 result, every condition (the body of record before `thesis`)
     bags: bags            # bags/<condition>/ recorded on this physics (make bags); bags/healthy is the reference
+  thesis:
+    # The body of record: Hyfydy's laws exactly as `hyfydy` above, with the healthy set optimized for
+    # the thesis's setting (params/reflex/thesis.yaml: a healthy gait on which the patients walk under
+    # the reflex controller alone; docs/physics.md, "The thesis's setting"), and its bags in bags/thesis/.
+    <<: *hyfydy
+    reflex: params/reflex/thesis.yaml
+    bags: bags/thesis
   benchmark:
     # SCONE's D30 benchmark as it was optimized: the D30 config with the model file beside it in
     # SCONE's scenarios/Benchmarks/230119.H0914.GH2010.D30/ (also Examples2/data/H0914.hfd, the

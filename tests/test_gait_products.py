@@ -2,8 +2,8 @@
 contact, Geyer-Herr muscles; `--physics mujoco`): a robust healthy reflex-only gait at 1.2 ± 0.1 m/s
 that keeps walking under initial-state noise, delay jitter and pushes, patients on their adapted
 reflex sets (params/reflex/mujoco/) that walk 20 s and differ from it, and bags (bags/mujoco/) that
-hold exactly those walks. The bags of the default physics (bags/) are checked here too: each is the
-walk of its condition on the healthy set, to its fall. The normal suite checks the robustness claims
+hold exactly those walks. The bags of the default physics (bags/thesis/) and of SCONE's D30 body (bags/)
+are checked here too: each is the walk of its condition on that physics' healthy set, to its fall. The normal suite checks the robustness claims
 on a few seeds; `-m benchmark` on the full counts of docs/notebook/gaits.md."""
 from __future__ import annotations
 
@@ -112,20 +112,28 @@ def test_committed_bag_is_the_walk_of_the_committed_reflex_set(condition):
     np.testing.assert_allclose(rec.q[:n], walked.trace.q[0], atol=1e-9)
 
 
+@pytest.mark.parametrize("physics", ["thesis", "hyfydy"])
 @pytest.mark.parametrize("condition", ["healthy", *PATIENT_CONDITIONS])
-def test_default_physics_bag_is_the_walk_of_the_healthy_set_to_its_fall(condition):
-    """bags/<condition> (make bags): the walk on the default physics with the healthy set, every
-    condition; the patients fall on it, and the bag ends at the fall its JSON states."""
+def test_physics_bag_is_the_walk_of_its_healthy_set_to_its_fall(condition, physics):
+    """<bags>/<condition> (make bags PHYSICS=P) of the default physics (thesis: bags/thesis/) and of
+    SCONE's D30 body (hyfydy: bags/): the walk with that physics' healthy set, every condition,
+    and each bag ends at the fall its JSON states (every patient falls on D30)."""
     import json
 
-    record = json.loads((REPO / "bags" / f"{condition}.json").read_text())
-    assert record["reflex"] == "params/reflex/healthy.yaml" and record["physics"] == "hyfydy"
-    rec = read_gait_bag(REPO / "bags" / condition)
+    from exo_gait.physics.hyfydy import physics_products
+
+    products = physics_products(physics)
+    bags = REPO / products.bags
+    record = json.loads((bags / f"{condition}.json").read_text())
+    assert record["reflex"] == products.reflex and record["physics"] == physics
+    rec = read_gait_bag(bags / condition)
     if record["fell"]:
         assert rec.t[-1] == pytest.approx(record["fall_time"], abs=0.01)
     else:
         assert rec.t[-1] >= 30.0 - 1e-6
-    walked = walk_conditions([condition], duration=min(1.0, rec.t[-1]))
+    if physics == "hyfydy" and condition != "healthy":
+        assert record["fell"], f"{condition} walks on D30"
+    walked = walk_conditions([condition], duration=min(1.0, rec.t[-1]), physics=physics)
     n = walked.trace.t.size
     np.testing.assert_allclose(rec.q[:n], walked.trace.q[0], atol=1e-9)
 

@@ -240,7 +240,7 @@ def test_the_live_dtw_of_a_recorded_run_is_exo_gait_evaluate_on_that_bag(tmp_pat
     assert 0.0 < last["dtw"] < 1.0  # radians: the tables' scale, not the observation's
 
     t, q, qd, _, _ = read_joint_states(bag)
-    whole = compare(Gait(t[:300], q[:300], qd[:300]), load_reference("bags/healthy"), "positions")
+    whole = compare(Gait(t[:300], q[:300], qd[:300]), load_reference(None), "positions")  # the physics' own
     assert whole["dtw"] == pytest.approx(last["dtw"], rel=1e-12)
 
     # the observation as an option: the same run replayed into an evaluator asked for it

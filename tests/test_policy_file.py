@@ -89,7 +89,10 @@ def test_a_policy_file_says_the_physics_it_was_trained_on_and_the_graph_takes_it
 
     agent = ActorCritic(18, 4, PPOConfig(hidden=(8,)))
     rms = RunningMeanStd.zeros(18)
-    for physics, expected in (("", "hyfydy"), ("mujoco", "mujoco"), ("gait10", "gait10")):
+    from exo_gait.physics.hyfydy import physics_table
+
+    default = physics_table()["default"]
+    for physics, expected in (("", default), ("hyfydy", "hyfydy"), ("mujoco", "mujoco"), ("gait10", "gait10")):
         config = load_config("params/train/gail_gp.yaml", [f"env.physics={physics}"] if physics else [])
         path = export_policy(tmp_path / f"p_{expected}.pt", agent, rms, chunk_k=1, chunk_m=0.0, config=config)
         assert torch.load(path, weights_only=True)["physics"] == expected
@@ -113,20 +116,21 @@ MATRIX_POLICIES = {"hyfydy": REPO / "params" / "experiments" / "thesis_hyfydy.ya
 def test_every_sweep_policy_is_stripped_named_after_its_run_and_says_its_physics(folder):
     """The sweeps' own policies (params/policies/hyfydy/, wearable/): stripped like the shipped ones,
     named after a run of their matrix, with the config they trained on beside them, and trained on
-    the default physics (the one their matrices name)."""
+    the physics their matrix names (hyfydy: SCONE's D30 body, the default when they were trained)."""
     from exo_gait.experiments.sweep.schema import load_matrix
     from exo_gait.learning.policy_file import trained_physics
-    from exo_gait.physics.hyfydy import physics_table
 
     paths = sorted((REPO / "params" / "policies" / folder).glob("*.pt"))
     if not paths:
         pytest.skip(f"no policy in params/policies/{folder}/ yet")
-    runs = {run.name for run in load_matrix(MATRIX_POLICIES[folder]).runs}
+    matrix = load_matrix(MATRIX_POLICIES[folder])
+    runs = {run.name for run in matrix.runs}
+    matrix_physics = matrix.evaluation["physics"]
     for path in paths:
         assert path.stem in runs, path
         assert path.with_suffix(".config.yaml").is_file(), path
         payload = _assert_stripped(path)
-        assert trained_physics(path) == physics_table()["default"], path
+        assert trained_physics(path) == matrix_physics, path
         runner = load_policy_file(path)
         torque = runner.torque(np.zeros((2, int(payload["obs_dim"]))))
         assert torque.shape == (2, 4) and np.all(np.isfinite(torque)), path

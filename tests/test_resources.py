@@ -78,8 +78,9 @@ def test_commands_read_package_data_from_any_directory(tmp_path, monkeypatch):
     from exo_gait.learning.train import expert_bags, load_config
 
     monkeypatch.chdir(tmp_path)
-    cfg = load_config("params/train/gail_gp.yaml")
-    assert expert_bags(cfg) == [REPO / "bags" / "healthy"]
+    cfg = load_config("params/train/gail_gp.yaml")  # no expert_bag: the default physics' healthy bag
+    assert expert_bags(cfg) == [REPO / "bags" / "thesis" / "healthy"]
+    assert expert_bags(load_config("params/train/gail_gp.yaml", ["env.physics=hyfydy"])) == [REPO / "bags" / "healthy"]
     matrix = load_matrix("params/experiments/smoke.yaml")
     assert all(Path(run.config).is_absolute() and Path(run.config).is_file() for run in matrix.runs)
     assert matrix.out_dir.is_relative_to(tmp_path) and matrix.policies_dir.is_relative_to(tmp_path)

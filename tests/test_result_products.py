@@ -17,7 +17,7 @@ from exo_gait.learning.policy_file import load_policy_file
 REPO = Path(__file__).resolve().parents[1]
 MATRIX = REPO / "docs" / "results" / "matrix.json"
 THESIS_SETTING = REPO / "docs" / "results" / "matrix_hyfydy.json"
-"""The thesis's setting on the default physics (params/experiments/thesis_hyfydy.yaml)."""
+"""The thesis's setting on SCONE's D30 body (params/experiments/thesis_hyfydy.yaml, physics hyfydy)."""
 WEARABLE = REPO / "docs" / "results" / "wearable.json"
 WEARABLE_PARETO = REPO / "docs" / "results" / "wearable_pareto.png"
 SHIPPED = REPO / "docs" / "results" / "gail_gp_short_hamstring_s0.json"
@@ -96,14 +96,14 @@ def test_committed_thesis_setting_report_is_what_its_records_and_curves_give(tmp
     """docs/results/matrix_hyfydy/matrix.md, the three-way report (`exo-gait report --matrix
     docs/results/matrix_hyfydy.json --compare docs/results/matrix.json --out docs/results/matrix_hyfydy`),
     is what the committed records and curves give, and every record is a run of its matrix on the
-    healthy reflex set and the default physics, with its policy committed."""
+    healthy reflex set and the physics its matrix names (hyfydy: SCONE's D30 body), with its policy committed."""
     from exo_gait.experiments.sweep.schema import load_matrix
-    from exo_gait.physics.hyfydy import physics_table
 
-    runs = {run.name for run in load_matrix(REPO / "params/experiments/thesis_hyfydy.yaml").runs}
+    matrix = load_matrix(REPO / "params/experiments/thesis_hyfydy.yaml")
+    runs = {run.name for run in matrix.runs}
     for record in json.loads(THESIS_SETTING.read_text()):
         assert record["run"] in runs and (REPO / record["policy"]).is_file(), record["run"]
-        assert record["reflex"] == "params/reflex/healthy.yaml" and record["physics"] == physics_table()["default"]
+        assert record["reflex"] == "params/reflex/healthy.yaml" and record["physics"] == matrix.evaluation["physics"]
         assert record["features"] == "positions" and record["rollouts"] == 10 and record["duration"] == 10.0
     _assert_report_is_committed(THESIS_SETTING, tmp_path, REPO / "docs" / "results" / "matrix_hyfydy" / "matrix.md", MATRIX)
 

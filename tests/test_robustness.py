@@ -32,10 +32,10 @@ def test_a_zero_torque_policy_on_the_ideal_device_walks_exactly_as_the_patient_a
 
 
 def test_the_suite_of_a_zero_torque_policy_counts_the_falls_of_the_patient_alone():
-    """short_hamstring on the default physics' healthy set falls at 1.1-1.4 s: every row has falls to
+    """short_hamstring on SCONE's D30 set (physics hyfydy) falls at 1.1-1.4 s: every row has falls to
     compare, and zero torque through any latency or noisy sensors is still zero torque."""
     result = robustness.robustness_suite("short_hamstring", "zero", duration=1.5, seeds="1-2", push_time=0.2,
-                                         latencies=(0.01, 0.03))
+                                         latencies=(0.01, 0.03), physics="hyfydy")
     kinds = [row["kind"] for row in result["rows"]]
     assert kinds == ["noise", "jitter", "pushes", "latency", "latency", "sensor_noise"]
     assert [row["walks"] for row in result["rows"]] == [2, 2, 20, 2, 2, 2]

@@ -67,7 +67,7 @@ def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
         assert FIELDS <= set(r), FIELDS - set(r)
         assert load_eval_curve(Path(r["policy"]).with_name(f"{r['run']}.eval_curve.csv"))["step"][-1] == r["steps"]
         assert r["features"] == "positions" and r["steps"] >= 64
-        assert r["reflex"] == "params/reflex/healthy.yaml" and r["physics"] == "hyfydy"  # what it walked
+        assert (r["reflex"], r["physics"]) == ("params/reflex/thesis.yaml", "thesis")  # what it walked: the default
         assert r["observation"] == "full"  # what the smoke matrix's policies see (the thesis's)
         for kind in ("pathological", "corrected"):
             assert set(r[kind]) == {"mse", "mae", "dtw", "falls", "mean_walked_time", "mean_fall_time", "effort"}
@@ -356,9 +356,9 @@ def test_a_task_gets_the_package_and_its_bags_from_the_driver_and_a_file_outside
     shipped: dict = {}
     tasks = [make_task(run, matrix, shipped) for run in matrix.runs]
     assert set(shipped) == {tasks[0].reference, *tasks[0].bags.values()}  # each bag once, for both tasks
-    assert tasks[1].bags == {"bags/healthy": str(REPO / "bags" / "healthy")}
+    assert tasks[1].bags == {"bags/thesis/healthy": str(REPO / "bags" / "thesis" / "healthy")}  # the physics' own
     assert all("metadata.yaml" in files for files in shipped.values())
-    assert tasks[1].config["expert_bag"] == "bags/healthy" and tasks[1].config["name"] == "vail_gp_unified_s0"
+    assert "expert_bag" not in tasks[1].config and tasks[1].config["name"] == "vail_gp_unified_s0"
     assert tasks[1].config["env"]["conditions"] == ["short_hamstring", "weak_hamstring"]
     assert tasks[1].train_dir == str(matrix.out_dir / "vail_gp_unified_s0")
 
@@ -470,7 +470,7 @@ def test_a_sweep_on_a_cluster_started_elsewhere_lands_its_products_in_the_driver
         for product in (f"{name}.pt", f"{name}.config.yaml", f"{name}.eval_curve.csv"):
             assert (out / "policies" / product).is_file(), product
         assert (out / "policies" / f"{name}.config.yaml").read_text() == (storage / name / "config.yaml").read_text()
-        assert "expert_bag: bags/healthy" in (out / name / "config.yaml").read_text()  # its name, not the task's copy
+        assert "expert_bag: bags/thesis/healthy" in (out / name / "config.yaml").read_text()  # its name, not the task's copy
         assert {r["run"]: r for r in json.loads((out / name / "evaluation.json").read_text())}.keys() == {name}
         assert (storage / name / "checkpoint.pt").is_file() and not (out / name / "checkpoint.pt").exists()
         ran = json.loads((out / name / "task.json").read_text())

@@ -81,7 +81,7 @@ class TrainConfig:
     name: str = "gail"  # run name; run directory = out_dir/name
     seed: int = 0  # seeds torch, the environment's initial-state noise and the minibatch order
     total_steps: int = 18_000_000  # policy steps (simulations × 10 ms steps); thesis 1.8e7 single, 2e7 unified
-    expert_bag: str | tuple[str, ...] = "bags/healthy"  # expert gait bag(s): resources.input_path (working directory, else the package's data); the first is the eval reference
+    expert_bag: str | tuple[str, ...] = ""  # expert gait bag(s): resources.input_path (working directory, else the package's data); the first is the eval reference; "": env.physics' own healthy bag (params/physics.yaml `bags`/healthy)
     algo: str = "gail"  # "gail" or "vail"
     lstm: bool = False  # LSTM encoder in front of actor, critic and discriminator
     history: int = 0  # past observations (10 ms apart) actor and critic also see, as changes (learning/history.py); 0: none
@@ -138,6 +138,8 @@ def config_from_dict(data: dict, where: str = "config") -> TrainConfig:
         raise UserError(f"{where}: {exc}; see the fields of exo_gait.learning.train.TrainConfig") from None
     if cfg.algo not in ("gail", "vail"):
         raise UserError(f"{where}: algo {cfg.algo!r}; expected 'gail' or 'vail'")
+    if cfg.expert_bag == "":  # the physics' own healthy bag, by name, so that the run's config.yaml says which
+        cfg = dataclasses.replace(cfg, expert_bag=expert_bag_names(cfg)[0])
     if cfg.disc.reward not in REWARD_FORMS:
         raise UserError(f"{where}: disc.reward {cfg.disc.reward!r}; expected one of {REWARD_FORMS} (survival: "
                         "−log(1 − D), ours; thesis: log D, the thesis's eqs. 3.30, 4.11, 4.15)")
@@ -227,11 +229,21 @@ def expert_observations(bag: str | Path, control_period: float) -> np.ndarray:
     return observation(rec.q[::stride], rec.qd[::stride])
 
 
+def expert_bag_names(config: "TrainConfig") -> tuple[str, ...]:
+    """The config's expert bag name(s); "" (the default) names its physics' own healthy bag,
+    params/physics.yaml's `bags` folder's healthy/ (bags/thesis/healthy on the default physics)."""
+    if config.expert_bag == "":
+        from exo_gait.evaluation.evaluate import default_reference
+
+        return (default_reference(config.env.physics or None).as_posix(),)
+    return (config.expert_bag,) if isinstance(config.expert_bag, str) else tuple(config.expert_bag)
+
+
 def expert_bags(config: "TrainConfig", shipped: dict[str, Path] | None = None) -> list[Path]:
     """The config's expert bag(s), resolved: `shipped[name]` where given (a sweep's task reads the
     bags its driver sent, written into its temp directory, while the config keeps their names),
     else resources.input_path."""
-    bags = (config.expert_bag,) if isinstance(config.expert_bag, str) else tuple(config.expert_bag)
+    bags = expert_bag_names(config)
     if not bags:
         raise UserError("expert_bag is empty; give one gait bag or a list of them")
     shipped = shipped or {}

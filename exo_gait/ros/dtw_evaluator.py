@@ -16,13 +16,14 @@ from rclpy.node import Node
 
 import msg_adapters as ma
 from exo_gait import resources
+from exo_gait.evaluation.evaluate import default_reference
 from exo_gait.evaluation.features import check_features
 from exo_gait.evaluation.live import GaitEvaluator, Reference
 from exo_gait.ros.common import declare, run, stream_qos, write_summary
 
 STATUS_NAME = "gait_vs_reference"
 PARAMETERS = {
-    "reference_bag": "bags/healthy",  # rosbag2 gait bag of the healthy reference (relative: the working directory's, else the package's)
+    "reference_bag": "",  # rosbag2 gait bag of the healthy reference (relative: the working directory's, else the package's); "": the default physics' (params/physics.yaml `bags`/healthy)
     "window": 5.0,  # s of joint states evaluated
     "features": "positions",  # "positions" (rad, the thesis's and `exo-gait evaluate`'s) or "observation" (18-d)
     "period": 1.0,  # s between evaluations
@@ -40,6 +41,8 @@ class DtwEvaluatorNode(Node):
         self.problem = ""
         check_features(p["features"])  # a wrong name stops the node: it would evaluate nothing meaningful
         try:
+            if not p["reference_bag"]:
+                p["reference_bag"] = str(default_reference())
             self.evaluator = GaitEvaluator(Reference.from_bag(resources.input_path(p["reference_bag"])), window=p["window"],
                                            features=p["features"])
             self.get_logger().info(f"reference {p['reference_bag']}: {len(self.evaluator.reference.t)} samples, "

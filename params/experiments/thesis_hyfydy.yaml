@@ -1,7 +1,7 @@
 # The thesis's experiment matrix in the thesis's setting, run by
 #   exo-gait sweep --matrix params/experiments/thesis_hyfydy.yaml          # records into docs/results/matrix_hyfydy.json
 #   exo-gait sweep --matrix params/experiments/thesis_hyfydy.yaml --status # where each run stands
-# The default physics (params/physics.yaml `default`: Hyfydy's, SCONE's H0914 benchmark) and every
+# Hyfydy's physics with SCONE's D30 result (params/physics.yaml `hyfydy`, the default before `thesis`) and every
 # condition on the healthy reflex set, as the thesis keeps its patients (its Fig. 5.1): the set is
 # named below for training (env.reflex) and evaluation (evaluation.reflex), the same file for every
 # condition, and each record says the set and physics it walked ("reflex", "physics").
@@ -14,8 +14,8 @@
 # the rest. Each run trains one policy (resumable) and is evaluated on its conditions: 10 rollouts
 # x 10 s, the same seeds for the pathological and the corrected gait, on the thesis's features.
 # A run that ends a sitting part-way goes to the next machine by `--park` and a commit.
-set: ["env.reflex=params/reflex/healthy.yaml"]
-evaluation: {rollouts: 10, duration: 10.0, seed: 0, features: positions, reflex: params/reflex/healthy.yaml}
+set: ["env.physics=hyfydy", "env.reflex=params/reflex/healthy.yaml"]
+evaluation: {rollouts: 10, duration: 10.0, seed: 0, features: positions, physics: hyfydy, reflex: params/reflex/healthy.yaml}
 out_dir: runs/sweep/thesis_hyfydy          # run directories
 policies_dir: params/policies/hyfydy       # <algo>_<condition or unified>_s<seed>.pt
 park_dir: params/parked/thesis_hyfydy      # `--park`: runs trained part-way, committed between sittings

@@ -23,8 +23,8 @@
 # smooth_coef-1 policy's RMS torques (hip 26, knee 13 N·m). 0.01 weighs it ~0.007 in the loss, the
 # order of the smoothness term of smooth_coef 1 at that policy's changes (Σ_j (Δτ_j/50)² ≈ 0.005), the
 # wearable default; 0.1 ten times as much, where the torque should clearly drop and the correction with it.
-set: ["env.reflex=params/reflex/healthy.yaml"]
-evaluation: {rollouts: 10, duration: 10.0, seed: 0, features: positions, reflex: params/reflex/healthy.yaml,
+set: ["env.physics=hyfydy", "env.reflex=params/reflex/healthy.yaml"]
+evaluation: {rollouts: 10, duration: 10.0, seed: 0, features: positions, physics: hyfydy, reflex: params/reflex/healthy.yaml,
              actuator: realistic}
 out_dir: runs/sweep/wearable              # run directories
 policies_dir: params/policies/wearable    # wearable_smooth<λ_T>_torque<λ_τ>_short_hamstring_s0.pt

@@ -1,5 +1,4 @@
 # GAIL (observation-only), single patient short_hamstring. exo-gait train --config params/train/gail.yaml
-expert_bag: bags/healthy
 out_dir: runs/train
 rollout_steps: 64
 checkpoint_every: 25

@@ -1,5 +1,4 @@
 # GAIL + gradient penalty (w_gp = 1, kappa = 0), single patient short_hamstring.
-expert_bag: bags/healthy
 out_dir: runs/train
 rollout_steps: 64
 checkpoint_every: 25

@@ -1,5 +1,4 @@
 # GAIL + LSTM encoder (128) + gradient penalty on its latent, unified over the three training patients, action chunking k = 4.
-expert_bag: bags/healthy
 out_dir: runs/train
 rollout_steps: 64
 checkpoint_every: 25

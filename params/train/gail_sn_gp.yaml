@@ -1,5 +1,4 @@
 # GAIL + spectral norm + gradient penalty, single patient short_hamstring.
-expert_bag: bags/healthy
 out_dir: runs/train
 rollout_steps: 64
 checkpoint_every: 25

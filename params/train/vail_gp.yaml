@@ -1,5 +1,4 @@
 # VAIL (8-d latent, I_c = 0.1, beta by dual ascent) + gradient penalty, unified over the three training patients, action chunking k = 4.
-expert_bag: bags/healthy
 out_dir: runs/train
 rollout_steps: 64
 checkpoint_every: 25

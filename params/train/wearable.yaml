@@ -15,7 +15,6 @@
 #   13 N·m, so 0.01 weighs ~0.007 in the loss, the order of its smoothness term, Σ_j (Δτ_j/50)² ≈ 0.005
 #   at 2.2 and 1.4 N·m per 10 ms). params/experiments/wearable.yaml measures the trade-off around them.
 # The thesis's configs (gail*.yaml, vail_gp.yaml) keep the thesis's loss and device: none of this.
-expert_bag: bags/healthy
 out_dir: runs/train
 rollout_steps: 64
 checkpoint_every: 25

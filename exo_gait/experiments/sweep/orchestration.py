@@ -138,7 +138,7 @@ def make_task(run: Run, matrix: Matrix, shipped: dict) -> Task:
     """The Task of a run, on the driver: its config read and checked (errors here, not on a node),
     its expert bags and the evaluation's healthy reference read into `shipped` (by driver path)."""
     from exo_gait.evaluation.evaluate import default_reference
-    from exo_gait.learning.train import apply_overrides, expert_bags, load_config
+    from exo_gait.learning.train import apply_overrides, expert_bag_names, expert_bags, load_config
 
     overrides = [*run.set, f"seed={run.seed}", f"env.conditions=[{', '.join(run.trained_on)}]", f"name={run.name}"]
     cfg = load_config(run.config, overrides)
@@ -149,7 +149,7 @@ def make_task(run: Run, matrix: Matrix, shipped: dict) -> Task:
                         (cfg.env.actuator if isinstance(cfg.env.actuator, str) else "", "env.actuator"),
                         (matrix.evaluation.get("actuator"), "evaluation.actuator")):
         check_shipped(value, f"{run.name}: {what}")
-    names = (cfg.expert_bag,) if isinstance(cfg.expert_bag, str) else tuple(cfg.expert_bag)
+    names = expert_bag_names(cfg)
     bags = dict(zip(names, (str(b) for b in expert_bags(cfg))))
     reference = str(resources.input_path(matrix.evaluation.get("reference")
                                          or default_reference(matrix.evaluation.get("physics"))))
