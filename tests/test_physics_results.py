@@ -1,5 +1,5 @@
 """docs/physics.md states what the committed records give, and the records are what the physics
-gives: its tables are the renderings of docs/results/scone_results.json and patients.json, and
+gives: its tables are the renderings of docs/results/scone_results.json and the patients records, and
 fresh walks reproduce them (a fast twin here; every figure under `-m benchmark`)."""
 from __future__ import annotations
 
@@ -16,13 +16,16 @@ from exo_gait.experiments.doc_tables import section
 REPO = Path(__file__).resolve().parents[1]
 DOC = (REPO / "docs" / "physics.md").read_text()
 SCONE = json.loads((REPO / "docs" / "results" / "scone_results.json").read_text())
-PATIENTS = json.loads((REPO / "docs" / "results" / "patients.json").read_text())
+PATIENT_RECORDS = ("patients.json", "patients_hyfydy.json")  # the default physics', and D30's (physics hyfydy)
+PATIENTS = {name: json.loads((REPO / "docs" / "results" / name).read_text()) for name in PATIENT_RECORDS}
 HEALTHY = json.loads((REPO / "docs" / "results" / "healthy_gait.json").read_text())
 
 
 def test_the_docs_tables_are_the_committed_records():
     assert section(DOC, sr.DOC_TAG) == sr.render_markdown(SCONE).strip("\n")
-    assert section(DOC, patients_mod.DOC_TAG) == patients_mod.render_markdown(PATIENTS).strip("\n")
+    for name, record in PATIENTS.items():
+        assert section(DOC, patients_mod.DOC_TAG, f"docs/results/{name}") == patients_mod.render_markdown(record).strip("\n")
+    assert PATIENTS["patients.json"]["physics"] == "thesis" and PATIENTS["patients_hyfydy.json"]["physics"] == "hyfydy"
     assert section(DOC, hg.DOC_TAG) == hg.render_markdown(HEALTHY).strip("\n")
 
 
@@ -85,17 +88,25 @@ def test_under_the_physics_they_were_optimized_in_d30_and_gait10_meet_their_targ
         assert stats[i].as_dict()["mean_speed"] == home["all_10s"][r]["mean_speed"], r
 
 
-def test_patients_fall_from_sconess_start_when_the_record_says():
-    """Every patient on the healthy set, from SCONE's start, 5 s: the record's fall times."""
+@pytest.mark.parametrize("record", PATIENT_RECORDS)
+def test_patients_fall_from_sconess_start_when_the_record_says(record):
+    """Every patient on its physics' healthy set, from SCONE's start, 5 s: the record's fall times
+    (every one on D30; on the default physics only those it says fall within 5 s)."""
     from exo_gait.rollout.walker import walk
 
-    names = list(PATIENTS["patients"])
-    walker = patients_mod._walker(names, None, PATIENTS["physics"])
+    r = PATIENTS[record]
+    names = list(r["patients"])
+    walker = patients_mod._walker(names, None, r["physics"])
     walker.reset()
     walk(walker, 5.0)
     for i, name in enumerate(names):
-        want = PATIENTS["patients"][name]["from_scone_start"]
-        assert walker.fallen[i] and round(float(walker.fall_time[i]), 3) == want, name
+        want = r["patients"][name]["from_scone_start"]
+        if want is not None and want <= 5.0:
+            assert walker.fallen[i] and round(float(walker.fall_time[i]), 3) == want, name
+        else:
+            assert not walker.fallen[i], f"{name} fell at {walker.fall_time[i]:.3f} s"
+    if r["physics"] == "hyfydy":
+        assert all(r["patients"][n]["from_scone_start"] is not None for n in names), "D30 carries no patient"
 
 
 @pytest.mark.benchmark
@@ -110,6 +121,7 @@ def test_healthy_gait_record_reproduces():
 
 
 @pytest.mark.benchmark
-def test_patients_record_reproduces():
-    r = PATIENTS
+@pytest.mark.parametrize("record", PATIENT_RECORDS)
+def test_patients_record_reproduces(record):
+    r = PATIENTS[record]
     assert patients_mod.patients_on_healthy_set(r["physics"], None, r["ramp_start"], r["ramp"], r["duration"]) == r
