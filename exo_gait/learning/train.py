@@ -81,7 +81,9 @@ class TrainConfig:
     name: str = "gail"  # run name; run directory = out_dir/name
     seed: int = 0  # seeds torch, the environment's initial-state noise and the minibatch order
     total_steps: int = 18_000_000  # policy steps (simulations × 10 ms steps); thesis 1.8e7 single, 2e7 unified
-    expert_bag: str | tuple[str, ...] = ""  # expert gait bag(s): resources.input_path (working directory, else the package's data); the first is the eval reference; "": env.physics' own healthy bag (params/physics.yaml `bags`/healthy)
+    # expert gait bag(s): resources.input_path (working directory, else the package's data); the first is the
+    # eval reference; "": env.physics' own healthy bag (params/physics.yaml `bags`/healthy), by name
+    expert_bag: str | tuple[str, ...] = ""
     algo: str = "gail"  # "gail" or "vail"
     lstm: bool = False  # LSTM encoder in front of actor, critic and discriminator
     history: int = 0  # past observations (10 ms apart) actor and critic also see, as changes (learning/history.py); 0: none

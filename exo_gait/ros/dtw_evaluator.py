@@ -23,7 +23,9 @@ from exo_gait.ros.common import declare, run, stream_qos, write_summary
 
 STATUS_NAME = "gait_vs_reference"
 PARAMETERS = {
-    "reference_bag": "",  # rosbag2 gait bag of the healthy reference (relative: the working directory's, else the package's); "": the default physics' (params/physics.yaml `bags`/healthy)
+    # rosbag2 gait bag of the healthy reference (relative: the working directory's, else the package's);
+    # "": the default physics' (params/physics.yaml `bags`/healthy)
+    "reference_bag": "",
     "window": 5.0,  # s of joint states evaluated
     "features": "positions",  # "positions" (rad, the thesis's and `exo-gait evaluate`'s) or "observation" (18-d)
     "period": 1.0,  # s between evaluations
