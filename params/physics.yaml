@@ -21,10 +21,10 @@ physics:
     bags: bags            # bags/<condition>/ recorded on this physics (make bags); bags/healthy is the reference
   thesis:
     # The body of record: Hyfydy's laws exactly as `hyfydy` above, with the healthy set optimized for
-    # the thesis's setting (params/reflex/thesis.yaml: a healthy gait on which the patients walk under
+    # the thesis's setting (params/reflex/thesis_sets/healthy.yaml: a healthy gait on which the patients walk under
     # the reflex controller alone; docs/physics.md, "The thesis's setting"), and its bags in bags/thesis/.
     <<: *hyfydy
-    reflex: params/reflex/thesis.yaml
+    reflex: params/reflex/thesis_sets   # healthy.yaml for every condition, <condition>.yaml where one has its own
     bags: bags/thesis
   benchmark:
     # SCONE's D30 benchmark as it was optimized: the D30 config with the model file beside it in

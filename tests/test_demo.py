@@ -33,7 +33,7 @@ def test_demo_walks_then_runs_the_graph_without_and_with_the_policy(tmp_path):
     assert out.returncode == 0, out.stderr[-3000:]
     text = out.stdout
     assert re.search(r"healthy: walked 3 s, [01]\.\d\d m/s", text), text
-    assert re.search(r"short_hamstring: walked 3 s, 1\.\d\d m/s", text), text
+    assert re.search(r"short_hamstring: walked 3 s, [01]\.\d\d m/s", text), text
     assert (tmp_path / "joint_trajectories.png").is_file()
     rows = {line.split()[0]: line for line in text.splitlines() if line.strip().startswith(("pathological", "corrected"))}
     assert re.search(r"fell at 1\.\d\d s$", rows["pathological"]), text

@@ -137,9 +137,9 @@ def test_evaluation_is_json_ready_and_says_how_it_aligned(healthy_eval):
     back = json.loads(json.dumps(healthy_eval))
     assert back["condition"] == "healthy" and back["rollouts"] == 2 and back["seeds"] == [0, 1]
     assert "truncated to the shorter" in back["alignment"] and back["reference_duration"] == pytest.approx(3.0)
-    from exo_gait.physics.hyfydy import physics_products
+    from exo_gait.control.reflex_params import reflex_file_for
 
-    assert back["reflex"] == physics_products().reflex, "without --reflex: the default physics' set"
+    assert REPO / back["reflex"] == reflex_file_for("healthy"), "without --reflex: the default physics' set"
 
 
 def test_mse_and_mae_compare_the_same_span_from_the_start_and_dtw_the_whole_walk():

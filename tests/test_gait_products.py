@@ -122,10 +122,12 @@ def test_physics_bag_is_the_walk_of_its_healthy_set_to_its_fall(condition, physi
 
     from exo_gait.physics.hyfydy import physics_products
 
+    from exo_gait.control.reflex_params import reflex_file_for
+
     products = physics_products(physics)
     bags = REPO / products.bags
     record = json.loads((bags / f"{condition}.json").read_text())
-    assert record["reflex"] == products.reflex and record["physics"] == physics
+    assert REPO / record["reflex"] == reflex_file_for(condition, products.reflex) and record["physics"] == physics
     rec = read_gait_bag(bags / condition)
     if record["fell"]:
         assert rec.t[-1] == pytest.approx(record["fall_time"], abs=0.01)

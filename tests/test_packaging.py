@@ -90,7 +90,7 @@ def test_the_install_carries_every_data_file_the_code_reads(colcon_install, tmp_
     got = json.loads(out.stdout)
     assert got["pkg"].startswith(str(colcon_install["site"])), f"imported {got['pkg']}, not the install's copy"
     assert (got["how"], got["root"]) == ("share", str(share)), got
-    assert got["reflex"] == str(share / "params" / "reflex" / "thesis.yaml")  # every patient: the default physics' set
+    assert got["reflex"] == str(share / "params" / "reflex" / "thesis_sets" / "healthy.yaml")  # the default physics' shared set
     assert got["adapted"] == str(share / "params" / "reflex" / "mujoco" / "weak_hamstring.yaml")
 
 

@@ -53,6 +53,7 @@ def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
         assert (tmp / "policies" / f"{name}.pt").is_file()
         assert (tmp / "policies" / f"{name}.config.yaml").read_text() == (tmp / "runs" / name / "config.yaml").read_text()
     # the training evaluations beside each policy: the last update is always evaluated
+    from exo_gait.control.reflex_params import reflex_file_for
     from exo_gait.experiments.matrix_tables import load_eval_curve
 
     curve = load_eval_curve(tmp / "policies" / "vail_gp_unified_s0.eval_curve.csv")
@@ -67,7 +68,8 @@ def test_each_run_writes_its_directory_policy_and_evaluation(smoke):
         assert FIELDS <= set(r), FIELDS - set(r)
         assert load_eval_curve(Path(r["policy"]).with_name(f"{r['run']}.eval_curve.csv"))["step"][-1] == r["steps"]
         assert r["features"] == "positions" and r["steps"] >= 64
-        assert (r["reflex"], r["physics"]) == ("params/reflex/thesis.yaml", "thesis")  # what it walked: the default
+        # what it walked: the default physics and its condition's own set of params/reflex/thesis_sets/
+        assert r["physics"] == "thesis" and REPO / r["reflex"] == reflex_file_for(r["condition"], "params/reflex/thesis_sets")
         assert r["observation"] == "full"  # what the smoke matrix's policies see (the thesis's)
         for kind in ("pathological", "corrected"):
             assert set(r[kind]) == {"mse", "mae", "dtw", "falls", "mean_walked_time", "mean_fall_time", "effort"}

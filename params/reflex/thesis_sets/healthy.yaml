@@ -1,6 +1,6 @@
 # exo_gait's healthy reflex set for the thesis's setting (params/physics.yaml: thesis, the default physics):
 # the CMA-ES mean of stageG after generation 78 (params/reflex/thesis/snapshots/stageG_mean_g78.yaml), copied as it is.
-# Every condition walks with it; how it was searched: params/reflex/thesis/README.md and docs/physics.md.
+# Every condition walks with it but short_hamstring (its own set beside this file); how it was searched: params/reflex/thesis/README.md and docs/physics.md.
 # made by: exo-gait optimize-reflex --condition healthy --objective healthy --weight stride=100 --model short_hamstring --model weak_hamstring --model weak_iliopsoas --perturb-walks 6 --perturb-severity --perturb-fmax 0.1 --perturb-lopt 0.03 --init params/reflex/thesis/snapshots/stageE_mean_g62.yaml --popsize 24 --variants 1 --rel-std 0.05 --generations 300 --duration 10 --seed 10 --nthread 2 --out params/reflex/thesis/stageG.yaml
 reflex_controller:
   ros__parameters:
