@@ -35,6 +35,31 @@ def test_weak_hamstring_walks_on_its_own_set():
     assert not walked.stats[0].fell
 
 
+BODY_CHECK = Path("params/reflex/thesis/thesis_sets.check.json")
+"""exo-gait check-reflex --reflex params/reflex/thesis_sets --out <this>: the body of record's check."""
+
+
+def test_the_body_of_record_is_the_checked_sets_on_which_every_training_patient_walks():
+    """The default physics walks params/reflex/thesis_sets/ (shared healthy.yaml, short_hamstring's
+    own set), the sets of the committed check: there the healthy model walks 20 of 20 x 30 s and each
+    training patient 10 of 10 x 10 s at 0.01 rad; from the exact start, 10 s, they all walk, the
+    healthy model at the check's speed."""
+    from exo_gait.control.reflex_params import reflex_file_for
+    from exo_gait.physics.hyfydy import physics_products, physics_table
+
+    check = json.loads(BODY_CHECK.read_text())
+    assert physics_table()["default"] == check["physics"] == "thesis"
+    assert physics_products().reflex == check["reflex"] == "params/reflex/thesis_sets"
+    assert check["healthy"]["falls"] == 0 and check["healthy"]["walks"] == 20
+    assert all(check["patients"][c]["falls"] == 0 for c in TRAINING), check["patients"]
+    assert reflex_file_for("short_hamstring").name == "short_hamstring.yaml"  # its own set
+    assert reflex_file_for("weak_hamstring").name == "healthy.yaml"  # the shared one
+    walked = walk_conditions(["healthy", *TRAINING], duration=10.0)
+    for s in walked.stats:
+        assert not s.fell, f"{s.condition} fell at {s.fall_time:.2f} s"
+    assert walked.stats[0].mean_speed == pytest.approx(check["healthy"]["figures"]["mean_speed"], abs=0.03)
+
+
 README = Path("params/reflex/thesis/README.md")
 
 
