@@ -18,7 +18,7 @@ from exo_gait.experiments.doc_tables import section
 REPO = Path(__file__).resolve().parents[1]
 MATRIX = REPO / "docs" / "results" / "matrix.json"
 RECORDS = json.loads(MATRIX.read_text())
-MATRICES = ["matrix.json", "matrix_hyfydy.json"]
+MATRICES = ["matrix.json", "matrix_hyfydy.json", "matrix_thesis.json"]
 """The matrices whose headline tables README.md holds: the adapted controllers (previous physics) and
 the thesis's setting (default physics), each section's marker naming its file."""
 README = REPO / "README.md"
@@ -127,7 +127,8 @@ def test_report_rewrites_the_docs_tables_from_the_records(tmp_path, capsys):
         docs[-1][0].write_text(stale)
     assert main(["report", "--matrix", str(MATRIX), "--readme", *(str(d) for d, _ in docs)]) == 0
     assert "stale matrix.json" not in docs[0][0].read_text() and "stale matrix_hyfydy.json" in docs[0][0].read_text()
-    assert main(["report", "--matrix", str(MATRIX.with_name("matrix_hyfydy.json")), "--readme", str(docs[0][0])]) == 0
+    for other in MATRICES[1:]:
+        assert main(["report", "--matrix", str(MATRIX.with_name(other)), "--readme", str(docs[0][0])]) == 0
     for doc, committed in docs:
         assert doc.read_text() == committed, doc.name
     plain = tmp_path / "plain.md"
