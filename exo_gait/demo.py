@@ -7,8 +7,8 @@
 2. When a trained policy is committed (DEMO_POLICY), runs the ROS 2 node graph — simulator, reflex
    controller, assist policy and DTW evaluator as separate processes, lock-step — on the
    short-hamstring patient without and with the policy, on the physics that policy was trained on
-   (the file says: policy_file.trained_physics; the shipped one: SCONE's D30 body, `hyfydy`, on
-   which the patient falls unaided), and prints the evaluator's DTW, MSE and MAE of the pathological and the corrected
+   (the file says: policy_file.trained_physics; the shipped one: the default, the body of record),
+   and prints the evaluator's DTW, MSE and MAE of the pathological and the corrected
    gait side by side.
 """
 from __future__ import annotations
@@ -26,7 +26,7 @@ from exo_gait.evaluation.walks import walk_conditions
 from exo_gait.physics.sim import observation
 
 DEMO_CONDITIONS = ("healthy", "short_hamstring")
-DEMO_POLICY = Path("params") / "policies" / "hyfydy" / "gail_gp_short_hamstring_s0.pt"
+DEMO_POLICY = Path("params") / "policies" / "thesis" / "gail_gp_short_hamstring_s0.pt"
 """The committed policy the demo runs, in the package's data (exo_gait.resources)."""
 
 

@@ -30,7 +30,8 @@ DATA = ("params", "bags", "third_party/scone-h0914")
 """The data trees, relative to data_root(); setup.py installs them into share/exo_gait/."""
 
 SHIPPED_POLICIES = (
-    "params/policies/hyfydy/gail_gp_short_hamstring_s0.pt",  # the demo's and the README's
+    "params/policies/thesis/gail_gp_short_hamstring_s0.pt",  # the demo's and the README's, on the body of record
+    "params/policies/hyfydy/gail_gp_short_hamstring_s0.pt",  # the same cell on SCONE's D30 body (docs/results.md)
     "params/policies/wearable_short_hamstring_s0.pt",  # through a realistic device
     "params/policies/vail_gp_unified_s0.pt",  # one policy for several patients
 )

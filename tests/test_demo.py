@@ -17,16 +17,14 @@ from exo_gait.physics.hyfydy import physics_table
 REPO = Path(__file__).resolve().parents[1]
 
 
-def test_the_demo_policy_is_committed_and_names_a_physics_of_the_table():
-    """The graph part runs it on the physics it names: SCONE's D30 body (hyfydy), until a policy
-    trained on the default physics ships."""
-    assert trained_physics(REPO / DEMO_POLICY) in physics_table()["physics"]
+def test_the_demo_policy_is_committed_and_trained_on_the_default_physics():
+    assert trained_physics(REPO / DEMO_POLICY) == physics_table()["default"]
 
 
 def test_demo_walks_then_runs_the_graph_without_and_with_the_policy(tmp_path):
-    """3 s: on the default physics the patient walks its pathological gait unaided; in the graph,
-    on the policy's physics (D30), it falls alone (at about 1.3 s) and walks with the policy; every
-    line names a walk's end ("fell at T s" or "walked 3 s"), never a raw list."""
+    """3 s: on the default physics the patient walks its pathological gait unaided, alone and in the
+    graph, and walks nearer the healthy gait with the policy; every line names a walk's end
+    ("fell at T s" or "walked 3 s"), never a raw list."""
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_for("test_demo")), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     out = subprocess.run([str(Path(sys.executable).parent / "exo-gait"), "demo", "--duration", "3", "--out", str(tmp_path)],
                          env=env, capture_output=True, text=True, timeout=600, cwd=REPO)
@@ -36,7 +34,7 @@ def test_demo_walks_then_runs_the_graph_without_and_with_the_policy(tmp_path):
     assert re.search(r"short_hamstring: walked 3 s, [01]\.\d\d m/s", text), text
     assert (tmp_path / "joint_trajectories.png").is_file()
     rows = {line.split()[0]: line for line in text.splitlines() if line.strip().startswith(("pathological", "corrected"))}
-    assert re.search(r"fell at 1\.\d\d s$", rows["pathological"]), text
+    assert rows["pathological"].endswith("walked 3 s"), text
     assert rows["corrected"].endswith("walked 3 s"), text
     dtw = {k: float(v.split()[1]) for k, v in rows.items()}
     assert dtw["corrected"] < dtw["pathological"], text
