@@ -207,6 +207,34 @@ def test_dtw_scale_table_agrees_with_the_matrix_and_the_thesis():
             assert number(6) == pytest.approx(records[condition]["dtw"]["mean"], abs=5e-4), condition
 
 
+def test_dtw_scale_on_the_body_of_record_is_the_patients_record_beside_the_thesis():
+    """docs/results/dtw_scale_thesis.md's table (python -m exo_gait.experiments.dtw_scale --physics
+    thesis --doc ...): its MSE, MAE and squared-cost DTW are the walking patients' unaided rollouts of
+    docs/results/patients.json (the same 10 x 10 s, seeds 0-9), its thesis column the thesis's mean,
+    and the squared-cost DTW is below the Euclidean, below the thesis's."""
+    import numpy as np
+
+    from exo_gait.experiments.doc_tables import section
+    from exo_gait.experiments.dtw_scale import DOC_TAG
+    from exo_gait.experiments.matrix_tables import load_thesis_numbers
+
+    doc = (REPO / "docs" / "results" / "dtw_scale_thesis.md").read_text()
+    patients = json.loads((REPO / "docs" / "results" / "patients.json").read_text())
+    assert patients["physics"] == "thesis"
+    thesis = [r for t in load_thesis_numbers() if t["experiment"] == "single" for r in t["rows"]]
+    rows = [line.split("|")[1:-1] for line in section(doc, DOC_TAG).splitlines()[2:]]
+    assert [c[0].strip() for c in rows] == ["short_hamstring", "weak_hamstring", "weak_iliopsoas"]
+    for cells in rows:
+        condition = cells[0].strip()
+        number = lambda i: float(cells[i].split()[0])  # noqa: E731
+        ours = patients["patients"][condition]["evaluate"]
+        assert ours["falls"] == 0, condition
+        assert (number(2), number(4), number(6)) == pytest.approx((ours["mse"], ours["mae"], ours["dtw"]), abs=5e-4)
+        theirs = [r["pathological"]["dtw"]["mean"] for r in thesis if r["condition"] == condition]
+        assert number(5) == pytest.approx(np.mean(theirs), abs=5e-4)
+        assert number(6) < number(7) < number(5), condition
+
+
 HEALTHY_CONTROLLER = REPO / "docs" / "results" / "healthy_controller"
 
 
