@@ -28,7 +28,7 @@ def generate_launch_description():
         DeclareLaunchArgument("duration", default_value="0.0"),
         DeclareLaunchArgument("record", default_value="false"),
         DeclareLaunchArgument("bag", default_value="bags/recording"),
-        DeclareLaunchArgument("reference_bag", default_value="bags/healthy"),
+        DeclareLaunchArgument("reference_bag", default_value=""),  # "": the default physics' healthy bag
         DeclareLaunchArgument("autostart", default_value="true"),
         DeclareLaunchArgument("on_fall", default_value="stop"),
         DeclareLaunchArgument("realtime_priority", default_value="0"),
