@@ -60,6 +60,23 @@ def test_the_body_of_record_is_the_checked_sets_on_which_every_training_patient_
     assert walked.stats[0].mean_speed == pytest.approx(check["healthy"]["figures"]["mean_speed"], abs=0.03)
 
 
+def test_every_severity_between_a_training_patient_and_healthy_walks_on_the_body_of_record():
+    """The committed check's scan: every severity of the three families between the patient and
+    healthy walks from the exact start; short_hamstring's between 0.8 and 1 interpolate with the
+    neighbour set at 0.86 (params/reflex/thesis_sets/short_hamstring@0.86.yaml), and one of them,
+    re-walked here, walks 10 s."""
+    from exo_gait.control.reflex_params import reflex_set_for
+
+    check = json.loads(BODY_CHECK.read_text())
+    for family, walks in check["severities"].items():
+        assert len(walks) == 9 and all(fall is None for fall in walks.values()), (family, walks)
+    sources = [f.name for f, _ in reflex_set_for("short_hamstring@0.84").sources]
+    assert sources == ["short_hamstring.yaml", "short_hamstring@0.86.yaml"]
+    assert [f.name for f, _ in reflex_set_for("short_hamstring@0.9").sources] == ["short_hamstring@0.86.yaml", "healthy.yaml"]
+    walked = walk_conditions(["short_hamstring@0.88"], duration=10.0)
+    assert not walked.stats[0].fell, f"fell at {walked.stats[0].fall_time:.2f} s"
+
+
 README = Path("params/reflex/thesis/README.md")
 
 
