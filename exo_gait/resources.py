@@ -46,8 +46,9 @@ optimizer's checkpoints and per-generation histories beside the sets it wrote (a
 
 def installed(path: str) -> bool:
     """Whether the data file `path` (relative to data_root(), in one of DATA) is installed:
-    every file but LAB_SUFFIXES' and policy checkpoints other than SHIPPED_POLICIES."""
-    if path.endswith(LAB_SUFFIXES):
+    every file but LAB_SUFFIXES', the sweeps' parked runs (params/parked/) and policy checkpoints
+    other than SHIPPED_POLICIES."""
+    if path.endswith(LAB_SUFFIXES) or path.startswith("params/parked/"):
         return False
     return not (path.startswith("params/policies/") and path.endswith(".pt")) or path in SHIPPED_POLICIES
 

@@ -78,6 +78,8 @@ def test_the_install_carries_every_data_file_the_code_reads(colcon_install, tmp_
                                   "see setup.py DATA_TREES")
     policies = {p.relative_to(share).as_posix() for p in (share / "params" / "policies").rglob("*.pt")}
     assert policies == set(SHIPPED_POLICIES)
+    assert not (share / "params" / "parked").exists()  # a sweep's runs trained part-way stay in the repository
+    assert not installed("params/parked/thesis_setting/vail_gp_unified_s0.tar.gz")
     assert sum((share / p).stat().st_size for p in policies) < 5e6  # bytes: no lab checkpoints
     code = ("import json, exo_gait; from exo_gait import resources as r; from exo_gait.control.reflex_params import "
             "reflex_file_for; from exo_gait.learning.train import load_config; print(json.dumps({'pkg': exo_gait.__file__, "
