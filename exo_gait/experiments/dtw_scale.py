@@ -71,7 +71,7 @@ Pathological gaits of the three training patients against the healthy reference 
 positions (pelvis_tx zeroed), 10 rollouts × 10 s, seeds 0–9, initial noise 0.01 (as `exo-gait
 evaluate`); the thesis's column is the mean of its four pathological rows per patient (Tables 5.2,
 A.1, A.2). DTW is open end, symmetric2, normalized by the path weight; the three columns differ only
-in the local cost. Made by `python -m exo_gait.experiments.dtw_scale --out docs/results/dtw_scale.md`.
+in the local cost. Made by `python -m exo_gait.experiments.dtw_scale --physics mujoco --out docs/results/dtw_scale.md`.
 
 """
 
