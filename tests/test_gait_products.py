@@ -120,9 +120,8 @@ def test_physics_bag_is_the_walk_of_its_healthy_set_to_its_fall(condition, physi
     and each bag ends at the fall its JSON states (every patient falls on D30)."""
     import json
 
-    from exo_gait.physics.hyfydy import physics_products
-
     from exo_gait.control.reflex_params import reflex_file_for
+    from exo_gait.physics.hyfydy import physics_products
 
     products = physics_products(physics)
     bags = REPO / products.bags
