@@ -113,7 +113,8 @@ def sets_dir(tmp_path) -> Path:
 
 def test_with_one_shared_file_every_severity_walks_with_it():
     for spec in ("short_hamstring@0.8", "short_hamstring@0.93", "weak_hamstring@0.5", "weak_iliopsoas@1"):
-        assert reflex_file_for(spec) == reflex_file_for("healthy")
+        # SCONE's D30 body names one file (the default physics, a directory: test_thesis_sets)
+        assert reflex_file_for(spec, physics="hyfydy") == reflex_file_for("healthy", physics="hyfydy") == HEALTHY_SET
         assert reflex_file_for(spec, HEALTHY_SET) == HEALTHY_SET
     sets = severity_sets("weak_hamstring", HEALTHY_SET)
     assert np.array_equal(sets.gains(np.array([0.2, 0.51, 1.0])), np.tile(load_params(HEALTHY_SET), (3, 1)), equal_nan=True)
